@@ -1,0 +1,52 @@
+//! The halfway vector of Blinn-Phong.
+
+use crate::math::Float;
+use crate::Vec3;
+
+/// The halfway vector `h = (l + v)/|l + v|`, the unit bisector of `l` and `v`.
+///
+/// `h` does not depend on the normal: for a directional light and a fixed viewer it is computed
+/// once per light and serves every pixel ([`Shader::prepare`](crate::Shader::prepare) does so).
+///
+/// Preconditions: `l` and `v` unit length (not checked). Degenerate input: where `l + v`
+/// vanishes (`l = −v`, the light exactly opposite the viewer) or `|l + v|²` underflows, or any
+/// component is infinite or NaN, the result is the zero vector, so `n·h = 0` and the Blinn-Phong lobe is 0
+/// for every exponent; nearly opposite `l` and `v` give a unit `h` whose direction is dominated
+/// by rounding. Error: each component within 3 ulps (plus `4ε` of the larger of `|l|`, `|v|`)
+/// of the exact bisector of the given vectors, `h·l = h·v` to within a few ulps.
+///
+/// ```
+/// use phong::{halfway, Vec3};
+/// let h = halfway(Vec3::new(1.0f32, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0));
+/// assert!((h.x - core::f32::consts::FRAC_1_SQRT_2).abs() < 1e-7);
+/// assert_eq!(halfway(Vec3::<f32>::X, -Vec3::X), Vec3::ZERO);
+/// ```
+#[inline]
+#[must_use]
+pub fn halfway<T: Float>(l: Vec3<T>, v: Vec3<T>) -> Vec3<T> {
+    let s = l + v;
+    let len2 = s.length_squared();
+    // Selects, not branches, so batch loops vectorise; NaN compares false.
+    let ok = len2 >= T::MIN_POSITIVE && len2 <= T::MAX;
+    let inv = if ok { T::ONE / len2.sqrt() } else { T::ZERO };
+    s.map(|c| if ok { c * inv } else { T::ZERO })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn equal_inputs_give_themselves() {
+        let n = Vec3::new(0.0f64, 0.6, 0.8);
+        assert_eq!(halfway(n, n), n);
+    }
+
+    #[test]
+    fn opposite_and_nan_give_zero() {
+        let l = Vec3::new(0.0f32, 0.6, 0.8);
+        assert_eq!(halfway(l, -l), Vec3::ZERO);
+        assert_eq!(halfway(Vec3::new(f32::NAN, 0.0, 1.0), Vec3::Z), Vec3::ZERO);
+        assert_eq!(halfway(Vec3::new(f32::INFINITY, 0.0, 1.0), Vec3::Z), Vec3::ZERO);
+    }
+}

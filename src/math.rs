@@ -1,0 +1,256 @@
+//! The crate's one math backend.
+//!
+//! Every transcendental or root the crate evaluates goes through the sealed [`Float`] trait
+//! implemented here, on top of [`libm`]. No other module calls `libm` or an inherent float
+//! method such as `f32::sqrt`; swapping or adding a backend is a change to this file only.
+//!
+//! No FMA contraction is used: `a * b + c` is written as two roundings, so a result is the same
+//! on x86-64, Cortex-M and wasm.
+
+use core::fmt::{Debug, Display};
+use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// The floating-point types the crate is generic over: `f32` and `f64`. Sealed.
+///
+/// `f32` is what embedded, wasm and GPU-side users run; `f64` is the reference and what offline
+/// renderers use. The methods are the crate's math backend (on [`libm`]); they are public so that
+/// generic user code can call them, but the trait cannot be implemented outside the crate.
+pub trait Float:
+    sealed::Sealed
+    + Copy
+    + Debug
+    + Display
+    + Default
+    + PartialEq
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + Send
+    + Sync
+    + 'static
+{
+    /// `0`.
+    const ZERO: Self;
+    /// `1`.
+    const ONE: Self;
+    /// `2`.
+    const TWO: Self;
+    /// `0.5`.
+    const HALF: Self;
+    /// Machine epsilon: the distance from 1 to the next larger value.
+    const EPSILON: Self;
+    /// The smallest positive normal value.
+    const MIN_POSITIVE: Self;
+    /// The largest finite value.
+    const MAX: Self;
+    /// Positive infinity.
+    const INFINITY: Self;
+    /// A quiet NaN.
+    const NAN: Self;
+    /// Number of significand bits, including the implicit one (24 for `f32`, 53 for `f64`).
+    const MANTISSA_DIGITS: u32;
+
+    /// Converts from `f64`, rounding to nearest.
+    fn from_f64(x: f64) -> Self;
+    /// Converts to `f64` (exact).
+    fn to_f64(self) -> f64;
+    /// The raw bits, widened to `u64`.
+    fn to_bits_u64(self) -> u64;
+
+    /// Square root (correctly rounded, IEEE 754).
+    fn sqrt(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// `self^y`, within 1 ulp (libm).
+    fn powf(self, y: Self) -> Self;
+    /// `e^self`.
+    fn exp(self) -> Self;
+    /// `2^self`.
+    fn exp2(self) -> Self;
+    /// Natural logarithm.
+    fn ln(self) -> Self;
+    /// Base-2 logarithm.
+    fn log2(self) -> Self;
+    /// `ln(1 + self)`, accurate for small `self`.
+    fn ln_1p(self) -> Self;
+    /// `e^self - 1`, accurate for small `self`.
+    fn exp_m1(self) -> Self;
+
+    /// Whether the value is neither infinite nor NaN.
+    fn is_finite(self) -> bool;
+    /// Whether the value is NaN.
+    fn is_nan(self) -> bool;
+
+    /// The larger of the two; if one is NaN, the other.
+    #[inline]
+    #[must_use]
+    fn max(self, other: Self) -> Self {
+        if self >= other || other.is_nan() {
+            self
+        } else {
+            other
+        }
+    }
+
+    /// The smaller of the two; if one is NaN, the other.
+    #[inline]
+    #[must_use]
+    fn min(self, other: Self) -> Self {
+        if self <= other || other.is_nan() {
+            self
+        } else {
+            other
+        }
+    }
+
+    /// Clamps to `[0, 1]`; NaN gives 0, `+∞` gives 1, `−∞` gives 0.
+    ///
+    /// This is the crate's cosine clamp: every shading term passes its cosine through it, so a
+    /// term is always finite, non-negative and at most its `R·L` bound.
+    #[inline]
+    #[must_use]
+    fn clamp01(self) -> Self {
+        // Written as selects so that it vectorises; `NaN > 0` is false, so NaN gives 0.
+        let lo = if self > Self::ZERO { self } else { Self::ZERO };
+        if lo < Self::ONE {
+            lo
+        } else {
+            Self::ONE
+        }
+    }
+}
+
+macro_rules! impl_float {
+    ($t:ty, $sqrt:path, $fabs:path, $pow:path, $exp:path, $exp2:path, $ln:path,
+     $log2:path, $ln1p:path, $expm1:path) => {
+        impl Float for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            const TWO: Self = 2.0;
+            const HALF: Self = 0.5;
+            const EPSILON: Self = <$t>::EPSILON;
+            const MIN_POSITIVE: Self = <$t>::MIN_POSITIVE;
+            const MAX: Self = <$t>::MAX;
+            const INFINITY: Self = <$t>::INFINITY;
+            const NAN: Self = <$t>::NAN;
+            const MANTISSA_DIGITS: u32 = <$t>::MANTISSA_DIGITS;
+
+            #[inline]
+            fn from_f64(x: f64) -> Self {
+                x as $t
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline]
+            fn to_bits_u64(self) -> u64 {
+                u64::from(self.to_bits())
+            }
+            #[inline]
+            fn sqrt(self) -> Self {
+                $sqrt(self)
+            }
+            #[inline]
+            fn abs(self) -> Self {
+                $fabs(self)
+            }
+            #[inline]
+            fn powf(self, y: Self) -> Self {
+                $pow(self, y)
+            }
+            #[inline]
+            fn exp(self) -> Self {
+                $exp(self)
+            }
+            #[inline]
+            fn exp2(self) -> Self {
+                $exp2(self)
+            }
+            #[inline]
+            fn ln(self) -> Self {
+                $ln(self)
+            }
+            #[inline]
+            fn log2(self) -> Self {
+                $log2(self)
+            }
+            #[inline]
+            fn ln_1p(self) -> Self {
+                $ln1p(self)
+            }
+            #[inline]
+            fn exp_m1(self) -> Self {
+                $expm1(self)
+            }
+            #[inline]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+            #[inline]
+            fn is_nan(self) -> bool {
+                <$t>::is_nan(self)
+            }
+        }
+    };
+}
+
+impl_float!(
+    f32,
+    libm::sqrtf,
+    libm::fabsf,
+    libm::powf,
+    libm::expf,
+    libm::exp2f,
+    libm::logf,
+    libm::log2f,
+    libm::log1pf,
+    libm::expm1f
+);
+impl_float!(
+    f64,
+    libm::sqrt,
+    libm::fabs,
+    libm::pow,
+    libm::exp,
+    libm::exp2,
+    libm::log,
+    libm::log2,
+    libm::log1p,
+    libm::expm1
+);
+
+#[cfg(test)]
+mod tests {
+    use super::Float;
+
+    #[test]
+    fn clamp01_policy() {
+        assert_eq!(f32::NAN.clamp01(), 0.0);
+        assert_eq!(f32::INFINITY.clamp01(), 1.0);
+        assert_eq!(f32::NEG_INFINITY.clamp01(), 0.0);
+        assert_eq!((-0.0f32).clamp01().to_bits(), 0.0f32.to_bits());
+        assert_eq!(0.25f64.clamp01(), 0.25);
+        assert_eq!(1.5f64.clamp01(), 1.0);
+    }
+
+    #[test]
+    fn max_min_ignore_nan() {
+        assert_eq!(Float::max(f32::NAN, 2.0), 2.0);
+        assert_eq!(Float::max(2.0f32, f32::NAN), 2.0);
+        assert_eq!(Float::min(f64::NAN, -1.0), -1.0);
+        assert_eq!(Float::min(3.0f64, 1.0), 1.0);
+    }
+}
