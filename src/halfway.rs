@@ -47,6 +47,9 @@ mod tests {
         let l = Vec3::new(0.0f32, 0.6, 0.8);
         assert_eq!(halfway(l, -l), Vec3::ZERO);
         assert_eq!(halfway(Vec3::new(f32::NAN, 0.0, 1.0), Vec3::Z), Vec3::ZERO);
-        assert_eq!(halfway(Vec3::new(f32::INFINITY, 0.0, 1.0), Vec3::Z), Vec3::ZERO);
+        assert_eq!(
+            halfway(Vec3::new(f32::INFINITY, 0.0, 1.0), Vec3::Z),
+            Vec3::ZERO
+        );
     }
 }

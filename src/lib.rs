@@ -45,8 +45,10 @@
 
 mod ambient;
 mod blinn_phong;
+pub mod edge;
 mod error;
 mod halfway;
+pub mod invariants;
 mod lambert;
 mod light;
 mod material;
@@ -57,6 +59,7 @@ pub mod precision;
 mod reflect;
 mod rgb;
 mod specular;
+pub mod tolerance;
 mod triple;
 mod vec3;
 
@@ -77,3 +80,8 @@ pub use crate::reflect::{reflect, reflect_incident};
 pub use crate::rgb::Rgb;
 pub use crate::specular::{Incidence, NoSpecular, Specular};
 pub use crate::vec3::Vec3;
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -47,10 +47,16 @@ impl<T: Float> Intensity<T> {
     fn named(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Self, Error> {
         for (value, field) in rgb.to_array().into_iter().zip(fields) {
             if !value.is_finite() {
-                return Err(Error::NonFiniteIntensity { field, value: value.to_f64() });
+                return Err(Error::NonFiniteIntensity {
+                    field,
+                    value: value.to_f64(),
+                });
             }
             if value < T::ZERO {
-                return Err(Error::NegativeIntensity { field, value: value.to_f64() });
+                return Err(Error::NegativeIntensity {
+                    field,
+                    value: value.to_f64(),
+                });
             }
         }
         Ok(Self(rgb.map(|c| c + T::ZERO)))
@@ -138,7 +144,10 @@ impl<T: Float> Directional<T> {
     /// # Errors
     /// [`Error::ZeroVector`] or [`Error::NonFiniteVector`] for a direction that has none.
     pub fn new(light: Light<T>, towards_light: impl Into<Vec3<T>>) -> Result<Self, Error> {
-        Ok(Self { light, l: towards_light.into().try_normalize()? })
+        Ok(Self {
+            light,
+            l: towards_light.into().try_normalize()?,
+        })
     }
 
     /// The unit direction `l` from any surface point towards the light.
@@ -197,19 +206,35 @@ mod tests {
     fn intensity_validation() {
         assert_eq!(
             Light::<f32>::new([0.0; 3], [1.0, -1.0, 0.0], [0.0; 3]),
-            Err(Error::NegativeIntensity { field: "diffuse intensity (g)", value: -1.0 })
+            Err(Error::NegativeIntensity {
+                field: "diffuse intensity (g)",
+                value: -1.0
+            })
         );
         let e = Light::<f64>::new([0.0; 3], [0.0; 3], [0.0, 0.0, f64::NAN]).unwrap_err();
-        assert!(matches!(e, Error::NonFiniteIntensity { field: "specular intensity (b)", .. }));
+        assert!(matches!(
+            e,
+            Error::NonFiniteIntensity {
+                field: "specular intensity (b)",
+                ..
+            }
+        ));
         assert!(Intensity::new([f32::MAX, 0.0, 1e-45]).is_ok());
-        assert!(Intensity::new([-0.0f32, 0.0, 0.0]).unwrap().rgb().r.is_sign_positive());
+        assert!(Intensity::new([-0.0f32, 0.0, 0.0])
+            .unwrap()
+            .rgb()
+            .r
+            .is_sign_positive());
     }
 
     #[test]
     fn directional_normalises_and_rejects_zero() {
         let d = Directional::new(Light::<f32>::default(), [0.0, 0.0, 5.0]).unwrap();
         assert_eq!(d.l(), Vec3::Z);
-        assert_eq!(Directional::new(Light::<f32>::default(), [0.0; 3]), Err(Error::ZeroVector));
+        assert_eq!(
+            Directional::new(Light::<f32>::default(), [0.0; 3]),
+            Err(Error::ZeroVector)
+        );
     }
 
     #[test]

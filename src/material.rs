@@ -51,7 +51,10 @@ impl<T: Float> Reflectance<T> {
     fn named(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Self, Error> {
         for (value, field) in rgb.to_array().into_iter().zip(fields) {
             if !(value >= T::ZERO && value <= T::ONE) {
-                return Err(Error::ReflectanceOutOfRange { field, value: value.to_f64() });
+                return Err(Error::ReflectanceOutOfRange {
+                    field,
+                    value: value.to_f64(),
+                });
             }
         }
         Ok(Self(rgb))
@@ -97,9 +100,13 @@ impl<T: Float> Exponent<T> {
     #[inline]
     pub fn new(alpha: T) -> Result<Self, Error> {
         if !alpha.is_finite() {
-            Err(Error::NonFiniteExponent { value: alpha.to_f64() })
+            Err(Error::NonFiniteExponent {
+                value: alpha.to_f64(),
+            })
         } else if alpha < T::ZERO {
-            Err(Error::NegativeExponent { value: alpha.to_f64() })
+            Err(Error::NegativeExponent {
+                value: alpha.to_f64(),
+            })
         } else {
             Ok(Self(alpha + T::ZERO))
         }
@@ -266,21 +273,42 @@ mod tests {
         assert!(Exponent::new(-0.0f64).unwrap().get().is_sign_positive());
         assert_eq!(Exponent::new(1e6f32).unwrap().get(), 1e6);
         assert_eq!(Exponent::new(f32::MAX).unwrap().get(), f32::MAX);
-        assert!(matches!(Exponent::new(f32::NAN), Err(Error::NonFiniteExponent { .. })));
-        assert!(matches!(Exponent::new(f64::INFINITY), Err(Error::NonFiniteExponent { .. })));
+        assert!(matches!(
+            Exponent::new(f32::NAN),
+            Err(Error::NonFiniteExponent { .. })
+        ));
+        assert!(matches!(
+            Exponent::new(f64::INFINITY),
+            Err(Error::NonFiniteExponent { .. })
+        ));
         assert!(matches!(
             Exponent::new(f64::NEG_INFINITY),
             Err(Error::NonFiniteExponent { .. })
         ));
-        assert_eq!(Exponent::new(-2.5f64), Err(Error::NegativeExponent { value: -2.5 }));
+        assert_eq!(
+            Exponent::new(-2.5f64),
+            Err(Error::NegativeExponent { value: -2.5 })
+        );
     }
 
     #[test]
     fn material_names_the_field() {
         let e = Material::<f64>::new([0.0; 3], [0.0; 3], [0.0, 0.0, 2.0], 1.0).unwrap_err();
-        assert_eq!(e, Error::ReflectanceOutOfRange { field: "specular reflectance (b)", value: 2.0 });
+        assert_eq!(
+            e,
+            Error::ReflectanceOutOfRange {
+                field: "specular reflectance (b)",
+                value: 2.0
+            }
+        );
         let e = Material::<f64>::new([0.0, -0.5, 0.0], [0.0; 3], [0.0; 3], 1.0).unwrap_err();
-        assert_eq!(e, Error::ReflectanceOutOfRange { field: "ambient reflectance (g)", value: -0.5 });
+        assert_eq!(
+            e,
+            Error::ReflectanceOutOfRange {
+                field: "ambient reflectance (g)",
+                value: -0.5
+            }
+        );
     }
 
     #[test]
@@ -296,7 +324,10 @@ mod tests {
         for f in Finish::ALL {
             let (lo, hi) = f.range();
             assert!(lo <= hi && lo >= 1.0);
-            assert_eq!(f.blinn_phong_exponent::<f64>().get(), 4.0 * f.exponent::<f64>().get());
+            assert_eq!(
+                f.blinn_phong_exponent::<f64>().get(),
+                4.0 * f.exponent::<f64>().get()
+            );
         }
     }
 }

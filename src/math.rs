@@ -61,6 +61,8 @@ pub trait Float:
     const NAN: Self;
     /// Number of significand bits, including the implicit one (24 for `f32`, 53 for `f64`).
     const MANTISSA_DIGITS: u32;
+    /// Width of the type in bits (32 or 64).
+    const BITS: u32;
 
     /// Converts from `f64`, rounding to nearest.
     fn from_f64(x: f64) -> Self;
@@ -146,6 +148,7 @@ macro_rules! impl_float {
             const INFINITY: Self = <$t>::INFINITY;
             const NAN: Self = <$t>::NAN;
             const MANTISSA_DIGITS: u32 = <$t>::MANTISSA_DIGITS;
+            const BITS: u32 = (core::mem::size_of::<$t>() * 8) as u32;
 
             #[inline]
             fn from_f64(x: f64) -> Self {

@@ -52,7 +52,10 @@ mod tests {
     #[test]
     fn mirror_about_z() {
         let n = Vec3::<f64>::Z;
-        assert_eq!(reflect(Vec3::new(1.0, 2.0, 3.0), n), Vec3::new(-1.0, -2.0, 3.0));
+        assert_eq!(
+            reflect(Vec3::new(1.0, 2.0, 3.0), n),
+            Vec3::new(-1.0, -2.0, 3.0)
+        );
         assert_eq!(reflect(n, n), n);
         assert_eq!(reflect(-n, n), -n);
         assert_eq!(reflect(Vec3::ZERO, n), Vec3::ZERO);

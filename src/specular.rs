@@ -23,7 +23,11 @@ impl<T: Float> Incidence<T> {
     #[inline]
     #[must_use]
     pub fn new(l: Vec3<T>, v: Vec3<T>) -> Self {
-        Self { l, v, h: halfway(l, v) }
+        Self {
+            l,
+            v,
+            h: halfway(l, v),
+        }
     }
 
     /// The geometry for unit `l` and `v` without the halfway vector (left as the zero vector,
@@ -31,7 +35,11 @@ impl<T: Float> Incidence<T> {
     #[inline]
     #[must_use]
     pub fn without_halfway(l: Vec3<T>, v: Vec3<T>) -> Self {
-        Self { l, v, h: Vec3::ZERO }
+        Self {
+            l,
+            v,
+            h: Vec3::ZERO,
+        }
     }
 
     /// The geometry a lobe `S` needs: [`Incidence::new`] if `S` reads `h`, else

@@ -16,14 +16,22 @@ macro_rules! triple {
             #[inline]
             #[must_use]
             pub const fn splat(s: T) -> Self {
-                Self { $a: s, $b: s, $c: s }
+                Self {
+                    $a: s,
+                    $b: s,
+                    $c: s,
+                }
             }
 
             /// Applies `f` to each component independently.
             #[inline]
             #[must_use]
             pub fn map(self, mut f: impl FnMut(T) -> T) -> Self {
-                Self { $a: f(self.$a), $b: f(self.$b), $c: f(self.$c) }
+                Self {
+                    $a: f(self.$a),
+                    $b: f(self.$b),
+                    $c: f(self.$c),
+                }
             }
 
             /// Combines two values component by component.

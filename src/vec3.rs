@@ -157,11 +157,24 @@ mod tests {
 
     #[test]
     fn normalize_extreme_magnitudes_f32() {
-        for &s in &[1e-45f32, 1e-40, 1e-38, 1e-25, 1.0, 1e20, 1e30, 3e38, f32::MAX] {
+        for &s in &[
+            1e-45f32,
+            1e-40,
+            1e-38,
+            1e-25,
+            1.0,
+            1e20,
+            1e30,
+            3e38,
+            f32::MAX,
+        ] {
             let u = Vec3::new(s, s, s).try_normalize().unwrap();
             let want = 1.0 / 3f64.sqrt();
             for c in u.to_array() {
-                assert!((f64::from(c) - want).abs() < 2.0 * f64::from(f32::EPSILON), "{s}: {u:?}");
+                assert!(
+                    (f64::from(c) - want).abs() < 2.0 * f64::from(f32::EPSILON),
+                    "{s}: {u:?}"
+                );
             }
             let u = Vec3::new(-s, 0.0, 0.0).try_normalize().unwrap();
             assert_eq!(u, -Vec3::X);
@@ -170,9 +183,18 @@ mod tests {
 
     #[test]
     fn normalize_reports_degenerate() {
-        assert_eq!(Vec3::new(0.0f64, -0.0, 0.0).try_normalize(), Err(Error::ZeroVector));
-        assert_eq!(Vec3::new(f64::NAN, 1.0, 0.0).try_normalize(), Err(Error::NonFiniteVector));
-        assert_eq!(Vec3::new(1.0, f32::INFINITY, 0.0).try_normalize(), Err(Error::NonFiniteVector));
+        assert_eq!(
+            Vec3::new(0.0f64, -0.0, 0.0).try_normalize(),
+            Err(Error::ZeroVector)
+        );
+        assert_eq!(
+            Vec3::new(f64::NAN, 1.0, 0.0).try_normalize(),
+            Err(Error::NonFiniteVector)
+        );
+        assert_eq!(
+            Vec3::new(1.0, f32::INFINITY, 0.0).try_normalize(),
+            Err(Error::NonFiniteVector)
+        );
         assert_eq!(Vec3::new(f32::NAN, 0.0, 0.0).normalize_or(Vec3::Z), Vec3::Z);
     }
 

@@ -1,0 +1,207 @@
+//! The model's physical invariants as named checks, shared by the crate's property tests, its
+//! fuzz targets and the test kit, and offered to renderers that test their own shaders.
+//!
+//! Each check returns `Ok(())` or the [`Violation`] it found, with the invariant's name and the
+//! two numbers that disagree. Comparisons go through [`tolerance`](crate::tolerance), the crate's
+//! one float comparison; the caller chooses the tolerance from the float type and the size of
+//! the inputs.
+
+use crate::math::Float;
+use crate::tolerance::{check, Tolerance};
+use crate::{Rgb, Vec3};
+use core::fmt;
+
+/// An invariant that did not hold: which one, and the value found against the value required.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Violation {
+    /// The invariant's name, e.g. `"energy is never negative"`.
+    pub invariant: &'static str,
+    /// The value found.
+    pub found: f64,
+    /// The value (or bound) it had to match.
+    pub required: f64,
+}
+
+impl fmt::Display for Violation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}: found {}, required {}",
+            self.invariant, self.found, self.required
+        )
+    }
+}
+
+impl core::error::Error for Violation {}
+
+fn close<T: Float>(
+    name: &'static str,
+    found: T,
+    required: T,
+    tol: Tolerance,
+) -> Result<(), Violation> {
+    check(found, required, tol).map_err(|_| Violation {
+        invariant: name,
+        found: found.to_f64(),
+        required: required.to_f64(),
+    })
+}
+
+/// Energy is never negative, and finite: every channel is finite and `≥ 0` (NaN fails).
+///
+/// # Errors
+/// The first channel that is negative, infinite or NaN.
+///
+/// ```
+/// use phong::{invariants::energy_is_valid, Rgb};
+/// assert!(energy_is_valid(Rgb::new(0.0f32, 1.0, 2.0)).is_ok());
+/// assert!(energy_is_valid(Rgb::new(0.0f32, -1e-30, 0.0)).is_err());
+/// assert!(energy_is_valid(Rgb::new(f32::NAN, 0.0, 0.0)).is_err());
+/// ```
+pub fn energy_is_valid<T: Float>(i: Rgb<T>) -> Result<(), Violation> {
+    for c in i.to_array() {
+        if !(c.is_finite() && c >= T::ZERO) {
+            return Err(Violation {
+                invariant: "energy is finite and never negative",
+                found: c.to_f64(),
+                required: 0.0,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Each channel is at most its bound (typically `R·L`, or the sum of a model's `R·L`),
+/// allowing `tol` above it.
+///
+/// # Errors
+/// The first channel above its bound beyond `tol`.
+pub fn bounded_by<T: Float>(i: Rgb<T>, bound: Rgb<T>, tol: Tolerance) -> Result<(), Violation> {
+    for (c, b) in i.to_array().into_iter().zip(bound.to_array()) {
+        if c > b || c.is_nan() {
+            close("each term is at most R·L", c, b, tol)?;
+        }
+    }
+    Ok(())
+}
+
+/// The angle of incidence equals the angle of reflection, for the reflection `r` of `l` about
+/// unit `n`: `n·r = n·l`, `|r| = |l|`, and `r` lies in the plane of `n` and `l`
+/// (`(n × l)·r = 0`).
+///
+/// # Errors
+/// The first of the three equalities that fails under `tol`.
+pub fn reflection_law<T: Float>(
+    n: Vec3<T>,
+    l: Vec3<T>,
+    r: Vec3<T>,
+    tol: Tolerance,
+) -> Result<(), Violation> {
+    close(
+        "angle of incidence equals angle of reflection (n·r = n·l)",
+        n.dot(r),
+        n.dot(l),
+        tol,
+    )?;
+    close(
+        "reflection keeps length (|r| = |l|)",
+        r.length(),
+        l.length(),
+        tol,
+    )?;
+    close(
+        "r lies in the plane of n and l ((n × l)·r = 0)",
+        n.cross(l).dot(r),
+        T::ZERO,
+        tol,
+    )
+}
+
+/// The halfway vector bisects `l` and `v`: `h·l = h·v` and `|h| = 1` (the zero `h` of the
+/// degenerate `l = −v` passes only the first).
+///
+/// # Errors
+/// The first equality that fails under `tol`.
+pub fn halfway_bisects<T: Float>(
+    l: Vec3<T>,
+    v: Vec3<T>,
+    h: Vec3<T>,
+    tol: Tolerance,
+) -> Result<(), Violation> {
+    close("h bisects l and v (h·l = h·v)", h.dot(l), h.dot(v), tol)?;
+    if h == Vec3::ZERO {
+        return Ok(());
+    }
+    close("h is unit length", h.length(), T::ONE, tol)
+}
+
+/// Two colours agree channel by channel under `tol`; `name` says which invariant that is
+/// (Helmholtz reciprocity, `h` independent of `n`, two-sided equals clamped, …).
+///
+/// # Errors
+/// The first channel that disagrees.
+pub fn same_rgb<T: Float>(
+    name: &'static str,
+    a: Rgb<T>,
+    b: Rgb<T>,
+    tol: Tolerance,
+) -> Result<(), Violation> {
+    for (x, y) in a.to_array().into_iter().zip(b.to_array()) {
+        close(name, x, y, tol)?;
+    }
+    Ok(())
+}
+
+/// Specular does not increase with the exponent: the lobe at a larger exponent, `at_larger`,
+/// is at most the lobe at a smaller one, `at_smaller` (allowing `tol`).
+///
+/// # Errors
+/// If `at_larger` exceeds `at_smaller` beyond `tol`.
+pub fn non_increasing_in_exponent<T: Float>(
+    at_smaller: T,
+    at_larger: T,
+    tol: Tolerance,
+) -> Result<(), Violation> {
+    if at_larger <= at_smaller {
+        Ok(())
+    } else {
+        close(
+            "specular does not increase with the exponent",
+            at_larger,
+            at_smaller,
+            tol,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{halfway, reflect};
+
+    #[test]
+    fn checks_catch_what_they_name() {
+        let t = Tolerance::abs(1e-6);
+        let n = Vec3::<f64>::Z;
+        let l = Vec3::new(0.6, 0.0, 0.8);
+        assert!(reflection_law(n, l, reflect(l, n), t).is_ok());
+        // The GLSL mistake: passing l where the incident direction is expected.
+        let wrong = l - n * (2.0 * n.dot(l));
+        assert!(reflection_law(n, l, wrong, t).is_err());
+        let v = Vec3::new(0.0, 0.6, 0.8);
+        assert!(halfway_bisects(l, v, halfway(l, v), t).is_ok());
+        assert!(
+            halfway_bisects(l, v, (l + v) * 0.5, t).is_err(),
+            "unnormalised h"
+        );
+        assert!(bounded_by(Rgb::splat(1.0 + 1e-9), Rgb::splat(1.0), t).is_ok());
+        assert!(bounded_by(Rgb::new(0.5, 1.1, 0.0), Rgb::splat(1.0), t).is_err());
+        assert!(non_increasing_in_exponent(0.5, 0.4, Tolerance::EXACT).is_ok());
+        assert!(non_increasing_in_exponent(0.5, 0.6, Tolerance::EXACT).is_err());
+        let e = same_rgb("reciprocity", Rgb::splat(1.0), Rgb::new(1.0, 2.0, 1.0), t).unwrap_err();
+        assert_eq!(
+            (e.invariant, e.found, e.required),
+            ("reciprocity", 1.0, 2.0)
+        );
+    }
+}
