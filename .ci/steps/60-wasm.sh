@@ -16,6 +16,7 @@ node --version
 rustup target add wasm32-unknown-unknown
 
 cd wasm
+cargo fmt --check
 cargo build --release --locked --target wasm32-unknown-unknown --lib
 cargo run --release --locked --bin cases > target/cases.json
 node check.mjs target/wasm32-unknown-unknown/release/phong_wasm.wasm target/cases.json 0

@@ -16,5 +16,6 @@ rustup target add thumbv7em-none-eabihf
 # cargo reads .cargo/config.toml (target, linker script, QEMU runner) from the current
 # directory, so build and run from embedded/.
 cd embedded
+cargo fmt --check
 cargo build --release --locked
 timeout 300 cargo run --release --locked
