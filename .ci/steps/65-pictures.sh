@@ -5,7 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-cargo run --release --locked --example spheres -- doc/img 128
+# The dev profile reuses what `cargo test` built; it renders the same bytes as --release (no
+# fast-math, no FMA contraction), in about 4 s instead of a 75 s cold release build.
+cargo run --locked --example spheres -- doc/img 128
 if ! git diff --exit-code --stat -- doc/img; then
   echo "doc/img is stale: run 'cargo run --release --example spheres -- doc/img 128' and commit" >&2
   exit 1
