@@ -21,7 +21,8 @@ use panic_semihosting as _;
 fn main() -> ! {
     // The FPU must be on (CPACR CP10/CP11 full access, set by cortex-m-rt's reset handler for
     // eabihf), or the f32 checks below would not be running on it.
-    // SAFETY: CPACR is a read-only-safe, always-mapped System Control Block register.
+    // SAFETY: CPACR (0xE000_ED88) is an always-mapped System Control Block register; reading it
+    // has no side effects.
     let cpacr = unsafe { core::ptr::read_volatile(0xE000_ED88 as *const u32) };
     let fpu_on = (cpacr >> 20) & 0xF == 0xF;
     hprintln!("phong firmware on Cortex-M4F: FPU enabled = {}", fpu_on);
