@@ -43,8 +43,10 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod albedo;
 mod ambient;
 mod blinn_phong;
+mod conversion;
 pub mod edge;
 mod error;
 mod halfway;
@@ -54,6 +56,7 @@ mod light;
 mod material;
 mod math;
 mod model;
+pub mod normalized;
 mod phong;
 pub mod precision;
 mod reflect;
@@ -65,6 +68,7 @@ mod vec3;
 
 pub use crate::ambient::ambient;
 pub use crate::blinn_phong::{blinn_phong_lobe, blinn_phong_specular, BlinnPhong};
+pub use crate::conversion::{blinn_phong_to_phong, phong_to_blinn_phong};
 pub use crate::error::Error;
 pub use crate::halfway::halfway;
 pub use crate::lambert::{

@@ -184,11 +184,13 @@ impl Finish {
     }
 
     /// The Blinn-Phong exponent that gives about the same highlight near normal incidence:
-    /// four times [`Finish::exponent`] (the half-angle between `n` and `h` is about half the
-    /// angle between `v` and `r`, so `cos^(4α)(θ/2) ≈ cos^α(θ)` for small angles).
+    /// [`phong_to_blinn_phong`](crate::phong_to_blinn_phong) of [`Finish::exponent`], i.e.
+    /// four times it (the half-angle between `n` and `h` is half the angle between `v` and `r`
+    /// at normal incidence, so `cos^(4α)(θ/2) ≈ cos^α(θ)` for small angles). See that function
+    /// for how the match degrades at oblique incidence.
     #[must_use]
     pub fn blinn_phong_exponent<T: Float>(self) -> Exponent<T> {
-        Exponent(T::from_f64(4.0) * self.exponent::<T>().get())
+        crate::phong_to_blinn_phong(self.exponent::<T>())
     }
 }
 

@@ -89,6 +89,12 @@ pub trait Float:
     fn ln_1p(self) -> Self;
     /// `e^self - 1`, accurate for small `self`.
     fn exp_m1(self) -> Self;
+    /// Sine (radians).
+    fn sin(self) -> Self;
+    /// Cosine (radians).
+    fn cos(self) -> Self;
+    /// Arccosine, in `[0, π]`; NaN outside `[−1, 1]`.
+    fn acos(self) -> Self;
 
     /// Whether the value is neither infinite nor NaN.
     fn is_finite(self) -> bool;
@@ -136,7 +142,7 @@ pub trait Float:
 
 macro_rules! impl_float {
     ($t:ty, $sqrt:path, $fabs:path, $pow:path, $exp:path, $exp2:path, $ln:path,
-     $log2:path, $ln1p:path, $expm1:path) => {
+     $log2:path, $ln1p:path, $expm1:path, $sin:path, $cos:path, $acos:path) => {
         impl Float for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -199,6 +205,18 @@ macro_rules! impl_float {
                 $expm1(self)
             }
             #[inline]
+            fn sin(self) -> Self {
+                $sin(self)
+            }
+            #[inline]
+            fn cos(self) -> Self {
+                $cos(self)
+            }
+            #[inline]
+            fn acos(self) -> Self {
+                $acos(self)
+            }
+            #[inline]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
@@ -220,7 +238,10 @@ impl_float!(
     libm::logf,
     libm::log2f,
     libm::log1pf,
-    libm::expm1f
+    libm::expm1f,
+    libm::sinf,
+    libm::cosf,
+    libm::acosf
 );
 impl_float!(
     f64,
@@ -232,7 +253,10 @@ impl_float!(
     libm::log,
     libm::log2,
     libm::log1p,
-    libm::expm1
+    libm::expm1,
+    libm::sin,
+    libm::cos,
+    libm::acos
 );
 
 #[cfg(test)]
