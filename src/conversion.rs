@@ -11,18 +11,32 @@ use crate::Exponent;
 /// angle `ψ` between `v` and `r`, and `ln cos x = −x²/2 − x⁴/12 − …`, so
 /// `ln cos^β(ψ/2) = −βψ²/8 − …` equals `ln cos^α ψ = −αψ²/2 − …` to second order exactly when
 /// `β = 4α`: the two lobes have the same curvature at the peak. Other matchings give slightly
-/// different exponents: equal half-width at half-maximum needs `β ≈ 4α + 1` (4.82 at `α = 1`,
-/// 40.9 at 10, 401 at 100), equal lobe integral at normal incidence needs `β ≈ 4α + 2`.
+/// larger exponents (solved numerically): equal half-width at half-maximum needs
+/// `β ≈ 4α + ln 2` (4.82 at `α = 1`, 40.71 at 10, 400.69 at 100), equal lobe integral
+/// `∫ lobe·(n·v) dω` at normal incidence needs `β ≈ 4α + 2` (4.81 at 1, 41.81 at 10, 401.98 at
+/// 100). The difference is below 1 % of `β` for `α ≥ 50`, so this function keeps the simple,
+/// exactly invertible `4α`.
 ///
-/// Measured (`cargo test --test conversion -- --nocapture`, table in the README): at normal
-/// incidence the lobes' half-widths agree within 2.5 % for `α ≥ 10` and their integrals within
-/// `1/(2α)` (5 % at `α = 10`, 0.05 % at 1000). Off normal incidence the match holds *in* the
-/// plane of incidence (there `θ_h` is still exactly `ψ/2`) but not across it: moving `v` by `δ`
-/// perpendicular to the plane moves `h` by about `δ/(2 cos θ)`, so the Blinn-Phong lobe is
-/// narrower across the plane by a factor `≈ cos θ` (0.87 at 30°, 0.5 at 60°, 0.17 at 80°) and
-/// its integral shrinks by about the same factor. The conversion is a normal-incidence rule;
-/// at oblique light Blinn-Phong's highlight is a different, elongated shape that no exponent
-/// reproduces.
+/// Measured error against incidence angle (`cargo test --release --test conversion --
+/// --nocapture`; table in the README), ratios Blinn-Phong at `4α` / Phong at `α`:
+///
+/// | α | ratio | 0° | 30° | 60° | 80° |
+/// |---:|---|---:|---:|---:|---:|
+/// | 10 | half-width in the plane of incidence | 1.009 | 1.009 | 1.009 | 1.009 |
+/// | 10 | half-width across the plane | 1.009 | 0.873 | 0.507 | 0.177 |
+/// | 10 | lobe integral | 1.039 | 0.915 | 0.594 | 0.339 |
+/// | 1000 | half-width in the plane | 1.000 | 1.000 | 1.000 | 1.000 |
+/// | 1000 | half-width across the plane | 1.000 | 0.866 | 0.500 | 0.174 |
+/// | 1000 | lobe integral | 1.000 | 0.867 | 0.501 | 0.177 |
+///
+/// At normal incidence the lobes agree: half-widths within 9.2 % at `α = 1`, 0.9 % at 10,
+/// 0.09 % at 100; integrals within `≈ 1/(2α)`. Off normal incidence the match still holds *in*
+/// the plane of incidence (there the angle of `h` from `n` is exactly half the angle of `v`
+/// from `r`, at every incidence) but not across it: moving `v` by `δ` perpendicular to the
+/// plane moves `h` by about `δ/(2 cos θ)`, so the Blinn-Phong lobe is narrower across the plane
+/// by a factor that tends to `cos θ` (0.87 at 30°, 0.5 at 60°, 0.17 at 80°), and its integral
+/// shrinks by the same factor. The conversion is a normal-incidence rule; at oblique light
+/// Blinn-Phong's highlight is an elongated shape that no single exponent reproduces.
 ///
 /// ```
 /// use phong::{phong_to_blinn_phong, blinn_phong_to_phong, Exponent};

@@ -272,3 +272,123 @@ pub fn table() -> String {
     }
     out
 }
+
+/// Exponents and incidences of the conversion table.
+pub const CONVERSION_ALPHAS: [f64; 4] = [1.0, 10.0, 100.0, 1000.0];
+pub const CONVERSION_INCIDENCES: [f64; 8] = [0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 70.0, 80.0];
+
+/// One cell of the conversion measurement: the Blinn-Phong lobe at `β = phong_to_blinn_phong(α)`
+/// against the Phong lobe at `α`, for light at `deg` from the normal.
+#[derive(Debug, Clone, Copy)]
+pub struct Conversion {
+    /// Half-width at half-maximum, Blinn-Phong / Phong, moving `v` from `r` in the plane of
+    /// incidence (towards `n`).
+    pub width_in_plane: f64,
+    /// The same, moving `v` from `r` perpendicular to the plane of incidence.
+    pub width_across: f64,
+    /// `∫ lobe (n·v) dω`, Blinn-Phong / Phong.
+    pub integral: f64,
+}
+
+/// The angle `δ ∈ (0, π/2)` at which `lobe(δ)` falls to 1/2, by bisection (the lobes are
+/// decreasing in `δ` along both paths).
+fn half_width(mut lobe: impl FnMut(f64) -> f64) -> f64 {
+    let (mut lo, mut hi) = (0.0f64, PI / 2.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if lobe(mid) > 0.5 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+pub fn conversion(alpha: f64, deg: f64) -> Conversion {
+    let (n, l) = light(deg);
+    let a = Exponent::new(alpha).unwrap();
+    let b = phong::phong_to_blinn_phong(a);
+    let r = phong::reflect(l, n);
+    // In the plane of incidence (xz), the unit vector perpendicular to r on the side of n.
+    let perp = Vec3::new(r.z, 0.0, -r.x);
+    let in_plane = if perp.dot(n) >= 0.0 { perp } else { -perp };
+    let across = Vec3::new(0.0, 1.0, 0.0);
+    let width = |dir: Vec3<f64>, blinn: bool| {
+        half_width(|d| {
+            let v = r * d.cos() + dir * d.sin();
+            if blinn {
+                blinn_phong_lobe(n, halfway(l, v), b)
+            } else {
+                phong_lobe(n, l, v, a)
+            }
+        })
+    };
+    let gl = GaussLegendre::<NODES>::new();
+    let integral = |m: Model, x: f64| {
+        let (n, l) = light(deg);
+        let e = Exponent::new(x).unwrap();
+        match m {
+            Model::SeedPhong => directional_albedo(&gl, n, l, Frame::Mirror { exponent: x }, |v| {
+                phong_lobe(n, l, v, e)
+            }),
+            _ => directional_albedo(&gl, n, l, Frame::Halfway { exponent: x }, |v| {
+                blinn_phong_lobe(n, halfway(l, v), e)
+            }),
+        }
+    };
+    Conversion {
+        width_in_plane: width(in_plane, true) / width(in_plane, false),
+        width_across: width(across, true) / width(across, false),
+        integral: integral(Model::SeedBlinnPhong, b.get()) / integral(Model::SeedPhong, alpha),
+    }
+}
+
+/// The conversion table as Markdown: for each `α`, the three ratios at each incidence.
+pub fn conversion_table() -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    let _ = write!(out, "| α (β = 4α) | ratio, Blinn-Phong / Phong |");
+    for d in CONVERSION_INCIDENCES {
+        let _ = write!(out, " {d}° |");
+    }
+    let _ = writeln!(out);
+    let _ = write!(out, "|---:|---|");
+    for _ in CONVERSION_INCIDENCES {
+        let _ = write!(out, "---:|");
+    }
+    let _ = writeln!(out);
+    let cells: Vec<Vec<Conversion>> = CONVERSION_ALPHAS
+        .iter()
+        .map(|&a| {
+            CONVERSION_INCIDENCES
+                .iter()
+                .map(|&d| conversion(a, d))
+                .collect()
+        })
+        .collect();
+    for (a, row) in CONVERSION_ALPHAS.iter().zip(&cells) {
+        for (label, get) in [
+            (
+                "half-width in plane",
+                (|c: &Conversion| c.width_in_plane) as fn(&Conversion) -> f64,
+            ),
+            ("half-width across plane", |c: &Conversion| c.width_across),
+            ("lobe integral ∫lobe·(n·v)dω", |c: &Conversion| {
+                c.integral
+            }),
+        ] {
+            let _ = write!(out, "| {a} | {label} |");
+            for c in row {
+                let _ = write!(out, " {:.3} |", get(c));
+            }
+            let _ = writeln!(out);
+        }
+    }
+    let _ = write!(out, "| – | cos θ |");
+    for d in CONVERSION_INCIDENCES {
+        let _ = write!(out, " {:.3} |", d.to_radians().cos());
+    }
+    let _ = writeln!(out);
+    out
+}
