@@ -174,6 +174,102 @@ pub fn non_increasing_in_exponent<T: Float>(
     }
 }
 
+/// Two vectors agree component by component under `tol`; `name` says which invariant that is
+/// (e.g. `h` computed with two different normals: the halfway vector does not depend on `n`).
+///
+/// # Errors
+/// The first component that disagrees.
+pub fn same_vec3<T: Float>(
+    name: &'static str,
+    a: Vec3<T>,
+    b: Vec3<T>,
+    tol: Tolerance,
+) -> Result<(), Violation> {
+    for (x, y) in a.to_array().into_iter().zip(b.to_array()) {
+        close(name, x, y, tol)?;
+    }
+    Ok(())
+}
+
+/// No direct light from below the surface: where `n·l ≤ 0` (or NaN) the direct term `i`
+/// (diffuse plus specular, without ambient) is exactly black. Where `n·l > 0` it passes.
+///
+/// # Errors
+/// The first non-zero channel of `i` when `n·l ≤ 0`.
+///
+/// ```
+/// use phong::{invariants::dark_below_surface, Rgb};
+/// assert!(dark_below_surface(-0.5f32, Rgb::splat(0.0)).is_ok());
+/// assert!(dark_below_surface(-0.5f32, Rgb::new(0.0, 1e-9, 0.0)).is_err());
+/// assert!(dark_below_surface(0.5f32, Rgb::splat(1.0)).is_ok());
+/// ```
+pub fn dark_below_surface<T: Float>(n_dot_l: T, i: Rgb<T>) -> Result<(), Violation> {
+    if n_dot_l > T::ZERO {
+        return Ok(());
+    }
+    for c in i.to_array() {
+        if c != T::ZERO {
+            return Err(Violation {
+                invariant: "no direct light from below the surface (n·l ≤ 0 gives 0)",
+                found: c.to_f64(),
+                required: 0.0,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Angle in equals angle out, for a lobe: its value at the mirror direction `r` of `l` is at
+/// least its value at any other viewer (`at_mirror ≥ elsewhere`, allowing `tol`).
+///
+/// # Errors
+/// If `elsewhere` exceeds `at_mirror` beyond `tol`, or either is NaN.
+pub fn peaks_at_mirror<T: Float>(
+    at_mirror: T,
+    elsewhere: T,
+    tol: Tolerance,
+) -> Result<(), Violation> {
+    if elsewhere <= at_mirror {
+        Ok(())
+    } else {
+        close(
+            "the lobe peaks at the mirror direction (angle in equals angle out)",
+            elsewhere,
+            at_mirror,
+            tol,
+        )
+    }
+}
+
+/// Energy conservation: a directional albedo `ρ(l) = ∫ f(l, v)(n·v) dω_v` (e.g. from
+/// [`albedo::directional_albedo`](crate::albedo::directional_albedo)) is at most `bound`
+/// (1 for a reflectance of 1), allowing `tol` for the quadrature's error.
+///
+/// # Errors
+/// If `albedo` exceeds `bound` beyond `tol`, or is NaN or negative.
+///
+/// ```
+/// use phong::{invariants::albedo_at_most, tolerance::Tolerance};
+/// let t = Tolerance::abs(1e-10);
+/// assert!(albedo_at_most(1.0 + 1e-12, 1.0, t).is_ok());
+/// assert!(albedo_at_most(1.02, 1.0, t).is_err());
+/// assert!(albedo_at_most(-0.1, 1.0, t).is_err());
+/// ```
+pub fn albedo_at_most(albedo: f64, bound: f64, tol: Tolerance) -> Result<(), Violation> {
+    const NAME: &str = "energy is conserved (directional albedo at most its bound)";
+    if albedo >= 0.0 && albedo <= bound {
+        Ok(())
+    } else if albedo >= 0.0 {
+        close(NAME, albedo, bound, tol)
+    } else {
+        Err(Violation {
+            invariant: NAME,
+            found: albedo,
+            required: 0.0,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -203,5 +299,13 @@ mod tests {
             (e.invariant, e.found, e.required),
             ("reciprocity", 1.0, 2.0)
         );
+        assert!(same_vec3("h", Vec3::X, Vec3::X * (1.0 + 1e-9), t).is_ok());
+        assert!(same_vec3("h", Vec3::<f64>::X, Vec3::Y, t).is_err());
+        assert!(peaks_at_mirror(1.0, 0.5, Tolerance::EXACT).is_ok());
+        assert!(peaks_at_mirror(0.5, 1.0, Tolerance::EXACT).is_err());
+        assert!(peaks_at_mirror(f64::NAN, 0.5, Tolerance::EXACT).is_err());
+        assert!(dark_below_surface(0.0, Rgb::splat(0.0)).is_ok());
+        assert!(dark_below_surface(f64::NAN, Rgb::splat(1.0)).is_err());
+        assert!(albedo_at_most(f64::NAN, 1.0, t).is_err());
     }
 }

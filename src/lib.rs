@@ -51,6 +51,8 @@ pub mod edge;
 mod error;
 mod halfway;
 pub mod invariants;
+#[cfg(feature = "proptest")]
+pub mod kit;
 mod lambert;
 mod light;
 mod material;
