@@ -152,6 +152,55 @@ pub fn same_rgb<T: Float>(
     Ok(())
 }
 
+/// Two vectors agree component by component under `tol`; `name` says which invariant that is
+/// (e.g. reflecting twice gives back `l`: `reflect(reflect(l, n), n) = l`).
+///
+/// # Errors
+/// The first component that disagrees.
+pub fn same_vec3<T: Float>(
+    name: &'static str,
+    a: Vec3<T>,
+    b: Vec3<T>,
+    tol: Tolerance,
+) -> Result<(), Violation> {
+    for (x, y) in a.to_array().into_iter().zip(b.to_array()) {
+        close(name, x, y, tol)?;
+    }
+    Ok(())
+}
+
+/// Channels are independent: after changing channel `changed` (0 = r, 1 = g, 2 = b) of one
+/// colour input, every *other* channel of the output, `after`, is exactly what it was,
+/// `before` (`+0` and `−0` count as equal; NaN as equal to NaN). The changed channel itself may
+/// or may not change.
+///
+/// Every model in the crate is applied per channel, so this holds exactly, with no tolerance.
+///
+/// # Errors
+/// The first other channel that changed.
+///
+/// ```
+/// use phong::{invariants::channels_independent, Rgb};
+/// assert!(channels_independent(Rgb::new(1.0f32, 2.0, 3.0), Rgb::new(9.0, 2.0, 3.0), 0).is_ok());
+/// assert!(channels_independent(Rgb::new(1.0f32, 2.0, 3.0), Rgb::new(9.0, 2.5, 3.0), 0).is_err());
+/// ```
+pub fn channels_independent<T: Float>(
+    before: Rgb<T>,
+    after: Rgb<T>,
+    changed: usize,
+) -> Result<(), Violation> {
+    let (b, a) = (before.to_array(), after.to_array());
+    for k in (0..3).filter(|&k| k != changed) {
+        close(
+            "channels are independent (an unchanged channel changed)",
+            a[k],
+            b[k],
+            Tolerance::EXACT,
+        )?;
+    }
+    Ok(())
+}
+
 /// Specular does not increase with the exponent: the lobe at a larger exponent, `at_larger`,
 /// is at most the lobe at a smaller one, `at_smaller` (allowing `tol`).
 ///
@@ -196,6 +245,10 @@ mod tests {
         );
         assert!(bounded_by(Rgb::splat(1.0 + 1e-9), Rgb::splat(1.0), t).is_ok());
         assert!(bounded_by(Rgb::new(0.5, 1.1, 0.0), Rgb::splat(1.0), t).is_err());
+        assert!(same_vec3("involution", l, reflect(reflect(l, n), n), t).is_ok());
+        assert!(same_vec3("involution", l, reflect(l, n), t).is_err());
+        assert!(channels_independent(Rgb::splat(1.0), Rgb::new(1.0, 1.0, 0.0), 2).is_ok());
+        assert!(channels_independent(Rgb::splat(1.0), Rgb::new(1.0, 1.0, 0.0), 1).is_err());
         assert!(non_increasing_in_exponent(0.5, 0.4, Tolerance::EXACT).is_ok());
         assert!(non_increasing_in_exponent(0.5, 0.6, Tolerance::EXACT).is_err());
         let e = same_rgb("reciprocity", Rgb::splat(1.0), Rgb::new(1.0, 2.0, 1.0), t).unwrap_err();

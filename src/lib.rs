@@ -43,6 +43,9 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+#[cfg(feature = "proptest")]
+extern crate std;
+
 mod ambient;
 mod blinn_phong;
 pub mod edge;
@@ -59,6 +62,8 @@ pub mod precision;
 mod reflect;
 mod rgb;
 mod specular;
+#[cfg(feature = "proptest")]
+pub mod strategies;
 pub mod tolerance;
 mod triple;
 mod vec3;
