@@ -26,7 +26,8 @@ use core::marker::PhantomData;
 ///
 /// Preconditions: `n` and the directions in the [`Incidence`] unit length (not checked).
 /// Total: for every input the result is finite, non-negative and at most
-/// `Ra·La + Rd·Ld + Rs·Ls` per channel and light (the cosines are clamped to `[0, 1]`).
+/// `Ra·La + Rd·Ld + Rs·Ls` per channel and light (the cosines are clamped to `[0, 1]`); a sum
+/// that would overflow (intensities near `T::MAX`) saturates at `T::MAX`.
 ///
 /// ```
 /// use phong::{BlinnPhong, Clamped, Light, Material, Shader, Vec3};
@@ -70,14 +71,15 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         let n_dot_l = n.dot(inc.l());
         let ia = m.ambient.rgb() * light.ambient.rgb();
         let id = D::diffuse(m.diffuse, light.diffuse, n_dot_l);
-        if S::PRESENT {
+        let sum = if S::PRESENT {
             let lobe = S::lobe_at(inc, n, m.exponent);
             // A select: no specular where the light is below the surface.
             let lobe = if n_dot_l > T::ZERO { lobe } else { T::ZERO };
             ia + id + m.specular.rgb() * light.specular.rgb() * lobe
         } else {
             ia + id
-        }
+        };
+        saturate(sum)
     }
 
     /// The sum over directional lights seen from a fixed viewer `v`, at unit normal `n`.
@@ -93,7 +95,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         v: Vec3<T>,
     ) -> Rgb<T> {
         lights.iter().fold(Rgb::BLACK, |acc, d| {
-            acc + Self::shade(m, &d.light, &Self::prepare(d.l(), v), n)
+            saturate(acc + Self::shade(m, &d.light, &Self::prepare(d.l(), v), n))
         })
     }
 
@@ -110,9 +112,16 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         v: Vec3<T>,
     ) -> Rgb<T> {
         lights.iter().fold(Rgb::BLACK, |acc, pl| {
-            acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n)
+            saturate(acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n))
         })
     }
+}
+
+/// Limits each channel to `T::MAX`: a sum of valid (finite) terms near `T::MAX` overflows to
+/// `∞`, and evaluation returns finite energy for finite input. A select per channel.
+#[inline]
+fn saturate<T: Float>(c: Rgb<T>) -> Rgb<T> {
+    c.map(|x| if x > T::MAX { T::MAX } else { x })
 }
 
 /// The full Phong model for one light, clamped diffuse, exact tier:
@@ -166,4 +175,26 @@ pub fn blinn_phong<T: Float>(
 ) -> Rgb<T> {
     type M = Shader<Clamped, BlinnPhong>;
     M::shade(m, light, &M::prepare(l, v), n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Finish;
+
+    /// Regression: valid intensities of `MAX` made `Ia + Id` overflow to `∞`.
+    #[test]
+    fn huge_intensities_saturate_instead_of_overflowing() {
+        let m = Material::<f32>::with_finish([1.0; 3], [1.0; 3], [1.0; 3], Finish::Shiny).unwrap();
+        let light = Light::new([f32::MAX; 3], [f32::MAX; 3], [f32::MAX; 3]).unwrap();
+        let n = Vec3::Z;
+        assert_eq!(phong(&m, &light, n, n, n), Rgb::splat(f32::MAX));
+        assert_eq!(blinn_phong(&m, &light, n, n, n), Rgb::splat(f32::MAX));
+        let sun = Directional::new(light, n).unwrap();
+        let i = Shader::<Clamped, Phong>::shade_directional(&m, &[sun, sun], n, n);
+        assert_eq!(i, Rgb::splat(f32::MAX));
+        let lamp = Point::new(light, [0.0, 0.0, 1.0]).unwrap();
+        let i = Shader::<Clamped, Phong>::shade_point(&m, &[lamp, lamp], Vec3::ZERO, n, n);
+        assert_eq!(i, Rgb::splat(f32::MAX));
+    }
 }
