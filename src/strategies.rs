@@ -71,7 +71,6 @@ fn unit64_strategy() -> impl Strategy<Value = Vec3<f64>> {
 }
 
 /// Unit vectors uniformly distributed on the sphere; length within [`unit_length_error`] of 1.
-#[must_use]
 pub fn unit_vector<T: Float>() -> impl Strategy<Value = Vec3<T>> {
     unit64_strategy().prop_map(to_t::<T>)
 }
@@ -80,7 +79,6 @@ pub fn unit_vector<T: Float>() -> impl Strategy<Value = Vec3<T>> {
 /// arithmetic on the `f64` sample; after rounding to `T`, `n·w` may be below 0 by a few ulps
 /// for samples on the horizon). `n` may have any finite non-zero length: only its direction is
 /// used. A zero or non-finite `n` gives the whole sphere.
-#[must_use]
 pub fn unit_vector_in_hemisphere<T: Float>(n: Vec3<T>) -> impl Strategy<Value = Vec3<T>> {
     let n = to_f64(n);
     unit64_strategy().prop_map(move |w| to_t::<T>(if n.dot(w) < 0.0 { -w } else { w }))
@@ -88,7 +86,6 @@ pub fn unit_vector_in_hemisphere<T: Float>(n: Vec3<T>) -> impl Strategy<Value = 
 
 /// Cosines for grazing angles, in `[−1e-6, 1e-6]`: exactly `0`, `±1e-30`, `±1e-7`, `±1e-6`
 /// and uniform values in between, both signs equally often.
-#[must_use]
 pub fn grazing_cosine() -> impl Strategy<Value = f64> {
     prop_oneof![
         select(&[0.0, 1e-30, -1e-30, 1e-7, -1e-7, 1e-6, -1e-6][..]),
@@ -100,7 +97,6 @@ pub fn grazing_cosine() -> impl Strategy<Value = f64> {
 /// of 0, both signs) in exact arithmetic on the `f64` sample, where `n̂ = n/|n|`; after rounding
 /// to `T` the cosine moves by at most about `2u_T`. The tangential part is uniform around `n`.
 /// `n` must be finite and non-zero.
-#[must_use]
 pub fn grazing_to<T: Float>(n: Vec3<T>) -> impl Strategy<Value = Vec3<T>> {
     let n = to_f64(n);
     let n = n.try_normalize().unwrap_or(Vec3::Z);
@@ -115,7 +111,6 @@ pub fn grazing_to<T: Float>(n: Vec3<T>) -> impl Strategy<Value = Vec3<T>> {
 }
 
 /// A random unit normal `n` and a unit `l` grazing it ([`grazing_to`]), as `(n, l)`.
-#[must_use]
 pub fn grazing<T: Float>() -> impl Strategy<Value = (Vec3<T>, Vec3<T>)> {
     unit_vector::<T>().prop_flat_map(|n| (Just(n), grazing_to(n)))
 }
@@ -125,7 +120,6 @@ pub fn grazing<T: Float>() -> impl Strategy<Value = (Vec3<T>, Vec3<T>)> {
 /// (`"both above"`), a grazing light (`"grazing light"`), the viewer at the mirror direction of
 /// the light (`"mirror"`), the viewer opposite the light (`"l = -v"`), and every configuration
 /// of [`edge::configs`] under its own name.
-#[must_use]
 pub fn config<T: Float>() -> impl Strategy<Value = Config<T>> {
     let cfg = |name: &'static str| move |(n, l, v)| Config { n, l, v, name };
     let random = (unit_vector(), unit_vector(), unit_vector()).prop_map(cfg("random"));
@@ -163,14 +157,12 @@ pub fn config<T: Float>() -> impl Strategy<Value = Config<T>> {
 }
 
 /// Magnitudes log-uniform in `[1e-30, 1e30]`.
-#[must_use]
 pub fn magnitude<T: Float>() -> impl Strategy<Value = T> {
     (-30.0f64..=30.0).prop_map(|e| T::from_f64(Float::powf(10.0f64, e)))
 }
 
 /// Positive finite magnitudes log-uniform over the whole range of `T`, from the smallest
 /// subnormal to just below `T::MAX`.
-#[must_use]
 pub fn magnitude_full<T: Float>() -> impl Strategy<Value = T> {
     let lo = Float::log2((T::MIN_POSITIVE * T::EPSILON).to_f64());
     let hi = Float::log2(T::MAX.to_f64());
@@ -183,7 +175,6 @@ pub fn magnitude_full<T: Float>() -> impl Strategy<Value = T> {
 /// a [`magnitude`] (`1e-30` to `1e30`); vectors whose components have independent magnitudes
 /// over the whole range of `T` (subnormal to near `MAX`, each possibly 0 or negative, not all
 /// 0); and the finite non-zero vectors of [`edge::vectors`] (subnormal, `MIN_POSITIVE`, `MAX`).
-#[must_use]
 pub fn extreme_vector<T: Float>() -> impl Strategy<Value = Vec3<T>> {
     let scaled = (unit64_strategy(), -30.0f64..=30.0)
         .prop_map(|(u, e)| to_t::<T>(u * Float::powf(10.0f64, e)))
@@ -204,14 +195,12 @@ pub fn extreme_vector<T: Float>() -> impl Strategy<Value = Vec3<T>> {
 
 /// The vectors of [`edge::vectors`], all of them: zero, subnormal, huge, infinite and NaN
 /// components included.
-#[must_use]
 pub fn edge_vector<T: Float>() -> impl Strategy<Value = Vec3<T>> {
     select(edge::vectors::<T>().to_vec())
 }
 
 /// Any vector a caller might pass: unit vectors, [`extreme_vector`]s and [`edge_vector`]s.
 /// Evaluation functions must stay total on all of them.
-#[must_use]
 pub fn any_vector<T: Float>() -> impl Strategy<Value = Vec3<T>> {
     prop_oneof![
         2 => unit_vector::<T>(),
@@ -221,14 +210,12 @@ pub fn any_vector<T: Float>() -> impl Strategy<Value = Vec3<T>> {
 }
 
 /// The scalars of [`edge::scalars`]: `±0`, subnormals, `1 ± ulp`, `±MAX`, `±∞`, NaN, ….
-#[must_use]
 pub fn edge_scalar<T: Float>() -> impl Strategy<Value = T> {
     select(edge::scalars::<T>().to_vec())
 }
 
 /// Scalars of every kind: [`edge_scalar`]s, ordinary values uniform in `[−10, 10]`, and
 /// signed magnitudes log-uniform over the whole finite range of `T` ([`magnitude_full`]).
-#[must_use]
 pub fn scalar<T: Float>() -> impl Strategy<Value = T> {
     prop_oneof![
         1 => edge_scalar::<T>(),
@@ -240,7 +227,6 @@ pub fn scalar<T: Float>() -> impl Strategy<Value = T> {
 /// Valid exponent values in `[0, 1e6]`: the entries of [`edge::exponents`] up to `1e6`, the
 /// [`Finish`] presets (Phong and Blinn-Phong), integers up to 1000, uniform values in
 /// `[0, 10]`, and values log-uniform in `[1e-6, 1e6]`.
-#[must_use]
 pub fn exponent_value<T: Float>() -> impl Strategy<Value = T> {
     let million = T::from_f64(1e6);
     let mut listed: Vec<T> = edge::exponents::<T>()
@@ -260,14 +246,12 @@ pub fn exponent_value<T: Float>() -> impl Strategy<Value = T> {
 }
 
 /// Validated exponents from [`exponent_value`] (`α ∈ [0, 1e6]`).
-#[must_use]
 pub fn exponent<T: Float>() -> impl Strategy<Value = Exponent<T>> {
     exponent_value::<T>().prop_filter_map("valid exponent", |a| Exponent::new(a).ok())
 }
 
 /// Validated exponents over the whole valid domain: [`exponent`] and every entry of
 /// [`edge::exponents`], `T::MAX` included.
-#[must_use]
 pub fn any_exponent<T: Float>() -> impl Strategy<Value = Exponent<T>> {
     prop_oneof![
         4 => exponent::<T>(),
@@ -277,14 +261,12 @@ pub fn any_exponent<T: Float>() -> impl Strategy<Value = Exponent<T>> {
 }
 
 /// Two exponents from [`exponent`], ordered: `(smaller, larger)` (possibly equal).
-#[must_use]
 pub fn exponent_pair<T: Float>() -> impl Strategy<Value = (Exponent<T>, Exponent<T>)> {
     (exponent::<T>(), exponent::<T>()).prop_map(|(a, b)| if a <= b { (a, b) } else { (b, a) })
 }
 
 /// Reflectance channels in `[0, 1]`: `0`, `1`, `1 − ulp`, the smallest subnormal, `0.5`, and
 /// uniform values.
-#[must_use]
 pub fn reflectance_channel<T: Float>() -> impl Strategy<Value = T> {
     let listed = [
         T::ZERO,
@@ -304,14 +286,12 @@ fn rgb<T: Float, S: Strategy<Value = T>>(channel: fn() -> S) -> impl Strategy<Va
 }
 
 /// Valid reflectances: three independent [`reflectance_channel`]s.
-#[must_use]
 pub fn reflectance<T: Float>() -> impl Strategy<Value = Reflectance<T>> {
     rgb(reflectance_channel::<T>).prop_filter_map("valid reflectance", |c| Reflectance::new(c).ok())
 }
 
 /// Valid materials: independent [`reflectance`]s `Ra`, `Rd`, `Rs` and an [`exponent`] in
 /// `[0, 1e6]`.
-#[must_use]
 pub fn material<T: Float>() -> impl Strategy<Value = Material<T>> {
     (
         reflectance::<T>(),
@@ -329,7 +309,6 @@ pub fn material<T: Float>() -> impl Strategy<Value = Material<T>> {
 
 /// Ordinary light-intensity channels: `0`, `1`, the smallest subnormal, uniform values in
 /// `[0, 10]` and values log-uniform in `[1e-3, 1e3]`.
-#[must_use]
 pub fn intensity_channel<T: Float>() -> impl Strategy<Value = T> {
     prop_oneof![
         1 => select([T::ZERO, T::ONE, T::MIN_POSITIVE * T::EPSILON].to_vec()),
@@ -340,7 +319,6 @@ pub fn intensity_channel<T: Float>() -> impl Strategy<Value = T> {
 
 /// Light-intensity channels over the whole valid domain: [`intensity_channel`]s, magnitudes
 /// up to near `T::MAX` ([`magnitude_full`]) and `T::MAX` itself.
-#[must_use]
 pub fn extreme_intensity_channel<T: Float>() -> impl Strategy<Value = T> {
     prop_oneof![
         3 => intensity_channel::<T>(),
@@ -350,20 +328,17 @@ pub fn extreme_intensity_channel<T: Float>() -> impl Strategy<Value = T> {
 }
 
 /// Valid ordinary intensities: three independent [`intensity_channel`]s.
-#[must_use]
 pub fn intensity<T: Float>() -> impl Strategy<Value = Intensity<T>> {
     rgb(intensity_channel::<T>).prop_filter_map("valid intensity", |c| Intensity::new(c).ok())
 }
 
 /// Valid intensities up to `T::MAX`: three independent [`extreme_intensity_channel`]s.
-#[must_use]
 pub fn extreme_intensity<T: Float>() -> impl Strategy<Value = Intensity<T>> {
     rgb(extreme_intensity_channel::<T>)
         .prop_filter_map("valid intensity", |c| Intensity::new(c).ok())
 }
 
 /// Valid lights with ordinary intensities: independent [`intensity`]s `La`, `Ld`, `Ls`.
-#[must_use]
 pub fn light<T: Float>() -> impl Strategy<Value = Light<T>> {
     (intensity::<T>(), intensity::<T>(), intensity::<T>()).prop_map(
         |(ambient, diffuse, specular)| Light {
@@ -375,7 +350,6 @@ pub fn light<T: Float>() -> impl Strategy<Value = Light<T>> {
 }
 
 /// Valid lights with intensities up to `T::MAX`: independent [`extreme_intensity`]s.
-#[must_use]
 pub fn extreme_light<T: Float>() -> impl Strategy<Value = Light<T>> {
     (
         extreme_intensity::<T>(),
@@ -390,7 +364,6 @@ pub fn extreme_light<T: Float>() -> impl Strategy<Value = Light<T>> {
 }
 
 /// A colour channel index, `0` (r), `1` (g) or `2` (b), as [`Rgb::to_array`] orders them.
-#[must_use]
 pub fn channel() -> impl Strategy<Value = usize> {
     0usize..3
 }
