@@ -96,8 +96,11 @@ impl<T: Float> Vec3<T> {
     /// subnormal components and magnitudes up to `T::MAX`.
     ///
     /// The components are first divided by the largest magnitude (exact for that component), so
-    /// the sum of squares lies in `[1, 3]` and can neither overflow nor underflow; the result is
-    /// then within 2 ulps of the true direction per component and its length within 2 ulps of 1.
+    /// the sum of squares lies in `[1, 3]` and can neither overflow nor underflow; each component
+    /// of the result is then within `6.5u` relative of the true direction's (`u = ε/2`: the
+    /// division, the sum of squares, the square root, the reciprocal and the product), so within
+    /// 7 ulps; `tests/reference.rs` measures at most 3 ulps in `f32` against the correctly
+    /// rounded result.
     /// A plain `v / sqrt(v·v)` gives 0 for `(1e20, 0, 0)` and ∞ or NaN for `(1e-25, 0, 0)` in
     /// `f32`; this does not.
     ///
