@@ -1,11 +1,11 @@
-//! [`proptest`] strategies for the crate's inputs (feature `proptest`): directions, edge-case
+//! [`proptest`](mod@proptest) strategies for the crate's inputs (feature `proptest`): directions, edge-case
 //! scalars and vectors, exponents, reflectances, intensities, materials, lights and whole
 //! shading configurations, for `f32` and `f64` alike.
 //!
 //! The crate's own property tests are built on these; so can a renderer's. Every strategy is
 //! generic over the float type `T` ([`Float`]): it samples in `f64` and rounds to `T` once at
 //! the end, so both types see the same distributions at their own precision. Edge cases come
-//! from [`edge`](crate::edge), the crate's one list of them.
+//! from [`edge`], the crate's one list of them.
 //!
 //! **Unit vectors** are the correctly rounded `T` components of an `f64` unit vector (itself
 //! normalised to within `3u₆₄` of length 1, `u₆₄ = 2⁻⁵³`), so their length is within

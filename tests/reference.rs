@@ -559,7 +559,7 @@ fn is_unit(v: Vec3<f32>) -> bool {
 #[test]
 fn f32_against_f64() {
     let mut t = Table::new();
-    let mut rng = Rng(0x5eed_0f_9407_2024);
+    let mut rng = Rng(0x005e_ed0f_9407_2024);
 
     for _ in 0..SAMPLES {
         let (n, l, v) = config(&mut rng);
@@ -641,6 +641,7 @@ fn f32_against_f64() {
         let re = reflect_err(l6, n6);
         let (r, r6) = (reflect(l, n), reflect(l6, n6));
         let (ri, ri6) = (reflect_incident(-l, n), reflect_incident(-l6, n6));
+        #[allow(clippy::needless_range_loop)] // k indexes four arrays
         for k in 0..3 {
             let want = r6.to_array()[k];
             t.record("reflect", r.to_array()[k], want, re[k], &inputs);
