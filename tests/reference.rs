@@ -244,16 +244,16 @@ const BOUNDS: &[(&str, Option<u64>)] = &[
     ("lambert_two_sided", None),
     // …which is 6u relative where the cosine is ≥ 1/2 and |n|, |l| ≈ 1: ⌊6⌋ + 1.
     ("lambert (n·l ≥ 1/2)", Some(7)),
-    ("lambert_two_sided (|n·l| ≥ 1/2)", Some(7)),
+    ("lambert_two_sided (abs(n·l) ≥ 1/2)", Some(7)),
     // Rd·Ld·cos: abs Pd·(g(3)·S·(1 + g(2)) + g(2)·cos); 8u relative where cos ≥ 1/2.
     ("diffuse", None),
     ("diffuse (n·l ≥ 1/2)", Some(9)),
     // Per component: abs 2g(3)·S(n,l)·|nᵢ| + g(1)·(2|nᵢt| + |lᵢ|), t = 2n·l; ≤ 11u for unit
     // inputs, so 22u relative where |rᵢ| ≥ 1/2.
     ("reflect", None),
-    ("reflect (|rᵢ| ≥ 1/2)", Some(23)),
+    ("reflect (abs(rᵢ) ≥ 1/2)", Some(23)),
     ("reflect_incident", None),
-    ("reflect_incident (|rᵢ| ≥ 1/2)", Some(23)),
+    ("reflect_incident (abs(rᵢ) ≥ 1/2)", Some(23)),
     // Per component 6.5u relative: l + v (u), |s|² (γ₃ + 2u), √ and 1/x (2.5u + 2u), × (u).
     ("halfway", Some(7)),
     // Lobes: abs spread(α, c, E) + 2U·(lobe + spread), where E bounds the cosine's error
@@ -620,7 +620,7 @@ fn f32_against_f64() {
             t.record("lambert (n·l ≥ 1/2)", c, cr, de, &inputs);
         }
         if unit && c6.abs() >= 0.5 {
-            t.record("lambert_two_sided (|n·l| ≥ 1/2)", ct, ctr, de, &inputs);
+            t.record("lambert_two_sided (abs(n·l) ≥ 1/2)", ct, ctr, de, &inputs);
         }
         let (d, d6) = (
             diffuse(m.diffuse, light.diffuse, n, l),
@@ -654,14 +654,14 @@ fn f32_against_f64() {
             );
             if unit && want.abs() >= 0.5 {
                 t.record(
-                    "reflect (|rᵢ| ≥ 1/2)",
+                    "reflect (abs(rᵢ) ≥ 1/2)",
                     r.to_array()[k],
                     want,
                     re[k],
                     &inputs,
                 );
                 t.record(
-                    "reflect_incident (|rᵢ| ≥ 1/2)",
+                    "reflect_incident (abs(rᵢ) ≥ 1/2)",
                     ri.to_array()[k],
                     ri6.to_array()[k],
                     re[k],
