@@ -153,7 +153,8 @@ pub fn same_rgb<T: Float>(
 }
 
 /// Two vectors agree component by component under `tol`; `name` says which invariant that is
-/// (e.g. reflecting twice gives back `l`: `reflect(reflect(l, n), n) = l`).
+/// (e.g. reflecting twice gives back `l`: `reflect(reflect(l, n), n) = l`; or `h` computed with
+/// two different normals: the halfway vector does not depend on `n`).
 ///
 /// # Errors
 /// The first component that disagrees.
@@ -221,23 +222,6 @@ pub fn non_increasing_in_exponent<T: Float>(
             tol,
         )
     }
-}
-
-/// Two vectors agree component by component under `tol`; `name` says which invariant that is
-/// (e.g. `h` computed with two different normals: the halfway vector does not depend on `n`).
-///
-/// # Errors
-/// The first component that disagrees.
-pub fn same_vec3<T: Float>(
-    name: &'static str,
-    a: Vec3<T>,
-    b: Vec3<T>,
-    tol: Tolerance,
-) -> Result<(), Violation> {
-    for (x, y) in a.to_array().into_iter().zip(b.to_array()) {
-        close(name, x, y, tol)?;
-    }
-    Ok(())
 }
 
 /// No direct light from below the surface: where `n·l ≤ 0` (or NaN) the direct term `i`
