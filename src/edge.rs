@@ -44,10 +44,10 @@ pub fn scalars<T: Float>() -> [T; 20] {
     ]
 }
 
-/// Specular exponents at the edges of the domain: `0`, `1e-6`, `0.5`, `1`, `10`, `1e4`, `1e6`
-/// and `MAX` (all valid: finite and `≥ 0`).
+/// Specular exponents at the edges of the domain: `0`, `1e-6`, `0.5`, `1`, `10`, `1e4`, `1e6`,
+/// `1e30` and `MAX` (all valid: finite and `≥ 0`).
 #[must_use]
-pub fn exponents<T: Float>() -> [T; 8] {
+pub fn exponents<T: Float>() -> [T; 9] {
     [
         T::ZERO,
         T::from_f64(1e-6),
@@ -56,14 +56,46 @@ pub fn exponents<T: Float>() -> [T; 8] {
         T::from_f64(10.0),
         T::from_f64(1e4),
         T::from_f64(1e6),
+        T::from_f64(1e30),
+        T::MAX,
+    ]
+}
+
+/// Valid reflectance channels at the edges of `[0, 1]`: `0`, the smallest subnormal, the
+/// smallest normal, `1e-30`, `0.5`, `1 − ulp` and `1`.
+#[must_use]
+pub fn reflectances<T: Float>() -> [T; 7] {
+    [
+        T::ZERO,
+        T::MIN_POSITIVE * T::EPSILON,
+        T::MIN_POSITIVE,
+        T::from_f64(1e-30),
+        T::HALF,
+        T::ONE - T::EPSILON * T::HALF,
+        T::ONE,
+    ]
+}
+
+/// Valid light-intensity channels at the edges of "finite and `≥ 0`": `0`, the smallest
+/// subnormal, `1`, `1e30`, `MAX / 4` and `MAX` (where a full model's sum `Ia + Id + Is` would
+/// overflow).
+#[must_use]
+pub fn intensities<T: Float>() -> [T; 6] {
+    [
+        T::ZERO,
+        T::MIN_POSITIVE * T::EPSILON,
+        T::ONE,
+        T::from_f64(1e30),
+        T::MAX * T::HALF * T::HALF,
         T::MAX,
     ]
 }
 
 /// Vectors of extreme magnitude and with special components: zero, subnormal, tiny, huge,
-/// `MAX`, infinite and NaN components, next to the three unit axes.
+/// `MAX`, mixed subnormal and mixed huge-and-tiny components, one just short of unit length,
+/// infinite and NaN components, next to the three unit axes.
 #[must_use]
-pub fn vectors<T: Float>() -> [Vec3<T>; 14] {
+pub fn vectors<T: Float>() -> [Vec3<T>; 18] {
     let tiny = T::MIN_POSITIVE * T::EPSILON;
     [
         Vec3::ZERO,
@@ -77,6 +109,10 @@ pub fn vectors<T: Float>() -> [Vec3<T>; 14] {
         Vec3::new(T::from_f64(1e30), T::ZERO, T::from_f64(1e30)),
         Vec3::splat(T::MAX),
         Vec3::new(-T::MAX, T::MAX, T::ONE),
+        Vec3::new(tiny, -tiny, tiny * T::from_f64(3.0)),
+        Vec3::new(T::MIN_POSITIVE - tiny, T::ZERO, -(T::MIN_POSITIVE - tiny)),
+        Vec3::new(T::from_f64(1e30), T::from_f64(1e-30), tiny),
+        Vec3::new(T::ONE - T::EPSILON * T::HALF, T::ZERO, T::ZERO),
         Vec3::new(T::INFINITY, T::ZERO, T::ZERO),
         Vec3::new(T::ONE, T::NAN, T::ZERO),
         Vec3::new(T::INFINITY, -T::INFINITY, T::NAN),
@@ -99,9 +135,12 @@ pub struct Config<T> {
 
 /// Unit-vector configurations at the edges of the model: `l = v = n`, `l = −v`, `l = −n`,
 /// grazing light with `n·l = ±1e-7` and `n·l = 0`, the exact mirror configuration, near-mirror
-/// configurations one angle-ulp off, and viewer below the surface.
+/// configurations one angle-ulp off, viewer below the surface, the grazing mirror
+/// configuration (light and viewer both at `n·l = n·v = 1e-7`, on opposite sides: the bare lobes
+/// are 1 there, so the full models' cut at `n·l = 0` is a step), `l = v` at grazing, and
+/// `v = −n`.
 #[must_use]
-pub fn configs<T: Float>() -> [Config<T>; 10] {
+pub fn configs<T: Float>() -> [Config<T>; 13] {
     let n = Vec3::Z;
     let graze = |c: f64| Vec3::new(T::from_f64((1.0 - c * c).sqrt()), T::ZERO, T::from_f64(c));
     let (s, c) = (T::from_f64(0.6), T::from_f64(0.8));
@@ -113,6 +152,7 @@ pub fn configs<T: Float>() -> [Config<T>; 10] {
         let x = (T::ONE - z * z).sqrt();
         Vec3::new(x * T::from_f64(sign), T::ZERO, z)
     };
+    let mirror_of = |u: Vec3<T>| Vec3::new(-u.x, -u.y, u.z);
     let cfg = |n, l, v, name| Config { n, l, v, name };
     [
         cfg(n, n, n, "l = v = n"),
@@ -130,6 +170,14 @@ pub fn configs<T: Float>() -> [Config<T>; 10] {
         ),
         cfg(n, near(1.0), n, "light one angle-ulp from n, viewer on n"),
         cfg(n, l, Vec3::new(T::ZERO, s, -c), "viewer below the surface"),
+        cfg(
+            n,
+            graze(1e-7),
+            mirror_of(graze(1e-7)),
+            "grazing mirror, n.l = n.v = 1e-7",
+        ),
+        cfg(n, graze(1e-7), graze(1e-7), "l = v at grazing"),
+        cfg(n, n, -n, "v = -n"),
     ]
 }
 
@@ -164,5 +212,21 @@ mod tests {
         assert!((g.n.dot(g.l) - 1e-7).abs() < 1e-12);
         let g = configs::<f32>()[4];
         assert!((g.n.dot(g.l) + 1e-7).abs() < 1e-12);
+        let g = configs::<f64>()[10];
+        assert!((g.n.dot(g.v) - 1e-7).abs() < 1e-15 && (g.l.dot(g.v) + 1.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn value_lists_are_valid() {
+        for r in reflectances::<f32>() {
+            assert!(crate::Reflectance::new([r; 3]).is_ok(), "{r}");
+        }
+        for i in intensities::<f64>() {
+            assert!(crate::Intensity::new([i; 3]).is_ok(), "{i}");
+        }
+        for a in exponents::<f32>() {
+            assert!(crate::Exponent::new(a).is_ok(), "{a}");
+        }
+        assert_eq!(reflectances::<f32>()[5].to_bits(), 1.0f32.to_bits() - 1);
     }
 }
