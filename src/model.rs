@@ -26,7 +26,16 @@ use core::marker::PhantomData;
 ///
 /// Preconditions: `n` and the directions in the [`Incidence`] unit length (not checked).
 /// Total: for every input the result is finite, non-negative and at most
-/// `Ra·La + Rd·Ld + Rs·Ls` per channel and light (the cosines are clamped to `[0, 1]`).
+/// `Ra·La + Rd·Ld + Rs·Ls` per channel and light (the cosines are clamped to `[0, 1]`). A sum
+/// that would exceed `T::MAX` (valid intensities near `T::MAX`, or many bright lights)
+/// saturates at `T::MAX` instead of overflowing to `∞`.
+///
+/// Degenerate input: `n·l ≤ 0` or NaN (light below the surface, NaN or infinite directions)
+/// gives `Ia` plus, for [`TwoSided`](crate::TwoSided), `Rd·Ld·|n·l|`; `l = −v` gives no
+/// Blinn-Phong specular (zero `h`); at grazing the diffuse part is continuous, while the
+/// specular cut at `n·l = 0` is a step of height `Rs·Ls·S(n, l, v)^α` (the bare lobe there,
+/// which is 0 unless the viewer is near the grazing mirror direction); `α = 0` gives `Rs·Ls`
+/// wherever `n·l > 0` and the lobe's cosine is positive.
 ///
 /// ```
 /// use phong::{BlinnPhong, Clamped, Light, Material, Shader, Vec3};
@@ -74,9 +83,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
             let lobe = S::lobe_at(inc, n, m.exponent);
             // A select: no specular where the light is below the surface.
             let lobe = if n_dot_l > T::ZERO { lobe } else { T::ZERO };
-            ia + id + m.specular.rgb() * light.specular.rgb() * lobe
+            saturate(ia + id + m.specular.rgb() * light.specular.rgb() * lobe)
         } else {
-            ia + id
+            saturate(ia + id)
         }
     }
 
@@ -93,7 +102,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         v: Vec3<T>,
     ) -> Rgb<T> {
         lights.iter().fold(Rgb::BLACK, |acc, d| {
-            acc + Self::shade(m, &d.light, &Self::prepare(d.l(), v), n)
+            saturate(acc + Self::shade(m, &d.light, &Self::prepare(d.l(), v), n))
         })
     }
 
@@ -110,9 +119,16 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         v: Vec3<T>,
     ) -> Rgb<T> {
         lights.iter().fold(Rgb::BLACK, |acc, pl| {
-            acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n)
+            saturate(acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n))
         })
     }
+}
+
+/// Limits each channel of a sum of finite non-negative terms to `T::MAX` (an overflow to `+∞`
+/// becomes `T::MAX`); a select per channel, so batch loops still vectorise.
+#[inline]
+fn saturate<T: Float>(i: Rgb<T>) -> Rgb<T> {
+    i.map(|c| if c <= T::MAX { c } else { T::MAX })
 }
 
 /// The full Phong model for one light, clamped diffuse, exact tier:
