@@ -191,10 +191,19 @@ impl<T: Float> Point<T> {
     /// The unit direction from surface point `p` towards the light, robustly normalised.
     /// At the light's own position (or for a non-finite `p`) there is no direction: the result
     /// is the zero vector, which makes every cosine, and so every diffuse and specular term, 0.
+    /// For any other finite `p` the result is unit length, also where `position − p` overflows
+    /// (both near `±T::MAX`): the difference is then taken of the halved points.
     #[inline]
     #[must_use]
     pub fn l_at(&self, p: Vec3<T>) -> Vec3<T> {
-        (self.position - p).normalize_or(Vec3::ZERO)
+        let d = self.position - p;
+        let d = if d.is_finite() {
+            d
+        } else {
+            // Halving is exact for the huge components that overflowed.
+            self.position * T::HALF - p * T::HALF
+        };
+        d.normalize_or(Vec3::ZERO)
     }
 }
 

@@ -1,0 +1,53 @@
+//! Regression tests for bugs found by the edge-case table and the fuzz targets. Each test names
+//! the input that failed and the invariant it broke.
+
+use phong::invariants::energy_is_valid;
+use phong::{
+    BlinnPhong, Clamped, Directional, Light, Material, NoDiffuse, Phong, Point, Shader, TwoSided,
+    Vec3,
+};
+
+/// Found by the edge-case table (intensity class `MAX`): valid lights of intensity `f32::MAX`
+/// made `Ia + Id + Is` overflow to `+∞`, breaking "energy is finite". The sum now saturates at
+/// `T::MAX`, which is also at most the (infinite) `R·L` bound.
+#[test]
+fn full_model_sum_of_max_intensities_is_finite() {
+    let m = Material::<f32>::new([1.0; 3], [1.0; 3], [1.0; 3], 1.0).unwrap();
+    let light = Light::new([f32::MAX; 3], [f32::MAX; 3], [f32::MAX; 3]).unwrap();
+    let n = Vec3::Z;
+    for i in [
+        phong::phong(&m, &light, n, n, n),
+        phong::blinn_phong(&m, &light, n, n, n),
+        Shader::<TwoSided, Phong>::shade(&m, &light, &Shader::<TwoSided, Phong>::prepare(n, n), n),
+    ] {
+        assert!(energy_is_valid(i).is_ok(), "{i:?}");
+        assert_eq!(i.r, f32::MAX);
+    }
+    // Two lights whose sum overflows even though each light's sum does not.
+    let half = Light::new([0.0; 3], [f32::MAX * 0.75; 3], [0.0; 3]).unwrap();
+    let lights = [Directional::new(half, n).unwrap(); 2];
+    let i = Shader::<Clamped, BlinnPhong>::shade_directional(&m, &lights, n, n);
+    assert!(energy_is_valid(i).is_ok(), "{i:?}");
+    let points = [Point::new(half, [0.0, 0.0, 1.0]).unwrap(); 2];
+    let i = Shader::<Clamped, NoSpecular>::shade_point(&m, &points, Vec3::ZERO, n, n);
+    assert!(energy_is_valid(i).is_ok(), "{i:?}");
+    let _ = NoDiffuse;
+}
+
+use phong::NoSpecular;
+
+/// Found by the edge-case table (vector class `±MAX`): a point light at `(MAX, 0, 0)` seen from
+/// the finite point `(−MAX, 0, 0)` gave the zero vector for `l` (the difference overflows), so
+/// the light was ignored although it has a well-defined direction `+x`.
+#[test]
+fn point_light_direction_survives_overflowing_difference() {
+    let p = Point::new(Light::<f32>::default(), [f32::MAX, 0.0, 0.0]).unwrap();
+    assert_eq!(p.l_at(Vec3::new(-f32::MAX, 0.0, 0.0)), Vec3::X);
+    let p = Point::new(Light::<f64>::default(), [-f64::MAX, f64::MAX, 0.0]).unwrap();
+    let l = p.l_at(Vec3::new(f64::MAX, -f64::MAX, 0.0));
+    let want = core::f64::consts::FRAC_1_SQRT_2;
+    assert!((l.x + want).abs() <= 2.0 * f64::EPSILON && (l.y - want).abs() <= 2.0 * f64::EPSILON);
+    // Still no direction at the light itself or from a non-finite point.
+    assert_eq!(p.l_at(p.position()), Vec3::ZERO);
+    assert_eq!(p.l_at(Vec3::new(f64::NAN, 0.0, 0.0)), Vec3::ZERO);
+}
