@@ -174,6 +174,68 @@ pub fn non_increasing_in_exponent<T: Float>(
     }
 }
 
+/// A clamped cosine or a specular lobe lies in `[0, 1]` and is not NaN, for every input.
+///
+/// # Errors
+/// If `c` is NaN, negative or above 1.
+///
+/// ```
+/// use phong::invariants::in_unit_interval;
+/// assert!(in_unit_interval(1.0f32).is_ok() && in_unit_interval(-0.0f64).is_ok());
+/// assert!(in_unit_interval(f32::NAN).is_err() && in_unit_interval(1.0f64 + 1e-15).is_err());
+/// ```
+pub fn in_unit_interval<T: Float>(c: T) -> Result<(), Violation> {
+    if c >= T::ZERO && c <= T::ONE {
+        Ok(())
+    } else {
+        Err(Violation {
+            invariant: "clamped cosine or lobe is in [0, 1]",
+            found: c.to_f64(),
+            required: if c > T::ONE { 1.0 } else { 0.0 },
+        })
+    }
+}
+
+/// A direction is unit length: `|u| = 1` under `tol` (for robust normalisation, 2 ulps).
+///
+/// # Errors
+/// If `|u|` differs from 1 beyond `tol` (NaN fails).
+pub fn is_unit<T: Float>(u: Vec3<T>, tol: Tolerance) -> Result<(), Violation> {
+    close("direction is unit length", u.length(), T::ONE, tol)
+}
+
+/// The bound a full model's result must respect for one light: `Ra·La + Rd·Ld + Rs·Ls` per
+/// channel, evaluated in `f64` (so it does not overflow for `f32`; for `f64` it may be `+∞`,
+/// which bounds anything). Use with [`bounded_by`] and a tolerance of a few ε relative.
+#[must_use]
+pub fn model_bound<T: Float>(m: &crate::Material<T>, light: &crate::Light<T>) -> [f64; 3] {
+    let prod = |r: Rgb<T>, l: Rgb<T>, k: usize| r.to_array()[k].to_f64() * l.to_array()[k].to_f64();
+    core::array::from_fn(|k| {
+        prod(m.ambient.rgb(), light.ambient.rgb(), k)
+            + prod(m.diffuse.rgb(), light.diffuse.rgb(), k)
+            + prod(m.specular.rgb(), light.specular.rgb(), k)
+    })
+}
+
+/// [`bounded_by`] against an `f64` bound such as [`model_bound`]'s, with relative tolerance
+/// `rel` (the rounding of the sum of three products: `4ε` of `T` is enough).
+///
+/// # Errors
+/// The first channel above `bound·(1 + rel)`.
+pub fn bounded_by_f64<T: Float>(i: Rgb<T>, bound: [f64; 3], rel: f64) -> Result<(), Violation> {
+    for (c, b) in i.to_array().into_iter().zip(bound) {
+        let c = c.to_f64();
+        if c.is_nan() || c > b * (1.0 + rel) {
+            return Err(Violation {
+                invariant: "each term is at most R·L",
+                found: c,
+                required: b,
+            });
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
