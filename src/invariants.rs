@@ -218,14 +218,17 @@ pub fn model_bound<T: Float>(m: &crate::Material<T>, light: &crate::Light<T>) ->
 }
 
 /// [`bounded_by`] against an `f64` bound such as [`model_bound`]'s, with relative tolerance
-/// `rel` (the rounding of the sum of three products: `4ε` of `T` is enough).
+/// `rel` (the rounding of the sum of three products: `4ε` of `T` is enough) and an absolute
+/// allowance of four of `T`'s smallest subnormals (in the subnormal range each of the five
+/// roundings of `Ra·La + Rd·Ld·c + Rs·Ls·c^α` may add up to half of one).
 ///
 /// # Errors
-/// The first channel above `bound·(1 + rel)`.
+/// The first channel above `bound·(1 + rel) + 4·T::MIN_POSITIVE·T::EPSILON`.
 pub fn bounded_by_f64<T: Float>(i: Rgb<T>, bound: [f64; 3], rel: f64) -> Result<(), Violation> {
+    let tiny = (T::MIN_POSITIVE * T::EPSILON).to_f64();
     for (c, b) in i.to_array().into_iter().zip(bound) {
         let c = c.to_f64();
-        if c.is_nan() || c > b * (1.0 + rel) {
+        if c.is_nan() || c > b * (1.0 + rel) + 4.0 * tiny {
             return Err(Violation {
                 invariant: "each term is at most R·L",
                 found: c,

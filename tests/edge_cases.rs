@@ -24,6 +24,12 @@ fn eps<T: Float>() -> f64 {
     T::EPSILON.to_f64()
 }
 
+/// The smallest subnormal: the absolute rounding unit in the subnormal range (a result there
+/// is within 2 ulps, i.e. `2·tiny`, not within `2ε` relative).
+fn tiny<T: Float>() -> f64 {
+    (T::MIN_POSITIVE * T::EPSILON).to_f64()
+}
+
 fn v64<T: Float>(u: Vec3<T>) -> [f64; 3] {
     u.to_array().map(Float::to_f64)
 }
@@ -74,10 +80,16 @@ fn length_rows<T: Float>() {
             // exceeds MAX, i.e. only if sqrt(3)·max|c| > MAX.
             let m = u.max_abs().to_f64();
             let l = len.to_f64();
-            assert!(l >= m * (1.0 - 2.0 * eps::<T>()), "{u:?}: {l} < {m}");
+            assert!(
+                l >= m * (1.0 - 2.0 * eps::<T>()) - 2.0 * tiny::<T>(),
+                "{u:?}: {l} < {m}"
+            );
             if m * 3f64.sqrt() * (1.0 + 2.0 * eps::<T>()) < T::MAX.to_f64() {
                 assert!(len.is_finite(), "{u:?}");
-                assert!(l <= m * 3f64.sqrt() * (1.0 + 2.0 * eps::<T>()), "{u:?}");
+                assert!(
+                    l <= m * 3f64.sqrt() * (1.0 + 2.0 * eps::<T>()) + 2.0 * tiny::<T>(),
+                    "{u:?}"
+                );
             } else {
                 assert!(len.is_finite() || len == T::INFINITY, "{u:?}");
             }

@@ -51,3 +51,43 @@ fn point_light_direction_survives_overflowing_difference() {
     assert_eq!(p.l_at(p.position()), Vec3::ZERO);
     assert_eq!(p.l_at(Vec3::new(f64::NAN, 0.0, 0.0)), Vec3::ZERO);
 }
+
+/// Found by the `directions` fuzz target (crash-18eda332…): not a library bug but a check that
+/// was too strict. `length` of `(4.5918e-41, 4.5918e-41, 4.5918e-41)` rounds to a subnormal,
+/// where the documented "within 2 ulps" is 2 of the smallest subnormal, not `2ε` relative. The
+/// shared checks now allow that; this pins the library's side: 2 ulps of the f64 reference.
+#[test]
+fn subnormal_length_is_within_two_ulps() {
+    let x = 4.5918e-41f32;
+    let u = Vec3::splat(x);
+    let want = (3.0 * f64::from(x) * f64::from(x)).sqrt() as f32;
+    assert!(phong::tolerance::ulps_between(u.length(), want) <= 2);
+}
+
+/// Found by the `models` fuzz target (crash-b9018fce…): again the check, not the library. With
+/// every reflectance and intensity `1.283e-22` (products ~1.6e-44, subnormal in f32) the sum
+/// `Ia + Id + Is` legitimately rounds a few subnormals above the exact `R·L` bound;
+/// `invariants::bounded_by_f64` now allows four of them. The library's result must still be
+/// valid and within that allowance.
+#[test]
+fn subnormal_products_stay_within_the_bound() {
+    let r = f32::from_bits(0x1b1b_1b1b);
+    let m = Material::new([r; 3], [r; 3], [r; 3], r).unwrap();
+    let light = Light::new([r; 3], [r; 3], [r; 3]).unwrap();
+    let n = Vec3::Z;
+    let i = phong::phong(&m, &light, n, n, n);
+    energy_is_valid(i).unwrap();
+    phong::invariants::bounded_by_f64(
+        i,
+        phong::invariants::model_bound(&m, &light),
+        4.0 * f32::EPSILON as f64,
+    )
+    .unwrap();
+    let exact = 3.0 * f64::from(r) * f64::from(r);
+    let tiny = f64::from(f32::from_bits(1));
+    assert!(
+        (f64::from(i.r) - exact).abs() <= 4.0 * tiny,
+        "{} vs {exact}",
+        i.r
+    );
+}
