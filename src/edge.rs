@@ -1,9 +1,72 @@
 //! The one list of edge-case inputs, reused by the crate's unit tests, its property-test
-//! strategies, its fuzz seed corpus and the test kit.
+//! strategies, its fuzz seed corpus (`examples/fuzz_seeds.rs` writes it) and the test kit; and
+//! the table of what every public function gives on every class.
 //!
 //! Every list is a function of the float type, so `f32` and `f64` get the same classes at their
-//! own limits. The classes are documented on each function; the outcome of every public
-//! function on every class is in the crate's README ("Edge cases").
+//! own limits. `ε` is `T::EPSILON`, "tiny" the smallest subnormal. Each row below is checked by
+//! `tests/edge_cases.rs` for `f32` and `f64`, and by the fuzz targets under `fuzz/`.
+//!
+//! **NaN and infinity policy.** Every cosine is clamped to `[0, 1]` with NaN → 0 (and `+∞` → 1,
+//! `−∞` → 0, see [`Float::clamp01`]), so every energy term is finite and in `[0, R·L]` even for
+//! NaN or infinite *directions*; NaN or infinite *values* (reflectances, intensities, exponents)
+//! cannot reach evaluation, the constructors reject them. Direction functions give the IEEE
+//! result except where a row says otherwise: [`halfway`](crate::halfway) gives the zero vector,
+//! [`Vec3::try_normalize`] an `Err`, [`Point::l_at`](crate::Point::l_at) the zero vector.
+//!
+//! ## Directions ([`vectors`], [`configs`])
+//!
+//! | function | finite input: unit, subnormal, `1e±30`, `±MAX` | zero vector | `±∞` component | NaN component |
+//! |---|---|---|---|---|
+//! | [`Vec3::length`] | within 2 ulps (absolute, 2·tiny, in the subnormal range); `+∞` only if the true length exceeds `MAX` | 0 | `+∞` | NaN |
+//! | [`Vec3::try_normalize`], [`Vec3::normalize_or`] | `Ok`: unit within 2 ulps, same direction, independent of scale (`2^k·u` gives the same bits) | `Err(ZeroVector)` / fallback | `Err(NonFiniteVector)` / fallback | `Err(NonFiniteVector)` / fallback |
+//! | [`Vec3::dot`], [`Vec3::length_squared`] | IEEE: `∞` beyond `√MAX`, 0 below `√MIN_POSITIVE` | 0 | IEEE | NaN |
+//! | [`reflect`](crate::reflect)`(l, n)`, [`reflect_incident`](crate::reflect_incident)`(−l, n)` (equal bit for bit) | reflection law within 8ε for unit `n`, `l`; `l = n` → `n`, `l = −n` → `−n`; finite for unit `n` and `\|l\| ≤ MAX/4` | zero `l` → zero | IEEE | NaN |
+//! | [`halfway`](crate::halfway)`(l, v)` | unit within 5ε, bisects `l` and `v`; `l = −v` (also `l = −n, v = n`) → zero vector; `\|l + v\|²` outside `[MIN_POSITIVE, MAX]` → zero vector | zero vector | zero vector | zero vector |
+//! | [`Point::l_at`](crate::Point::l_at)`(p)` | unit, also where `position − p` overflows; `p = position` → zero vector | — | zero vector | zero vector |
+//!
+//! ## Terms and models ([`configs`], [`vectors`], [`reflectances`], [`intensities`])
+//!
+//! | function | unit configurations | grazing, `n·l = ±1e-7`, 0 | `l = −v` | any direction incl. zero, subnormal, huge, `±∞`, NaN |
+//! |---|---|---|---|---|
+//! | [`lambert`](crate::lambert) | `max(0, n·l)` within 4ε | continuous: a jump of at most `\|Δc\| + 8ε` between cosines `c` | — | in `[0, 1]`; NaN → 0, `+∞` → 1 |
+//! | [`lambert_two_sided`](crate::lambert_two_sided) | `\|n·l\|` within 4ε; `l = −n` → 1 | as `lambert` | — | in `[0, 1]`; NaN → 0, `±∞` → 1 |
+//! | [`ambient`](crate::ambient) | `fl(Ra·La)`, finite, `≤ La` | — | — | independent of directions |
+//! | [`diffuse`](crate::diffuse), [`diffuse_two_sided`](crate::diffuse_two_sided) | `Rd·Ld·cosine` | continuous: jump `≤ Rd·Ld·(\|Δc\| + 8ε)(1 + 2ε) + 2ε·Rd·Ld` | — | in `[0, fl(Rd·Ld)]` |
+//! | [`phong_lobe`](crate::phong_lobe), [`Phong::lobe`](crate::Phong::lobe) | `max(0, v·r)^α`; `l = v = n` → 1 for every `α` | bare formula: no cut at `n·l = 0` | 0 where `v·r < 0` | in `[0, 1]`; NaN → 0 |
+//! | [`blinn_phong_lobe`](crate::blinn_phong_lobe), [`BlinnPhong::lobe`](crate::BlinnPhong::lobe) | `max(0, n·h)^α`; `l = v = n` → 1 | bare formula | zero `h` → 0 for every `α`, 0 included | in `[0, 1]`; NaN → 0 |
+//! | [`phong_specular`](crate::phong_specular), [`blinn_phong_specular`](crate::blinn_phong_specular) | `Rs·Ls·lobe` | as the lobe | as the lobe | in `[0, fl(Rs·Ls)]` |
+//! | [`phong()`](crate::phong()), [`blinn_phong()`](crate::blinn_phong()), [`Shader::shade`](crate::Shader::shade) for all nine `D × S` | `Ia + Id + Is` | diffuse continuous; the specular cut at `n·l = 0` is a step of `Rs·Ls·lobe` there (≈ `Rs·Ls` at the grazing mirror, `≤ Rs·Ls·(\|c\| + 4ε)^α` with the viewer on `n`) | no Blinn-Phong specular | finite, `≥ 0`, `≤ Σ R·L·(1 + 4ε) + 4·tiny`; no specular where `n·l ≤ 0` or NaN; a sum beyond `MAX` saturates at `MAX` |
+//! | [`Shader::shade_directional`](crate::Shader::shade_directional), [`Shader::shade_point`](crate::Shader::shade_point) | the sum over lights | as `shade` | as `shade` | as `shade`, bounded by the sum of the lights' bounds; saturates at `MAX` |
+//!
+//! **Continuity ε.** For unit vectors the computed `n·l` is within `4ε` of the true cosine `c`
+//! of the intended directions: `1.5ε` for a three-term dot product (γ₃), `ε` for rounding the
+//! inputs to `T`, `1.5ε` for constructing them (in `f64`). Clamping is 1-Lipschitz, so two
+//! samples across `n·l = 0` differ by at most `|Δc| + 8ε`: `8ε` at the crossing itself
+//! (`f32`: 9.5e-7, `f64`: 1.8e-15).
+//!
+//! ## Exponents ([`exponents`]), for every [`Pow`](crate::Pow) tier of a clamped cosine `c`
+//!
+//! | `α` | `c = 0` or NaN | `0 < c < 1` | `c = 1` |
+//! |---|---|---|---|
+//! | 0 | 0 (no `pow(0, 0)` artefact) | 1, down to the smallest subnormal `c` | 1 |
+//! | `1e-6`, `0.5` | 0 | `c^α` in `(0, 1]` (`f32` tiny`^1e-6` ≈ 0.9999) | 1 |
+//! | 1, 10, `1e4` | 0 | `c^α` | 1 |
+//! | `1e6` | 0 | `c^α` (`f32`: `(1 − 2^-24)^1e6` ≈ 0.94) | 1 |
+//! | `1e30`, `MAX` | 0 | 0: the mirror limit, no NaN | 1 |
+//!
+//! Non-increasing in `α` and non-decreasing in `c`, exactly, for the exact tier: checked for
+//! every `f32` cosine in `[1 − 2^-10, 1]` against 363 exponents from 0 to `MAX`, and an `f64`
+//! subset.
+//!
+//! ## Validated values ([`scalars`])
+//!
+//! | constructor | `±0` | subnormal, `MIN_POSITIVE` … 1 | `1 + ulp`, `1e30`, `MAX` | negative | `±∞` | NaN |
+//! |---|---|---|---|---|---|---|
+//! | [`Reflectance::new`](crate::Reflectance::new) | `Ok` (`−0` kept) | `Ok` | `Err(ReflectanceOutOfRange)` | `Err(ReflectanceOutOfRange)` | `Err(ReflectanceOutOfRange)` | `Err(ReflectanceOutOfRange)` |
+//! | [`Intensity::new`](crate::Intensity::new) | `Ok` (`−0` → `+0`) | `Ok` | `Ok` | `Err(NegativeIntensity)` | `Err(NonFiniteIntensity)` | `Err(NonFiniteIntensity)` |
+//! | [`Exponent::new`](crate::Exponent::new) | `Ok` (`−0` → `+0`) | `Ok` | `Ok` | `Err(NegativeExponent)` | `Err(NonFiniteExponent)` | `Err(NonFiniteExponent)` |
+//! | [`Directional::new`](crate::Directional::new) (vectors) | `Err(ZeroVector)` | `Ok(unit)` | `Ok(unit)` | `Ok(unit)` | `Err(NonFiniteVector)` | `Err(NonFiniteVector)` |
+//! | [`Point::new`](crate::Point::new) (vectors) | `Ok` | `Ok` | `Ok` | `Ok` | `Err(NonFiniteVector)` | `Err(NonFiniteVector)` |
 
 use crate::math::Float;
 use crate::Vec3;

@@ -9,8 +9,9 @@ use crate::Vec3;
 /// once per light and serves every pixel ([`Shader::prepare`](crate::Shader::prepare) does so).
 ///
 /// Preconditions: `l` and `v` unit length (not checked). Degenerate input: where `l + v`
-/// vanishes (`l = −v`, the light exactly opposite the viewer) or `|l + v|²` underflows, or any
-/// component is infinite or NaN, the result is the zero vector, so `n·h = 0` and the Blinn-Phong lobe is 0
+/// vanishes (`l = −v`, the light exactly opposite the viewer), `|l + v|²` underflows below
+/// `T::MIN_POSITIVE` or overflows beyond `T::MAX` (non-unit input only), or any component is
+/// infinite or NaN, the result is the zero vector, so `n·h = 0` and the Blinn-Phong lobe is 0
 /// for every exponent; nearly opposite `l` and `v` give a unit `h` whose direction is dominated
 /// by rounding. Error: each component within 3 ulps (plus `4ε` of the larger of `|l|`, `|v|`)
 /// of the exact bisector of the given vectors, `h·l = h·v` to within a few ulps.

@@ -11,8 +11,10 @@ use crate::Vec3;
 /// [`reflect_incident`]).
 ///
 /// Preconditions: `n` unit length (not checked; `l` may have any length). Degenerate input:
-/// a zero `l` gives the zero vector; `l = n` gives `n` and `l = −n` gives `−n`; non-finite components propagate as IEEE
-/// arithmetic does. Error: each component within a few ulps of `|l|` for unit `n`.
+/// a zero `l` gives the zero vector; `l = n` gives `n` and `l = −n` gives `−n`; for unit `n`
+/// the result is finite whenever `|l| ≤ T::MAX/4`; beyond that, and for infinite or NaN
+/// components, the result is what IEEE arithmetic gives (a NaN in `l` or `n` makes `r` NaN).
+/// Error: each component within a few ulps of `|l|` for unit `n`.
 ///
 /// ```
 /// use phong::{reflect, Vec3};

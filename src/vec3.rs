@@ -68,8 +68,10 @@ impl<T: Float> Vec3<T> {
     }
 
     /// `|v|`, without overflow or underflow for any finite vector: the components are scaled by
-    /// the largest magnitude first. Within 2 ulps of the true length. Infinite components give
-    /// `∞`, NaN components give NaN.
+    /// the largest magnitude first. Within 2 ulps of the true length (in the subnormal range an
+    /// ulp is the smallest subnormal, so that is an absolute bound there); `+∞` only where the
+    /// true length exceeds `T::MAX` (components above about `T::MAX/√3`). A NaN component
+    /// gives NaN (also alongside an infinite one); otherwise an infinite component gives `+∞`.
     #[inline]
     #[must_use]
     pub fn length(self) -> T {

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Fuzz every target of fuzz/ (cargo-fuzz, libFuzzer, nightly) for a bounded time, seeded from
+# phong::edge; fails on any crash (libFuzzer exits non-zero and saves fuzz/artifacts/<target>/).
+# FUZZ_SECONDS per target (default 45); build ~1-4 min on the 2-core VM, total under ~8 min.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+export CARGO_TERM_COLOR=never
+secs="${FUZZ_SECONDS:-45}"
+start=$(date +%s)
+
+rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
+command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
+cargo fuzz --version
+
+# The seed corpus comes from the one edge-case list, written fresh on every run.
+cargo run --quiet --example fuzz_seeds
+
+nice cargo +nightly fuzz build
+built=$(date +%s)
+echo "fuzz build: $((built - start)) s"
+
+targets=$(cargo +nightly fuzz list)
+for t in $targets; do
+  log="target/fuzz-$t.log"
+  mkdir -p target
+  if ! nice cargo +nightly fuzz run "$t" "fuzz/corpus/$t" -- -max_total_time="$secs" \
+      >"$log" 2>&1; then
+    tail -n 60 "$log" >&2
+    echo "fuzz target $t crashed; artifact under fuzz/artifacts/$t/" >&2
+    exit 1
+  fi
+  printf '%-12s %s\n' "$t" "$(grep -E '^Done [0-9]+ runs' "$log" | tail -n 1)"
+done
+echo "fuzz total: $(( $(date +%s) - start )) s"
