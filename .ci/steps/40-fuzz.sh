@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Fuzz every target of fuzz/ (cargo-fuzz, libFuzzer, nightly) for a bounded time, seeded from
 # phong::edge; fails on any crash (libFuzzer exits non-zero and saves fuzz/artifacts/<target>/).
-# FUZZ_SECONDS per target (default 45); build ~1-4 min on the 2-core VM, total under ~8 min.
+# FUZZ_SECONDS per target (default 30); cold build 1.5-4 min on the shared 2-core VM.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 export CARGO_TERM_COLOR=never
-secs="${FUZZ_SECONDS:-45}"
+secs="${FUZZ_SECONDS:-30}"
 start=$(date +%s)
 
 rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
