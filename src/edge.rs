@@ -1,9 +1,72 @@
 //! The one list of edge-case inputs, reused by the crate's unit tests, its property-test
-//! strategies, its fuzz seed corpus and the test kit.
+//! strategies, its fuzz seed corpus (`examples/fuzz_seeds.rs` writes it) and the test kit; and
+//! the table of what every public function gives on every class.
 //!
 //! Every list is a function of the float type, so `f32` and `f64` get the same classes at their
-//! own limits. The classes are documented on each function; the outcome of every public
-//! function on every class is in the crate's README ("Edge cases").
+//! own limits. `ε` is `T::EPSILON`, "tiny" the smallest subnormal. Each row below is checked by
+//! `tests/edge_cases.rs` for `f32` and `f64`, and by the fuzz targets under `fuzz/`.
+//!
+//! **NaN and infinity policy.** Every cosine is clamped to `[0, 1]` with NaN → 0 (and `+∞` → 1,
+//! `−∞` → 0, see [`Float::clamp01`]), so every energy term is finite and in `[0, R·L]` even for
+//! NaN or infinite *directions*; NaN or infinite *values* (reflectances, intensities, exponents)
+//! cannot reach evaluation, the constructors reject them. Direction functions give the IEEE
+//! result except where a row says otherwise: [`halfway`](crate::halfway) gives the zero vector,
+//! [`Vec3::try_normalize`] an `Err`, [`Point::l_at`](crate::Point::l_at) the zero vector.
+//!
+//! ## Directions ([`vectors`], [`configs`])
+//!
+//! | function | finite input: unit, subnormal, `1e±30`, `±MAX` | zero vector | `±∞` component | NaN component |
+//! |---|---|---|---|---|
+//! | [`Vec3::length`] | within 2 ulps (absolute, 2·tiny, in the subnormal range); `+∞` only if the true length exceeds `MAX` | 0 | `+∞` | NaN |
+//! | [`Vec3::try_normalize`], [`Vec3::normalize_or`] | `Ok`: unit within 2 ulps, same direction, independent of scale (`2^k·u` gives the same bits) | `Err(ZeroVector)` / fallback | `Err(NonFiniteVector)` / fallback | `Err(NonFiniteVector)` / fallback |
+//! | [`Vec3::dot`], [`Vec3::length_squared`] | IEEE: `∞` beyond `√MAX`, 0 below `√MIN_POSITIVE` | 0 | IEEE | NaN |
+//! | [`reflect`](crate::reflect)`(l, n)`, [`reflect_incident`](crate::reflect_incident)`(−l, n)` (equal bit for bit) | reflection law within 8ε for unit `n`, `l`; `l = n` → `n`, `l = −n` → `−n`; finite for unit `n` and `\|l\| ≤ MAX/4` | zero `l` → zero | IEEE | NaN |
+//! | [`halfway`](crate::halfway)`(l, v)` | unit within 5ε, bisects `l` and `v`; `l = −v` (also `l = −n, v = n`) → zero vector; `\|l + v\|²` outside `[MIN_POSITIVE, MAX]` → zero vector | zero vector | zero vector | zero vector |
+//! | [`Point::l_at`](crate::Point::l_at)`(p)` | unit, also where `position − p` overflows; `p = position` → zero vector | — | zero vector | zero vector |
+//!
+//! ## Terms and models ([`configs`], [`vectors`], [`reflectances`], [`intensities`])
+//!
+//! | function | unit configurations | grazing, `n·l = ±1e-7`, 0 | `l = −v` | any direction incl. zero, subnormal, huge, `±∞`, NaN |
+//! |---|---|---|---|---|
+//! | [`lambert`](crate::lambert) | `max(0, n·l)` within 4ε | continuous: a jump of at most `\|Δc\| + 8ε` between cosines `c` | — | in `[0, 1]`; NaN → 0, `+∞` → 1 |
+//! | [`lambert_two_sided`](crate::lambert_two_sided) | `\|n·l\|` within 4ε; `l = −n` → 1 | as `lambert` | — | in `[0, 1]`; NaN → 0, `±∞` → 1 |
+//! | [`ambient`](crate::ambient) | `fl(Ra·La)`, finite, `≤ La` | — | — | independent of directions |
+//! | [`diffuse`](crate::diffuse), [`diffuse_two_sided`](crate::diffuse_two_sided) | `Rd·Ld·cosine` | continuous: jump `≤ Rd·Ld·(\|Δc\| + 8ε)(1 + 2ε) + 2ε·Rd·Ld` | — | in `[0, fl(Rd·Ld)]` |
+//! | [`phong_lobe`](crate::phong_lobe), [`Phong::lobe`](crate::Phong::lobe) | `max(0, v·r)^α`; `l = v = n` → 1 for every `α` | bare formula: no cut at `n·l = 0` | 0 where `v·r < 0` | in `[0, 1]`; NaN → 0 |
+//! | [`blinn_phong_lobe`](crate::blinn_phong_lobe), [`BlinnPhong::lobe`](crate::BlinnPhong::lobe) | `max(0, n·h)^α`; `l = v = n` → 1 | bare formula | zero `h` → 0 for every `α`, 0 included | in `[0, 1]`; NaN → 0 |
+//! | [`phong_specular`](crate::phong_specular), [`blinn_phong_specular`](crate::blinn_phong_specular) | `Rs·Ls·lobe` | as the lobe | as the lobe | in `[0, fl(Rs·Ls)]` |
+//! | [`phong()`](crate::phong()), [`blinn_phong()`](crate::blinn_phong()), [`Shader::shade`](crate::Shader::shade) for all nine `D × S` | `Ia + Id + Is` | diffuse continuous; the specular cut at `n·l = 0` is a step of `Rs·Ls·lobe` there (≈ `Rs·Ls` at the grazing mirror, `≤ Rs·Ls·(\|c\| + 4ε)^α` with the viewer on `n`) | no Blinn-Phong specular | finite, `≥ 0`, `≤ Σ R·L·(1 + 4ε) + 4·tiny`; no specular where `n·l ≤ 0` or NaN; a sum beyond `MAX` saturates at `MAX` |
+//! | [`Shader::shade_directional`](crate::Shader::shade_directional), [`Shader::shade_point`](crate::Shader::shade_point) | the sum over lights | as `shade` | as `shade` | as `shade`, bounded by the sum of the lights' bounds; saturates at `MAX` |
+//!
+//! **Continuity ε.** For unit vectors the computed `n·l` is within `4ε` of the true cosine `c`
+//! of the intended directions: `1.5ε` for a three-term dot product (γ₃), `ε` for rounding the
+//! inputs to `T`, `1.5ε` for constructing them (in `f64`). Clamping is 1-Lipschitz, so two
+//! samples across `n·l = 0` differ by at most `|Δc| + 8ε`: `8ε` at the crossing itself
+//! (`f32`: 9.5e-7, `f64`: 1.8e-15).
+//!
+//! ## Exponents ([`exponents`]), for every [`Pow`](crate::Pow) tier of a clamped cosine `c`
+//!
+//! | `α` | `c = 0` or NaN | `0 < c < 1` | `c = 1` |
+//! |---|---|---|---|
+//! | 0 | 0 (no `pow(0, 0)` artefact) | 1, down to the smallest subnormal `c` | 1 |
+//! | `1e-6`, `0.5` | 0 | `c^α` in `(0, 1]` (`f32` tiny`^1e-6` ≈ 0.9999) | 1 |
+//! | 1, 10, `1e4` | 0 | `c^α` | 1 |
+//! | `1e6` | 0 | `c^α` (`f32`: `(1 − 2^-24)^1e6` ≈ 0.94) | 1 |
+//! | `1e30`, `MAX` | 0 | 0: the mirror limit, no NaN | 1 |
+//!
+//! Non-increasing in `α` and non-decreasing in `c`, exactly, for the exact tier: checked for
+//! every `f32` cosine in `[1 − 2^-10, 1]` against 363 exponents from 0 to `MAX`, and an `f64`
+//! subset.
+//!
+//! ## Validated values ([`scalars`])
+//!
+//! | constructor | `±0` | subnormal, `MIN_POSITIVE` … 1 | `1 + ulp`, `1e30`, `MAX` | negative | `±∞` | NaN |
+//! |---|---|---|---|---|---|---|
+//! | [`Reflectance::new`](crate::Reflectance::new) | `Ok` (`−0` kept) | `Ok` | `Err(ReflectanceOutOfRange)` | `Err(ReflectanceOutOfRange)` | `Err(ReflectanceOutOfRange)` | `Err(ReflectanceOutOfRange)` |
+//! | [`Intensity::new`](crate::Intensity::new) | `Ok` (`−0` → `+0`) | `Ok` | `Ok` | `Err(NegativeIntensity)` | `Err(NonFiniteIntensity)` | `Err(NonFiniteIntensity)` |
+//! | [`Exponent::new`](crate::Exponent::new) | `Ok` (`−0` → `+0`) | `Ok` | `Ok` | `Err(NegativeExponent)` | `Err(NonFiniteExponent)` | `Err(NonFiniteExponent)` |
+//! | [`Directional::new`](crate::Directional::new) (vectors) | `Err(ZeroVector)` | `Ok(unit)` | `Ok(unit)` | `Ok(unit)` | `Err(NonFiniteVector)` | `Err(NonFiniteVector)` |
+//! | [`Point::new`](crate::Point::new) (vectors) | `Ok` | `Ok` | `Ok` | `Ok` | `Err(NonFiniteVector)` | `Err(NonFiniteVector)` |
 
 use crate::math::Float;
 use crate::Vec3;
@@ -44,10 +107,10 @@ pub fn scalars<T: Float>() -> [T; 20] {
     ]
 }
 
-/// Specular exponents at the edges of the domain: `0`, `1e-6`, `0.5`, `1`, `10`, `1e4`, `1e6`
-/// and `MAX` (all valid: finite and `≥ 0`).
+/// Specular exponents at the edges of the domain: `0`, `1e-6`, `0.5`, `1`, `10`, `1e4`, `1e6`,
+/// `1e30` and `MAX` (all valid: finite and `≥ 0`).
 #[must_use]
-pub fn exponents<T: Float>() -> [T; 8] {
+pub fn exponents<T: Float>() -> [T; 9] {
     [
         T::ZERO,
         T::from_f64(1e-6),
@@ -56,14 +119,46 @@ pub fn exponents<T: Float>() -> [T; 8] {
         T::from_f64(10.0),
         T::from_f64(1e4),
         T::from_f64(1e6),
+        T::from_f64(1e30),
+        T::MAX,
+    ]
+}
+
+/// Valid reflectance channels at the edges of `[0, 1]`: `0`, the smallest subnormal, the
+/// smallest normal, `1e-30`, `0.5`, `1 − ulp` and `1`.
+#[must_use]
+pub fn reflectances<T: Float>() -> [T; 7] {
+    [
+        T::ZERO,
+        T::MIN_POSITIVE * T::EPSILON,
+        T::MIN_POSITIVE,
+        T::from_f64(1e-30),
+        T::HALF,
+        T::ONE - T::EPSILON * T::HALF,
+        T::ONE,
+    ]
+}
+
+/// Valid light-intensity channels at the edges of "finite and `≥ 0`": `0`, the smallest
+/// subnormal, `1`, `1e30`, `MAX / 4` and `MAX` (where a full model's sum `Ia + Id + Is` would
+/// overflow).
+#[must_use]
+pub fn intensities<T: Float>() -> [T; 6] {
+    [
+        T::ZERO,
+        T::MIN_POSITIVE * T::EPSILON,
+        T::ONE,
+        T::from_f64(1e30),
+        T::MAX * T::HALF * T::HALF,
         T::MAX,
     ]
 }
 
 /// Vectors of extreme magnitude and with special components: zero, subnormal, tiny, huge,
-/// `MAX`, infinite and NaN components, next to the three unit axes.
+/// `MAX`, mixed subnormal and mixed huge-and-tiny components, one just short of unit length,
+/// infinite and NaN components, next to the three unit axes.
 #[must_use]
-pub fn vectors<T: Float>() -> [Vec3<T>; 14] {
+pub fn vectors<T: Float>() -> [Vec3<T>; 18] {
     let tiny = T::MIN_POSITIVE * T::EPSILON;
     [
         Vec3::ZERO,
@@ -77,6 +172,10 @@ pub fn vectors<T: Float>() -> [Vec3<T>; 14] {
         Vec3::new(T::from_f64(1e30), T::ZERO, T::from_f64(1e30)),
         Vec3::splat(T::MAX),
         Vec3::new(-T::MAX, T::MAX, T::ONE),
+        Vec3::new(tiny, -tiny, tiny * T::from_f64(3.0)),
+        Vec3::new(T::MIN_POSITIVE - tiny, T::ZERO, -(T::MIN_POSITIVE - tiny)),
+        Vec3::new(T::from_f64(1e30), T::from_f64(1e-30), tiny),
+        Vec3::new(T::ONE - T::EPSILON * T::HALF, T::ZERO, T::ZERO),
         Vec3::new(T::INFINITY, T::ZERO, T::ZERO),
         Vec3::new(T::ONE, T::NAN, T::ZERO),
         Vec3::new(T::INFINITY, -T::INFINITY, T::NAN),
@@ -99,9 +198,12 @@ pub struct Config<T> {
 
 /// Unit-vector configurations at the edges of the model: `l = v = n`, `l = −v`, `l = −n`,
 /// grazing light with `n·l = ±1e-7` and `n·l = 0`, the exact mirror configuration, near-mirror
-/// configurations one angle-ulp off, and viewer below the surface.
+/// configurations one angle-ulp off, viewer below the surface, the grazing mirror
+/// configuration (light and viewer both at `n·l = n·v = 1e-7`, on opposite sides: the bare lobes
+/// are 1 there, so the full models' cut at `n·l = 0` is a step), `l = v` at grazing, and
+/// `v = −n`.
 #[must_use]
-pub fn configs<T: Float>() -> [Config<T>; 10] {
+pub fn configs<T: Float>() -> [Config<T>; 13] {
     let n = Vec3::Z;
     let graze = |c: f64| Vec3::new(T::from_f64((1.0 - c * c).sqrt()), T::ZERO, T::from_f64(c));
     let (s, c) = (T::from_f64(0.6), T::from_f64(0.8));
@@ -113,6 +215,7 @@ pub fn configs<T: Float>() -> [Config<T>; 10] {
         let x = (T::ONE - z * z).sqrt();
         Vec3::new(x * T::from_f64(sign), T::ZERO, z)
     };
+    let mirror_of = |u: Vec3<T>| Vec3::new(-u.x, -u.y, u.z);
     let cfg = |n, l, v, name| Config { n, l, v, name };
     [
         cfg(n, n, n, "l = v = n"),
@@ -130,6 +233,14 @@ pub fn configs<T: Float>() -> [Config<T>; 10] {
         ),
         cfg(n, near(1.0), n, "light one angle-ulp from n, viewer on n"),
         cfg(n, l, Vec3::new(T::ZERO, s, -c), "viewer below the surface"),
+        cfg(
+            n,
+            graze(1e-7),
+            mirror_of(graze(1e-7)),
+            "grazing mirror, n.l = n.v = 1e-7",
+        ),
+        cfg(n, graze(1e-7), graze(1e-7), "l = v at grazing"),
+        cfg(n, n, -n, "v = -n"),
     ]
 }
 
@@ -164,5 +275,21 @@ mod tests {
         assert!((g.n.dot(g.l) - 1e-7).abs() < 1e-12);
         let g = configs::<f32>()[4];
         assert!((g.n.dot(g.l) + 1e-7).abs() < 1e-12);
+        let g = configs::<f64>()[10];
+        assert!((g.n.dot(g.v) - 1e-7).abs() < 1e-15 && (g.l.dot(g.v) + 1.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn value_lists_are_valid() {
+        for r in reflectances::<f32>() {
+            assert!(crate::Reflectance::new([r; 3]).is_ok(), "{r}");
+        }
+        for i in intensities::<f64>() {
+            assert!(crate::Intensity::new([i; 3]).is_ok(), "{i}");
+        }
+        for a in exponents::<f32>() {
+            assert!(crate::Exponent::new(a).is_ok(), "{a}");
+        }
+        assert_eq!(reflectances::<f32>()[5].to_bits(), 1.0f32.to_bits() - 1);
     }
 }

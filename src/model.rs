@@ -26,8 +26,16 @@ use core::marker::PhantomData;
 ///
 /// Preconditions: `n` and the directions in the [`Incidence`] unit length (not checked).
 /// Total: for every input the result is finite, non-negative and at most
-/// `Ra·La + Rd·Ld + Rs·Ls` per channel and light (the cosines are clamped to `[0, 1]`); a sum
-/// that would overflow (intensities near `T::MAX`) saturates at `T::MAX`.
+/// `Ra·La + Rd·Ld + Rs·Ls` per channel and light (the cosines are clamped to `[0, 1]`). A sum
+/// that would exceed `T::MAX` (valid intensities near `T::MAX`, or many bright lights)
+/// saturates at `T::MAX` instead of overflowing to `∞`.
+///
+/// Degenerate input: `n·l ≤ 0` or NaN (light below the surface, NaN or infinite directions)
+/// gives `Ia` plus, for [`TwoSided`](crate::TwoSided), `Rd·Ld·|n·l|`; `l = −v` gives no
+/// Blinn-Phong specular (zero `h`); at grazing the diffuse part is continuous, while the
+/// specular cut at `n·l = 0` is a step of height `Rs·Ls·S(n, l, v)^α` (the bare lobe there,
+/// which is 0 unless the viewer is near the grazing mirror direction); `α = 0` gives `Rs·Ls`
+/// wherever `n·l > 0` and the lobe's cosine is positive.
 ///
 /// ```
 /// use phong::{BlinnPhong, Clamped, Light, Material, Shader, Vec3};
@@ -117,11 +125,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     }
 }
 
-/// Limits each channel to `T::MAX`: a sum of valid (finite) terms near `T::MAX` overflows to
-/// `∞`, and evaluation returns finite energy for finite input. A select per channel.
+/// Limits each channel of a sum of finite non-negative terms to `T::MAX` (an overflow to `+∞`
+/// becomes `T::MAX`); a select per channel, so batch loops still vectorise.
 #[inline]
-fn saturate<T: Float>(c: Rgb<T>) -> Rgb<T> {
-    c.map(|x| if x > T::MAX { T::MAX } else { x })
+fn saturate<T: Float>(i: Rgb<T>) -> Rgb<T> {
+    i.map(|c| if c <= T::MAX { c } else { T::MAX })
 }
 
 /// The full Phong model for one light, clamped diffuse, exact tier:
