@@ -44,9 +44,12 @@
 #![warn(missing_docs)]
 
 mod ambient;
+pub mod batch;
 mod blinn_phong;
 pub mod edge;
 mod error;
+#[cfg(any(feature = "mint", feature = "bytemuck"))]
+mod features;
 mod halfway;
 pub mod invariants;
 mod lambert;

@@ -15,6 +15,7 @@ use crate::triple::triple;
 /// assert_eq!(c * Rgb::splat(2.0), Rgb::new(2.0, 1.0, 0.5));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "bytemuck", derive(bytemuck::AnyBitPattern))]
 #[repr(C)]
 pub struct Rgb<T> {
     /// Red.

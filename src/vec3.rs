@@ -16,6 +16,7 @@ use crate::Error;
 /// assert!((n.dot(l) - 0.8).abs() < 1e-7);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "bytemuck", derive(bytemuck::AnyBitPattern))]
 #[repr(C)]
 pub struct Vec3<T> {
     /// The x component.

@@ -1,0 +1,426 @@
+//! Batch entry points: a [`Shader`] over slices of normals (and positions, for point lights),
+//! in array-of-structs and struct-of-arrays forms.
+//!
+//! Each entry point evaluates exactly what [`Shader::shade_directional`] or
+//! [`Shader::shade_point`] evaluates for every element, in the same order, so the results are
+//! bit-equal to the scalar loop. The loops are written for the compiler's auto-vectoriser: the
+//! lights are the outer loop (each directional light's [`Incidence`](crate::Incidence) is
+//! prepared once per call, outside the per-pixel loop), the per-pixel body is straight-line code
+//! with selects instead of branches, and there is no early exit. On the default x86-64 target
+//! (SSE2) the ambient-only and Lambert-only struct-of-arrays loops compile to packed
+//! `mulps`/`addps`/`maxps`; the exact tier's `pow` is a scalar `libm` call, so loops with a
+//! specular term at that tier stay scalar in it.
+//!
+//! **Totality.** Slices of different lengths are not an error: every entry point processes the
+//! first `len` elements, `len` the shortest of its input and output slices, leaves the rest of
+//! the output untouched, and returns `len`. No entry point panics. With no lights the output is
+//! black (a scene's ambient light is part of its lights, see [`Shader`]).
+
+use crate::lambert::Diffuse;
+use crate::math::Float;
+use crate::specular::Specular;
+use crate::{Directional, Material, Point, Rgb, Shader, Vec3};
+
+/// Struct-of-arrays input: one slice per component (normals, or surface positions).
+///
+/// The element `i` is `Vec3::new(x[i], y[i], z[i])`; slices of different lengths are used up to
+/// the shortest.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Components<'a, T> {
+    /// The x components.
+    pub x: &'a [T],
+    /// The y components.
+    pub y: &'a [T],
+    /// The z components.
+    pub z: &'a [T],
+}
+
+impl<'a, T> Components<'a, T> {
+    /// The three component slices.
+    #[inline]
+    #[must_use]
+    pub const fn new(x: &'a [T], y: &'a [T], z: &'a [T]) -> Self {
+        Self { x, y, z }
+    }
+
+    /// The shortest of the three lengths.
+    #[inline]
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.x.len().min(self.y.len()).min(self.z.len())
+    }
+
+    /// Whether [`Components::len`] is 0.
+    #[inline]
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// Struct-of-arrays output: one slice per colour channel.
+///
+/// The element `i` is `Rgb::new(r[i], g[i], b[i])`; slices of different lengths are written up
+/// to the shortest.
+#[derive(Debug, PartialEq)]
+pub struct Channels<'a, T> {
+    /// The red channel.
+    pub r: &'a mut [T],
+    /// The green channel.
+    pub g: &'a mut [T],
+    /// The blue channel.
+    pub b: &'a mut [T],
+}
+
+impl<'a, T> Channels<'a, T> {
+    /// The three channel slices.
+    #[inline]
+    #[must_use]
+    pub fn new(r: &'a mut [T], g: &'a mut [T], b: &'a mut [T]) -> Self {
+        Self { r, g, b }
+    }
+
+    /// The shortest of the three lengths.
+    #[inline]
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.r.len().min(self.g.len()).min(self.b.len())
+    }
+
+    /// Whether [`Channels::len`] is 0.
+    #[inline]
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl<D: Diffuse, S: Specular> Shader<D, S> {
+    /// [`Shader::shade_directional`] for every normal: `out[i]` is the sum over `lights` seen
+    /// from the fixed unit viewer `v`, at unit normal `normals[i]`.
+    ///
+    /// Each light's geometry (its halfway vector, if `S` reads it) is prepared once per call,
+    /// so the per-pixel loop has no square root. Processes `len = min(normals.len(),
+    /// out.len())` elements, leaves the rest of `out` untouched, and returns `len`; never
+    /// panics. Bit-equal to calling [`Shader::shade_directional`] per normal.
+    ///
+    /// ```
+    /// use phong::{Clamped, Directional, Light, Material, NoSpecular, Rgb, Shader, Vec3};
+    /// type Matte = Shader<Clamped, NoSpecular>;
+    /// let m = Material::<f32>::new([0.0; 3], [1.0; 3], [0.0; 3], 1.0)?;
+    /// let sun = Directional::new(Light::white(1.0)?, [0.0, 0.0, 1.0])?;
+    /// let normals = [Vec3::Z, Vec3::X, -Vec3::Z];
+    /// let mut out = [Rgb::BLACK; 2]; // shorter than `normals`: the third is not shaded
+    /// assert_eq!(Matte::shade_directional_slice(&m, &[sun], Vec3::Z, &normals, &mut out), 2);
+    /// assert_eq!(out, [Rgb::WHITE, Rgb::BLACK]);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_directional_slice<T: Float>(
+        m: &Material<T>,
+        lights: &[Directional<T>],
+        v: Vec3<T>,
+        normals: &[Vec3<T>],
+        out: &mut [Rgb<T>],
+    ) -> usize {
+        let len = normals.len().min(out.len());
+        let (normals, out) = (&normals[..len], &mut out[..len]);
+        out.fill(Rgb::BLACK);
+        for d in lights {
+            let inc = Self::prepare(d.l(), v);
+            for (o, &n) in out.iter_mut().zip(normals) {
+                *o = *o + Self::shade(m, &d.light, &inc, n);
+            }
+        }
+        len
+    }
+
+    /// [`Shader::shade_directional_slice`] in struct-of-arrays form: normal `i` is
+    /// `(normals.x[i], normals.y[i], normals.z[i])`, its colour goes to `(out.r[i], out.g[i],
+    /// out.b[i])`.
+    ///
+    /// Processes `len`, the shortest of the six slices, leaves the rest of `out` untouched and
+    /// returns `len`; never panics. Bit-equal to [`Shader::shade_directional`] per normal.
+    /// This is the form that vectorises best.
+    ///
+    /// ```
+    /// use phong::batch::{Channels, Components};
+    /// use phong::{Directional, Light, Material, NoDiffuse, NoSpecular, Shader, Vec3};
+    /// type Ambient = Shader<NoDiffuse, NoSpecular>;
+    /// let m = Material::<f32>::new([0.5; 3], [1.0; 3], [0.0; 3], 1.0)?;
+    /// let sky = Directional::new(Light::new([0.5; 3], [0.0; 3], [0.0; 3])?, [0.0, 0.0, 1.0])?;
+    /// let (x, y, z) = ([0.0f32; 4], [0.0f32; 4], [1.0f32; 4]);
+    /// let (mut r, mut g, mut b) = ([0.0f32; 4], [0.0f32; 4], [0.0f32; 4]);
+    /// let out = Channels::new(&mut r, &mut g, &mut b);
+    /// let len = Ambient::shade_directional_soa(&m, &[sky], Vec3::Z, Components::new(&x, &y, &z), out);
+    /// assert_eq!((len, r), (4, [0.25; 4]));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_directional_soa<T: Float>(
+        m: &Material<T>,
+        lights: &[Directional<T>],
+        v: Vec3<T>,
+        normals: Components<'_, T>,
+        out: Channels<'_, T>,
+    ) -> usize {
+        let len = normals.len().min(out.len());
+        // Re-sliced to one length, so the indexing below has no bounds checks left.
+        let (nx, ny, nz) = (&normals.x[..len], &normals.y[..len], &normals.z[..len]);
+        let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
+        r.fill(T::ZERO);
+        g.fill(T::ZERO);
+        b.fill(T::ZERO);
+        for d in lights {
+            let inc = Self::prepare(d.l(), v);
+            for i in 0..len {
+                let c = Self::shade(m, &d.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
+                r[i] += c.r;
+                g[i] += c.g;
+                b[i] += c.b;
+            }
+        }
+        len
+    }
+
+    /// [`Shader::shade_point`] for every surface point: `out[i]` is the sum over the point
+    /// `lights` at position `positions[i]` with unit normal `normals[i]`, seen from the unit
+    /// direction `v` (a distant viewer, the same for every point).
+    ///
+    /// Each light's `l` (and `h`, if `S` reads it) is computed per point, as in
+    /// [`Shader::shade_point`]. Processes `len = min(positions.len(), normals.len(),
+    /// out.len())`, leaves the rest of `out` untouched and returns `len`; never panics.
+    /// Bit-equal to [`Shader::shade_point`] per point.
+    ///
+    /// ```
+    /// use phong::{Clamped, Light, Material, NoSpecular, Point, Rgb, Shader, Vec3};
+    /// type Matte = Shader<Clamped, NoSpecular>;
+    /// let m = Material::<f64>::new([0.0; 3], [1.0; 3], [0.0; 3], 1.0)?;
+    /// let bulb = Point::new(Light::white(1.0)?, [0.0, 0.0, 2.0])?;
+    /// let p = [Vec3::ZERO, Vec3::new(0.0, 0.0, 2.0)]; // the second is the light's own position
+    /// let mut out = [Rgb::BLACK; 2];
+    /// Matte::shade_point_slice(&m, &[bulb], Vec3::Z, &p, &[Vec3::Z; 2], &mut out);
+    /// assert_eq!(out, [Rgb::WHITE, Rgb::BLACK]);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_point_slice<T: Float>(
+        m: &Material<T>,
+        lights: &[Point<T>],
+        v: Vec3<T>,
+        positions: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        out: &mut [Rgb<T>],
+    ) -> usize {
+        let len = positions.len().min(normals.len()).min(out.len());
+        let (positions, normals, out) = (&positions[..len], &normals[..len], &mut out[..len]);
+        out.fill(Rgb::BLACK);
+        for pl in lights {
+            for ((o, &p), &n) in out.iter_mut().zip(positions).zip(normals) {
+                let inc = Self::prepare(pl.l_at(p), v);
+                *o = *o + Self::shade(m, &pl.light, &inc, n);
+            }
+        }
+        len
+    }
+
+    /// [`Shader::shade_point_slice`] in struct-of-arrays form.
+    ///
+    /// Processes `len`, the shortest of the nine slices, leaves the rest of `out` untouched and
+    /// returns `len`; never panics. Bit-equal to [`Shader::shade_point`] per point.
+    pub fn shade_point_soa<T: Float>(
+        m: &Material<T>,
+        lights: &[Point<T>],
+        v: Vec3<T>,
+        positions: Components<'_, T>,
+        normals: Components<'_, T>,
+        out: Channels<'_, T>,
+    ) -> usize {
+        let len = positions.len().min(normals.len()).min(out.len());
+        let (px, py, pz) = (&positions.x[..len], &positions.y[..len], &positions.z[..len]);
+        let (nx, ny, nz) = (&normals.x[..len], &normals.y[..len], &normals.z[..len]);
+        let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
+        r.fill(T::ZERO);
+        g.fill(T::ZERO);
+        b.fill(T::ZERO);
+        for pl in lights {
+            for i in 0..len {
+                let inc = Self::prepare(pl.l_at(Vec3::new(px[i], py[i], pz[i])), v);
+                let c = Self::shade(m, &pl.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
+                r[i] += c.r;
+                g[i] += c.g;
+                b[i] += c.b;
+            }
+        }
+        len
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{
+        edge, invariants, BlinnPhong, Clamped, Exact, Light, NoDiffuse, NoSpecular, Phong,
+        TwoSided,
+    };
+
+    /// Normals: a ring of unit vectors over the whole sphere (both hemispheres, so every branch
+    /// of the clamps is taken), then the edge-case vectors and the edge configurations' `l`.
+    fn normals<T: Float>() -> [Vec3<T>; 64] {
+        let mut out = [Vec3::ZERO; 64];
+        for (i, o) in out.iter_mut().enumerate().take(40) {
+            let (t, p) = (i as f64 * 0.7, i as f64 * 0.31);
+            let u = Vec3::new(t.cos() * p.sin(), t.sin() * p.sin(), p.cos());
+            *o = Vec3::new(T::from_f64(u.x), T::from_f64(u.y), T::from_f64(u.z));
+        }
+        for (o, e) in out[40..].iter_mut().zip(edge::vectors()) {
+            *o = e;
+        }
+        for (o, c) in out[54..].iter_mut().zip(edge::configs()) {
+            *o = c.l;
+        }
+        out
+    }
+
+    fn scene<T: Float>() -> (Material<T>, [Directional<T>; 3], [Point<T>; 3]) {
+        let f = T::from_f64;
+        let m = Material::new([f(0.1); 3], [0.7, 0.4, 0.2].map(f), [f(0.5); 3], f(40.0)).unwrap();
+        let light = |a: f64, d: f64| Light::new([f(a); 3], [f(d); 3], [f(d); 3]).unwrap();
+        let dir = |li, l: [f64; 3]| Directional::new(li, l.map(f)).unwrap();
+        let pt = |li, p: [f64; 3]| Point::new(li, p.map(f)).unwrap();
+        (
+            m,
+            [
+                dir(light(0.2, 1.0), [0.0, 0.3, 1.0]),
+                dir(light(0.0, 0.5), [-1.0, 0.2, -0.1]),
+                dir(light(0.1, 2.0), [0.6, -0.6, 0.5]),
+            ],
+            [
+                pt(light(0.2, 1.0), [0.0, 0.0, 3.0]),
+                pt(light(0.0, 0.5), [-2.0, 1.0, 0.5]),
+                // On one of the positions below: that point gets only the ambient part.
+                pt(light(0.1, 2.0), [0.0, 0.0, 0.0]),
+            ],
+        )
+    }
+
+    fn bits<T: Float>(c: Rgb<T>) -> [u64; 3] {
+        c.to_array().map(Float::to_bits_u64)
+    }
+
+    /// Every batch form equals the scalar `shade_directional` / `shade_point` bit for bit, for
+    /// 0, 1 and 3 lights, and the outputs are valid energies.
+    fn batch_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
+        let (m, dirs, points) = scene::<T>();
+        let ns = normals::<T>();
+        let v = Vec3::new(T::ZERO, T::from_f64(0.6), T::from_f64(0.8));
+        // Positions: points on a plane, one of them at the third light.
+        let ps = core::array::from_fn::<_, 64, _>(|i| {
+            let f = |x: usize| T::from_f64(x as f64 * 0.25 - 1.0);
+            Vec3::new(f(i % 8), f(i / 8), T::ZERO)
+        });
+        let split = |a: &[Vec3<T>; 64]| {
+            (a.map(|u| u.x), a.map(|u| u.y), a.map(|u| u.z))
+        };
+        let (nx, ny, nz) = split(&ns);
+        let (px, py, pz) = split(&ps);
+        for k in [0, 1, 3] {
+            let mut aos = [Rgb::splat(T::NAN); 64];
+            let (mut r, mut g, mut b) = ([T::NAN; 64], [T::NAN; 64], [T::NAN; 64]);
+            let n = Shader::<D, S>::shade_directional_slice(&m, &dirs[..k], v, &ns, &mut aos);
+            let n2 = Shader::<D, S>::shade_directional_soa(
+                &m,
+                &dirs[..k],
+                v,
+                Components::new(&nx, &ny, &nz),
+                Channels::new(&mut r, &mut g, &mut b),
+            );
+            assert_eq!((n, n2), (64, 64));
+            for i in 0..64 {
+                let want = Shader::<D, S>::shade_directional(&m, &dirs[..k], ns[i], v);
+                assert_eq!(bits(aos[i]), bits(want), "AoS directional, {k} lights, {i}");
+                assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
+                invariants::energy_is_valid(want).unwrap();
+            }
+            let n = Shader::<D, S>::shade_point_slice(&m, &points[..k], v, &ps, &ns, &mut aos);
+            let n2 = Shader::<D, S>::shade_point_soa(
+                &m,
+                &points[..k],
+                v,
+                Components::new(&px, &py, &pz),
+                Components::new(&nx, &ny, &nz),
+                Channels::new(&mut r, &mut g, &mut b),
+            );
+            assert_eq!((n, n2), (64, 64));
+            for i in 0..64 {
+                let want = Shader::<D, S>::shade_point(&m, &points[..k], ps[i], ns[i], v);
+                assert_eq!(bits(aos[i]), bits(want), "AoS point, {k} lights, {i}");
+                assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
+                invariants::energy_is_valid(want).unwrap();
+            }
+        }
+    }
+
+    /// The compositions under test: one list.
+    macro_rules! for_each_composition {
+        ($check:ident) => {
+            $check::<NoDiffuse, NoSpecular>();
+            $check::<Clamped, NoSpecular>();
+            $check::<TwoSided, NoSpecular>();
+            $check::<Clamped, Phong<Exact>>();
+            $check::<Clamped, BlinnPhong<Exact>>();
+            $check::<TwoSided, BlinnPhong<Exact>>();
+            $check::<NoDiffuse, BlinnPhong<Exact>>();
+        };
+    }
+
+    #[test]
+    fn batch_is_bit_equal_to_scalar_f32() {
+        fn check<D: Diffuse, S: Specular>() {
+            batch_equals_scalar::<D, S, f32>();
+        }
+        for_each_composition!(check);
+    }
+
+    #[test]
+    fn batch_is_bit_equal_to_scalar_f64() {
+        fn check<D: Diffuse, S: Specular>() {
+            batch_equals_scalar::<D, S, f64>();
+        }
+        for_each_composition!(check);
+    }
+
+    /// Mismatched lengths: the shortest common length is processed, the rest of the output is
+    /// left as it was, and nothing panics.
+    #[test]
+    fn mismatched_lengths_use_the_shortest() {
+        type M = Shader<Clamped, BlinnPhong>;
+        let (m, dirs, points) = scene::<f32>();
+        let ns = normals::<f32>();
+        let sentinel = Rgb::splat(-1.0f32);
+        let mut out = [sentinel; 10];
+        assert_eq!(M::shade_directional_slice(&m, &dirs, Vec3::Z, &ns[..7], &mut out), 7);
+        assert!(out[..7].iter().all(|c| c.min_channel() >= 0.0));
+        assert!(out[7..].iter().all(|&c| c == sentinel));
+        assert_eq!(M::shade_point_slice(&m, &points, Vec3::Z, &ns[..3], &ns, &mut out), 3);
+        assert_eq!(M::shade_directional_slice(&m, &dirs, Vec3::Z, &ns, &mut []), 0);
+
+        let (x, y, z) = ([0.0f32; 5], [0.0f32; 4], [1.0f32; 6]);
+        let (mut r, mut g, mut b) = ([-1.0f32; 6], [-1.0f32; 6], [-1.0f32; 3]);
+        let n = M::shade_directional_soa(
+            &m,
+            &dirs,
+            Vec3::Z,
+            Components::new(&x, &y, &z),
+            Channels::new(&mut r, &mut g, &mut b),
+        );
+        assert_eq!(n, 3);
+        assert!(r[..3].iter().all(|&c| c >= 0.0) && r[3..] == [-1.0; 3]);
+        let n = M::shade_point_soa(
+            &m,
+            &points,
+            Vec3::Z,
+            Components::new(&x, &y, &[]),
+            Components::new(&x, &y, &z),
+            Channels::new(&mut r, &mut g, &mut b),
+        );
+        assert_eq!(n, 0);
+    }
+}
