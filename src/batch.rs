@@ -3,9 +3,11 @@
 //!
 //! Each entry point evaluates exactly what [`Shader::shade_directional`] or
 //! [`Shader::shade_point`] evaluates for every element, in the same order, so the results are
-//! bit-equal to the scalar loop. The loops are written for the compiler's auto-vectoriser: the
-//! lights are the outer loop (each directional light's [`Incidence`](crate::Incidence) is
-//! prepared once per call, outside the per-pixel loop), the per-pixel body is straight-line code
+//! bit-equal to the scalar loop. The loops are written for the compiler's auto-vectoriser: for
+//! directional lights the lights are the outer loop (each light's
+//! [`Incidence`](crate::Incidence) is prepared once per call, outside the per-pixel loop; the
+//! first light writes the output, the others add to it), for point lights the pixels are (their
+//! `l` and `h` are per pixel anyway); the per-pixel body is straight-line code
 //! with selects instead of branches, and there is no early exit. On the default x86-64 target
 //! (SSE2) the ambient-only and Lambert-only struct-of-arrays loops compile to packed
 //! `mulps`/`addps`/`maxps`; the exact tier's `pow` is a scalar `libm` call, so loops with a
@@ -124,8 +126,17 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     ) -> usize {
         let len = normals.len().min(out.len());
         let (normals, out) = (&normals[..len], &mut out[..len]);
-        out.fill(Rgb::BLACK);
-        for d in lights {
+        // The first light writes, the others add: one pass over `out` per light, and the same
+        // additions as the scalar fold (`BLACK + I₀ + I₁ + …`).
+        let Some((first, rest)) = lights.split_first() else {
+            out.fill(Rgb::BLACK);
+            return len;
+        };
+        let inc = Self::prepare(first.l(), v);
+        for (o, &n) in out.iter_mut().zip(normals) {
+            *o = Rgb::BLACK + Self::shade(m, &first.light, &inc, n);
+        }
+        for d in rest {
             let inc = Self::prepare(d.l(), v);
             for (o, &n) in out.iter_mut().zip(normals) {
                 *o = *o + Self::shade(m, &d.light, &inc, n);
@@ -166,10 +177,20 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         // Re-sliced to one length, so the indexing below has no bounds checks left.
         let (nx, ny, nz) = (&normals.x[..len], &normals.y[..len], &normals.z[..len]);
         let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
-        r.fill(T::ZERO);
-        g.fill(T::ZERO);
-        b.fill(T::ZERO);
-        for d in lights {
+        let Some((first, rest)) = lights.split_first() else {
+            r.fill(T::ZERO);
+            g.fill(T::ZERO);
+            b.fill(T::ZERO);
+            return len;
+        };
+        let inc = Self::prepare(first.l(), v);
+        for i in 0..len {
+            let c = Self::shade(m, &first.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
+            r[i] = T::ZERO + c.r;
+            g[i] = T::ZERO + c.g;
+            b[i] = T::ZERO + c.b;
+        }
+        for d in rest {
             let inc = Self::prepare(d.l(), v);
             for i in 0..len {
                 let c = Self::shade(m, &d.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
@@ -211,12 +232,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     ) -> usize {
         let len = positions.len().min(normals.len()).min(out.len());
         let (positions, normals, out) = (&positions[..len], &normals[..len], &mut out[..len]);
-        out.fill(Rgb::BLACK);
-        for pl in lights {
-            for ((o, &p), &n) in out.iter_mut().zip(positions).zip(normals) {
-                let inc = Self::prepare(pl.l_at(p), v);
-                *o = *o + Self::shade(m, &pl.light, &inc, n);
-            }
+        // Pixel-outer: `l` and `h` are per pixel anyway, and `out` is written once.
+        for ((o, &p), &n) in out.iter_mut().zip(positions).zip(normals) {
+            *o = Self::point_sum(m, lights, p, n, v);
         }
         len
     }
@@ -234,22 +252,39 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         out: Channels<'_, T>,
     ) -> usize {
         let len = positions.len().min(normals.len()).min(out.len());
-        let (px, py, pz) = (&positions.x[..len], &positions.y[..len], &positions.z[..len]);
+        let (px, py, pz) = (
+            &positions.x[..len],
+            &positions.y[..len],
+            &positions.z[..len],
+        );
         let (nx, ny, nz) = (&normals.x[..len], &normals.y[..len], &normals.z[..len]);
         let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
-        r.fill(T::ZERO);
-        g.fill(T::ZERO);
-        b.fill(T::ZERO);
-        for pl in lights {
-            for i in 0..len {
-                let inc = Self::prepare(pl.l_at(Vec3::new(px[i], py[i], pz[i])), v);
-                let c = Self::shade(m, &pl.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
-                r[i] += c.r;
-                g[i] += c.g;
-                b[i] += c.b;
-            }
+        for i in 0..len {
+            let p = Vec3::new(px[i], py[i], pz[i]);
+            let c = Self::point_sum(m, lights, p, Vec3::new(nx[i], ny[i], nz[i]), v);
+            r[i] = c.r;
+            g[i] = c.g;
+            b[i] = c.b;
         }
         len
+    }
+
+    /// [`Shader::shade_point`]'s sum, the same additions in the same order, as a plain loop
+    /// (which the compiler inlines into the batch loops, where the iterator `fold` stayed a
+    /// call per pixel).
+    #[inline(always)]
+    fn point_sum<T: Float>(
+        m: &Material<T>,
+        lights: &[Point<T>],
+        p: Vec3<T>,
+        n: Vec3<T>,
+        v: Vec3<T>,
+    ) -> Rgb<T> {
+        let mut acc = Rgb::BLACK;
+        for pl in lights {
+            acc = acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n);
+        }
+        acc
     }
 }
 
@@ -257,8 +292,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 mod tests {
     use super::*;
     use crate::{
-        edge, invariants, BlinnPhong, Clamped, Exact, Light, NoDiffuse, NoSpecular, Phong,
-        TwoSided,
+        edge, invariants, BlinnPhong, Clamped, Exact, Light, NoDiffuse, NoSpecular, Phong, TwoSided,
     };
 
     /// Normals: a ring of unit vectors over the whole sphere (both hemispheres, so every branch
@@ -316,9 +350,7 @@ mod tests {
             let f = |x: usize| T::from_f64(x as f64 * 0.25 - 1.0);
             Vec3::new(f(i % 8), f(i / 8), T::ZERO)
         });
-        let split = |a: &[Vec3<T>; 64]| {
-            (a.map(|u| u.x), a.map(|u| u.y), a.map(|u| u.z))
-        };
+        let split = |a: &[Vec3<T>; 64]| (a.map(|u| u.x), a.map(|u| u.y), a.map(|u| u.z));
         let (nx, ny, nz) = split(&ns);
         let (px, py, pz) = split(&ps);
         for k in [0, 1, 3] {
@@ -396,11 +428,20 @@ mod tests {
         let ns = normals::<f32>();
         let sentinel = Rgb::splat(-1.0f32);
         let mut out = [sentinel; 10];
-        assert_eq!(M::shade_directional_slice(&m, &dirs, Vec3::Z, &ns[..7], &mut out), 7);
+        assert_eq!(
+            M::shade_directional_slice(&m, &dirs, Vec3::Z, &ns[..7], &mut out),
+            7
+        );
         assert!(out[..7].iter().all(|c| c.min_channel() >= 0.0));
         assert!(out[7..].iter().all(|&c| c == sentinel));
-        assert_eq!(M::shade_point_slice(&m, &points, Vec3::Z, &ns[..3], &ns, &mut out), 3);
-        assert_eq!(M::shade_directional_slice(&m, &dirs, Vec3::Z, &ns, &mut []), 0);
+        assert_eq!(
+            M::shade_point_slice(&m, &points, Vec3::Z, &ns[..3], &ns, &mut out),
+            3
+        );
+        assert_eq!(
+            M::shade_directional_slice(&m, &dirs, Vec3::Z, &ns, &mut []),
+            0
+        );
 
         let (x, y, z) = ([0.0f32; 5], [0.0f32; 4], [1.0f32; 6]);
         let (mut r, mut g, mut b) = ([-1.0f32; 6], [-1.0f32; 6], [-1.0f32; 3]);

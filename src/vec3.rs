@@ -129,10 +129,19 @@ impl<T: Float> Vec3<T> {
     }
 
     /// [`Vec3::try_normalize`], or `fallback` where that fails (zero or non-finite input).
+    ///
+    /// The same operations as [`Vec3::try_normalize`], so bit-equal to it where it succeeds, but
+    /// written with selects instead of early returns so that loops over it (point lights in the
+    /// [`batch`](crate::batch) entry points) can vectorise.
     #[inline]
     #[must_use]
     pub fn normalize_or(self, fallback: Self) -> Self {
-        self.try_normalize().unwrap_or(fallback)
+        let m = self.max_abs();
+        // `&` (not `&&`): evaluate both, no branch. NaN components fail `is_finite`.
+        let ok = self.is_finite() & (m > T::ZERO);
+        let u = self.map(|c| c / m);
+        let unit = u * (T::ONE / u.length_squared().sqrt());
+        unit.zip_map(fallback, |a, b| if ok { a } else { b })
     }
 }
 
@@ -197,6 +206,21 @@ mod tests {
             Err(Error::NonFiniteVector)
         );
         assert_eq!(Vec3::new(f32::NAN, 0.0, 0.0).normalize_or(Vec3::Z), Vec3::Z);
+    }
+
+    #[test]
+    fn normalize_or_matches_try_normalize() {
+        fn check<T: Float>() {
+            let fallback = Vec3::new(T::HALF, T::ZERO, T::ONE);
+            for v in crate::edge::vectors::<T>() {
+                let want = v.try_normalize().unwrap_or(fallback);
+                let got = v.normalize_or(fallback);
+                let bits = |u: Vec3<T>| u.to_array().map(Float::to_bits_u64);
+                assert_eq!(bits(got), bits(want), "{v:?}");
+            }
+        }
+        check::<f32>();
+        check::<f64>();
     }
 
     #[test]

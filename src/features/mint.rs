@@ -76,11 +76,21 @@ mod tests {
         // Includes -0, NaN and infinities: the conversion must copy, not compute.
         for v in edge::vectors::<f32>() {
             let m: mint::Vector3<f32> = v.into();
-            assert_eq!([m.x, m.y, m.z].map(f32::to_bits), v.to_array().map(f32::to_bits));
+            assert_eq!(
+                [m.x, m.y, m.z].map(f32::to_bits),
+                v.to_array().map(f32::to_bits)
+            );
             let back: Vec3<f32> = m.into();
-            assert_eq!(back.to_array().map(f32::to_bits), v.to_array().map(f32::to_bits));
+            assert_eq!(
+                back.to_array().map(f32::to_bits),
+                v.to_array().map(f32::to_bits)
+            );
         }
-        let p = mint::Point3 { x: 1.0f64, y: -2.0, z: 3.0 };
+        let p = mint::Point3 {
+            x: 1.0f64,
+            y: -2.0,
+            z: 3.0,
+        };
         assert_eq!(Vec3::from(p), Vec3::new(1.0, -2.0, 3.0));
     }
 
