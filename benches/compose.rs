@@ -7,7 +7,7 @@
 
 mod common;
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{criterion_group, criterion_main, Criterion, SamplingMode, Throughput};
 use std::time::Duration;
 
 fn compose(c: &mut Criterion) {
@@ -19,7 +19,10 @@ fn compose(c: &mut Criterion) {
             .throughput(Throughput::Elements(b.len() as u64))
             .measurement_time(Duration::from_secs(2))
             .warm_up_time(Duration::from_millis(500))
-            .sample_size(20);
+            .sample_size(20)
+            // Flat: the same iteration count per sample, so the slow (exact-tier, 1024²) cases
+            // need 20 passes, not criterion's linear 1 + 2 + … + 20.
+            .sampling_mode(SamplingMode::Flat);
         for case in common::cases() {
             for (form, f) in [
                 ("scalar", case.scalar),

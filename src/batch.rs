@@ -8,7 +8,7 @@
 //! [`Incidence`](crate::Incidence) is prepared once per call, outside the per-pixel loop; the
 //! first light writes the output, the others add to it), for point lights the pixels are (their
 //! `l` and `h` are per pixel anyway); the per-pixel body is straight-line code
-//! with selects instead of branches, and there is no early exit. On the default x86-64 target
+//! with selects instead of branches, and no loop exits early. On the default x86-64 target
 //! (SSE2) the ambient-only and Lambert-only struct-of-arrays loops compile to packed
 //! `mulps`/`addps`/`maxps`; the exact tier's `pow` is a scalar `libm` call, so loops with a
 //! specular term at that tier stay scalar in it.
@@ -139,7 +139,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         for d in rest {
             let inc = Self::prepare(d.l(), v);
             for (o, &n) in out.iter_mut().zip(normals) {
-                *o = *o + Self::shade(m, &d.light, &inc, n);
+                *o += Self::shade(m, &d.light, &inc, n);
             }
         }
         len
@@ -282,7 +282,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     ) -> Rgb<T> {
         let mut acc = Rgb::BLACK;
         for pl in lights {
-            acc = acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n);
+            acc += Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n);
         }
         acc
     }

@@ -22,7 +22,8 @@ use core::marker::PhantomData;
 /// with zero diffuse and specular intensity.
 ///
 /// A term that is absent costs no evaluation and links no code: `Shader<Clamped, NoSpecular>`
-/// evaluates no `pow` and no halfway vector.
+/// evaluates no `pow` and no halfway vector. Over slices of normals, use the
+/// [`batch`](crate::batch) entry points (`Shader::shade_directional_slice` and friends).
 ///
 /// Preconditions: `n` and the directions in the [`Incidence`] unit length (not checked).
 /// Total: for every input the result is finite, non-negative and at most
