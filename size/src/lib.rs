@@ -16,8 +16,12 @@ pub fn run<D: Diffuse, S: Specular>() {
         black_box([0.5; 3]),
         black_box(40.0),
     );
-    let sun = Light::new(black_box([0.1; 3]), black_box([1.0; 3]), black_box([1.0; 3]))
-        .and_then(|light| Directional::new(light, black_box([0.0f32, 0.6, 0.8])));
+    let sun = Light::new(
+        black_box([0.1; 3]),
+        black_box([1.0; 3]),
+        black_box([1.0; 3]),
+    )
+    .and_then(|light| Directional::new(light, black_box([0.0f32, 0.6, 0.8])));
     let (Ok(m), Ok(sun)) = (m, sun) else { return };
     let inc = Shader::<D, S>::prepare(sun.l(), black_box(Vec3::Z));
     for _ in 0..16 {
