@@ -48,10 +48,13 @@ extern crate std;
 
 pub mod albedo;
 mod ambient;
+pub mod batch;
 mod blinn_phong;
 mod conversion;
 pub mod edge;
 mod error;
+#[cfg(any(feature = "mint", feature = "bytemuck"))]
+mod features;
 mod halfway;
 pub mod invariants;
 #[cfg(feature = "proptest")]
