@@ -285,8 +285,15 @@ fn arc<const N: usize>(
 /// An orthonormal pair `(e1, e2)` perpendicular to unit `axis`, with `e1` in the plane of
 /// `axis` and `toward` (pointing towards `toward`), so `toward·e2 = 0`. Any pair if `toward` is
 /// parallel to `axis`.
+///
+/// The projection runs twice ("twice is enough", Kahan): for `toward` within a few ulps of
+/// `axis` one projection leaves only rounding noise, of the size of the error itself and not
+/// perpendicular to `axis`; the second makes it perpendicular to within a few ε. (Its
+/// direction in the plane is then arbitrary, but the angle `θ` between the two is as small,
+/// so the arc `n·v = a + b cos φ` does not depend on it to within `sin θ`.)
 fn basis(axis: Vec3<f64>, toward: Vec3<f64>) -> (Vec3<f64>, Vec3<f64>) {
-    let p = toward - axis * axis.dot(toward);
+    let perp = |u: Vec3<f64>| u - axis * axis.dot(u);
+    let p = perp(perp(toward));
     let e1 = p.try_normalize().unwrap_or_else(|_| {
         let other = if axis.x.abs() < 0.9 { Vec3::X } else { Vec3::Y };
         (other - axis * axis.dot(other)).normalize_or(Vec3::Z)
@@ -306,6 +313,22 @@ mod tests {
         // ∫₋₁¹ x^30 dx = 2/31; x^32 is beyond the rule and must not be exact.
         assert!((gl.integrate(-1.0, 1.0, |x| x.powi(30)) * 31.0 / 2.0 - 1.0).abs() < 1e-13);
         assert!((gl.integrate(-1.0, 1.0, |x| x.powi(32)) * 33.0 / 2.0 - 1.0).abs() > 1e-9);
+    }
+
+    #[test]
+    fn light_an_ulp_from_the_normal_is_normal_incidence() {
+        // n·l rounds to 1 but l ≠ n: the frame's basis must still be orthonormal. Lambert with
+        // R = 1 (f = 1/π) has albedo exactly 1 at every incidence.
+        let gl = GaussLegendre::<24>::new();
+        let n = Vec3::new(-0.7143937788764373, 0.11883200220338384, 0.6895799329700503);
+        let l = Vec3::new(-0.7143937788764372, 0.11883200220338383, 0.6895799329700502);
+        for frame in [
+            Frame::Mirror { exponent: 1.0 },
+            Frame::Halfway { exponent: 1.0 },
+        ] {
+            let rho = directional_albedo(&gl, n, l, frame, |_| core::f64::consts::FRAC_1_PI);
+            assert!((rho - 1.0).abs() < 1e-10, "{frame:?}: {rho}");
+        }
     }
 
     #[test]
