@@ -1,125 +1,172 @@
-//! The test kit (`phong::kit`) run against the crate's own shaders (they pass) and against
+//! The test kit (`phong::kit`) run, with proptest-generated and shrunk inputs, against the
+//! crate's own shaders, BRDFs, halfway vector and reflection (they pass) and against
 //! deliberately wrong ones (each is caught, by the invariant that names its mistake).
 //!
-//! Inputs here are deterministic (the crate's edge configurations and a grid of directions);
-//! property-based runs with generated inputs come with the public strategies.
+//! Passing runs draw from a fresh seed each time; the wrong functions run with a fixed seed so
+//! that "is caught" is deterministic. Case counts are moderate so that the file runs in about a
+//! second in a debug build.
 #![cfg(feature = "proptest")]
 
 use phong::albedo::{Frame, GaussLegendre};
-use phong::kit::{self, check_shader, Lobe};
-use phong::normalized::{blinn_phong_brdf, phong_brdf};
+use phong::invariants::Violation;
+use phong::kit::{self, Case, Failure};
+use phong::normalized::{
+    blinn_phong_brdf, blinn_phong_normalization, blinn_phong_normalization_approx, lambert_brdf,
+    phong_brdf, phong_normalization,
+};
 use phong::tolerance::Tolerance;
 use phong::{
-    blinn_phong, blinn_phong_lobe, edge, halfway, phong, phong_lobe, reflect, reflect_incident,
-    Exponent, Float, Light, Material, Rgb, Vec3,
+    blinn_phong, blinn_phong_lobe, halfway, phong, phong_lobe, reflect, reflect_incident,
+    BlinnPhong, Clamped, Exponent, Float, Light, Material, NoDiffuse, NoSpecular, Phong, Rgb,
+    Shader, Specular, TwoSided, Vec3,
 };
+use proptest::strategy::Strategy;
+use proptest::test_runner::{Config, RngSeed};
 
-/// Unit directions on a grid over the whole sphere (above, on and below the surface), in a
-/// frame tilted away from the axes so that every dot product rounds, plus the crate's edge
-/// configurations, as (n, l, v) triples.
-fn configs<T: Float>() -> Vec<edge::Config<T>> {
-    // A rotation by 0.7 rad about the unit axis (1, 2, 2)/3 (Rodrigues), applied in f64.
-    let (k, a) = ([1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0], 0.7f64);
-    let rot = |x: [f64; 3]| {
-        let (c, s) = (a.cos(), a.sin());
-        let kx = [
-            k[1] * x[2] - k[2] * x[1],
-            k[2] * x[0] - k[0] * x[2],
-            k[0] * x[1] - k[1] * x[0],
-        ];
-        let kd = k[0] * x[0] + k[1] * x[1] + k[2] * x[2];
-        let r: Vec<f64> = (0..3)
-            .map(|i| x[i] * c + kx[i] * s + k[i] * kd * (1.0 - c))
-            .collect();
-        Vec3::new(T::from_f64(r[0]), T::from_f64(r[1]), T::from_f64(r[2]))
-    };
-    let mut dirs = Vec::new();
-    for th in [
-        0.0f64, 10.0, 30.0, 45.0, 60.0, 80.0, 89.0, 90.0, 91.0, 120.0, 180.0,
-    ] {
-        for ph in [0.0f64, 45.0, 90.0, 180.0, 270.0] {
-            let (t, p) = (th.to_radians(), ph.to_radians());
-            dirs.push(rot([t.sin() * p.cos(), t.sin() * p.sin(), t.cos()]));
-        }
+/// A shader and a BRDF as the kit calls them.
+type ShaderFn<'a, T> = dyn Fn(&Material<T>, &Light<T>, Vec3<T>, Vec3<T>, Vec3<T>) -> Rgb<T> + 'a;
+type BrdfFn<'a, T> = dyn Fn(&Material<T>, Vec3<T>, Vec3<T>, Vec3<T>) -> Rgb<T> + 'a;
+
+fn config(cases: u32) -> Config {
+    Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
     }
-    let n = rot([0.0, 0.0, 1.0]);
-    let mut out: Vec<_> = edge::configs::<T>().into_iter().collect();
-    for &l in &dirs {
-        for &v in &dirs {
-            out.push(edge::Config {
-                n,
-                l,
-                v,
-                name: "tilted grid",
-            });
-        }
-    }
-    out
 }
 
-/// Reciprocity and bound tolerance for a lobe of exponent `alpha`: the two sides compute the
-/// cosine `v·r` and `l·r'` with different roundings, each within 8ε of the true cosine, and
-/// `d(c^α)/dc ≤ α`; plus 1 ulp of `pow` each side.
-fn lobe_tol<T: Float>(alpha: f64) -> Tolerance {
-    let eps = T::EPSILON.to_f64();
-    Tolerance::abs(16.0 * alpha.max(1.0) * eps).or_rel(4.0 * eps)
+fn fixed(cases: u32) -> Config {
+    Config {
+        rng_seed: RngSeed::Fixed(7),
+        ..config(cases)
+    }
 }
 
-fn material<T: Float>(alpha: f64) -> (Material<T>, Light<T>, Rgb<T>) {
-    let m = Material::new(
-        [T::ZERO; 3],
-        [T::from_f64(0.6), T::from_f64(0.3), T::from_f64(0.1)],
-        [T::from_f64(0.4); 3],
-        T::from_f64(alpha),
-    )
-    .unwrap();
-    let light = Light::white(T::ONE).unwrap();
-    // Direct light is at most Rd·Ld + Rs·Ls per channel.
-    let bound = m.diffuse.rgb() * light.diffuse.rgb() + m.specular.rgb() * light.specular.rgb();
-    (m, light, bound)
+fn eps<T: Float>() -> f64 {
+    T::EPSILON.to_f64()
+}
+
+/// The shader's bound `Rd·Ld + Rs·Ls` is rounded once per product and once for the sum; the
+/// shader's `Rd·Ld·c + Rs·Ls·lobe` (`c`, `lobe` ≤ 1) at most once more per term: `4ε`
+/// relative covers it; four smallest subnormals cover the rounding of products in the
+/// subnormal range.
+fn shader_tol<T: Float>() -> Tolerance {
+    Tolerance::rel(4.0 * eps::<T>()).or_abs(4.0 * (T::MIN_POSITIVE * T::EPSILON).to_f64())
+}
+
+/// Reciprocity and peak tolerance for `Rd/π + Rs·K·c^α` with `K` the lobe's factor: the two
+/// sides compute the cosine (`v·r` and `l·r'`, or `v·r` at the mirror and elsewhere) with
+/// different roundings, each within `8ε` of the true cosine (plus the inputs' unit-length
+/// error, inside that), so they differ by `δ ≤ 16ε`. `c^α` moves by at most `α·δ` for `α ≥ 1`
+/// (its slope is at most `α`) and by at most `δ^α` for `α < 1` (Hölder); times the largest
+/// value `K + 1/π`; plus `4ε` relative for the factor and the sum.
+fn brdf_tol<T: Float>(c: &Case<T>, factor: fn(Exponent<f64>) -> f64) -> Tolerance {
+    let a = c.material.exponent.get().to_f64();
+    let k = factor(Exponent::new(a).unwrap()) + core::f64::consts::FRAC_1_PI;
+    let d = 16.0 * eps::<T>();
+    let moved = if a >= 1.0 { a * d } else { Float::powf(d, a) };
+    Tolerance::abs(k * moved).or_rel(4.0 * eps::<T>())
+}
+
+/// `h` has unit length within `5ε` and bisects `l`, `v` within a few ε (each dot product
+/// `3u`, `h`'s own error `4u`, the inputs' unit-length error `u` each): `16ε` covers both.
+fn direction_tol<T: Float>() -> Tolerance {
+    Tolerance::abs(16.0 * eps::<T>())
+}
+
+/// [`direction_tol`] plus the bisection's sensitivity to non-unit inputs: in exact
+/// arithmetic `h·l − h·v = (|l|² − |v|²)/|l + v|`, and the generated `l`, `v` have lengths
+/// within `δ` ([`unit_length_error`](phong::strategies::unit_length_error)) of 1, so that is
+/// up to `4δ(1 + δ)/|l + v|`: large for `l` nearly opposite `v`.
+fn halfway_tol<T: Float>(c: &Case<T>) -> Tolerance {
+    let d = phong::strategies::unit_length_error::<T>();
+    let s = [c.l.x + c.v.x, c.l.y + c.v.y, c.l.z + c.v.z].map(|x| x.to_f64());
+    let len = Float::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    Tolerance::abs(direction_tol::<T>().abs + 4.0 * d * (1.0 + d) / len)
+}
+
+fn phong_full<T: Float>(m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) -> Rgb<T> {
+    lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, l, v, m.exponent)
+}
+
+fn blinn_phong_full<T: Float>(m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) -> Rgb<T> {
+    lambert_brdf(m.diffuse) + m.specular.rgb() * blinn_phong_brdf(n, halfway(l, v), m.exponent)
+}
+
+fn by_type<D: phong::Diffuse, S: Specular, T: Float>(
+    m: &Material<T>,
+    light: &Light<T>,
+    n: Vec3<T>,
+    l: Vec3<T>,
+    v: Vec3<T>,
+) -> Rgb<T> {
+    Shader::<D, S>::shade(m, light, &Shader::<D, S>::prepare(l, v), n)
+}
+
+fn pass<C: Clone + std::fmt::Debug>(what: &str, r: Result<(), Failure<C>>) {
+    if let Err(e) = r {
+        panic!("{what}: {e}");
+    }
+}
+
+/// The run fails, and by the invariant whose name contains `invariant`.
+fn caught<C: Clone + std::fmt::Debug>(what: &str, invariant: &str, r: Result<(), Failure<C>>) {
+    let e = r.expect_err(what);
+    let v: &Violation = e.violation().unwrap_or_else(|| panic!("{what}: {e}"));
+    assert!(
+        v.invariant.contains(invariant),
+        "{what}: expected {invariant:?}, got {e}"
+    );
+    eprintln!("{what}: caught: {e}");
 }
 
 fn own_shaders_pass<T: Float>() {
-    let cfgs = configs::<T>();
-    for alpha in [0.0, 1.0, 10.0, 100.0] {
-        let (m, light, bound) = material::<T>(alpha);
-        let a = Exponent::new(T::from_f64(alpha)).unwrap();
-        let tol = lobe_tol::<T>(alpha);
-        let p_lobe = |n, l, v| phong_lobe(n, l, v, a);
-        let b_lobe = |n, l, v| blinn_phong_lobe(n, halfway(l, v), a);
-        // At α = 0 the lobe jumps from 0 to 1 where the cosine crosses 0, so the two sides of
-        // reciprocity, rounded differently, can land on either side of the jump: there check
-        // the shaders only.
-        let (p_lobe, b_lobe): (Option<Lobe<T>>, Option<Lobe<T>>) = if alpha == 0.0 {
-            (None, None)
-        } else {
-            (Some(&p_lobe), Some(&b_lobe))
-        };
-        check_shader(
-            |n, l, v| phong(&m, &light, n, l, v),
-            p_lobe,
-            bound,
-            &cfgs,
-            tol,
-        )
-        .unwrap_or_else(|e| panic!("phong α={alpha}: {e:?}"));
-        check_shader(
-            |n, l, v| blinn_phong(&m, &light, n, l, v),
-            b_lobe,
-            bound,
-            &cfgs,
-            tol,
-        )
-        .unwrap_or_else(|e| panic!("blinn-phong α={alpha}: {e:?}"));
+    let t = shader_tol::<T>();
+    let cases = kit::cases::<T>;
+    pass(
+        "phong()",
+        kit::run(config(256), cases(), |c| kit::check_shader(phong, c, t)),
+    );
+    pass(
+        "blinn_phong()",
+        kit::run(config(256), cases(), |c| {
+            kit::check_shader(blinn_phong, c, t)
+        }),
+    );
+    for (name, shade) in [
+        (
+            "Shader<Clamped, Phong>",
+            by_type::<Clamped, Phong, T> as fn(&_, &_, _, _, _) -> _,
+        ),
+        (
+            "Shader<Clamped, BlinnPhong>",
+            by_type::<Clamped, BlinnPhong, T>,
+        ),
+        (
+            "Shader<NoDiffuse, BlinnPhong>",
+            by_type::<NoDiffuse, BlinnPhong, T>,
+        ),
+        (
+            "Shader<Clamped, NoSpecular>",
+            by_type::<Clamped, NoSpecular, T>,
+        ),
+    ] {
+        pass(
+            name,
+            kit::run(config(128), cases(), |c| kit::check_shader(shade, c, t)),
+        );
     }
-    let t = Tolerance::abs(16.0 * T::EPSILON.to_f64());
-    for c in &cfgs {
-        if c.l.dot(c.v) > T::from_f64(-0.999) {
-            kit::halfway_independent_of_n(|_, l, v| halfway(l, v), c.n, Vec3::X, c.l, c.v, t)
-                .unwrap_or_else(|e| panic!("{}: {e:?}", c.name));
-        }
-        kit::reflection_law(reflect, c.n, c.l, t).unwrap_or_else(|e| panic!("{}: {e:?}", c.name));
-    }
+    let dt = direction_tol::<T>();
+    pass(
+        "halfway",
+        kit::run(config(256), cases(), |c| {
+            kit::check_halfway(|_, l, v| halfway(l, v), c, halfway_tol(c))
+        }),
+    );
+    pass(
+        "reflect",
+        kit::run(config(256), cases(), |c| kit::check_reflect(reflect, c, dt)),
+    );
 }
 
 #[test]
@@ -128,112 +175,211 @@ fn the_crates_own_shaders_pass() {
     own_shaders_pass::<f64>();
 }
 
+/// Two-sided diffuse lights back faces on purpose: the kit reports it as light from below.
 #[test]
-fn normalised_brdfs_conserve_energy_and_the_seed_does_not() {
-    let gl = GaussLegendre::<32>::new();
-    let n = Vec3::<f64>::Z;
-    // Quadrature error at 32 nodes is below 1e-10 (tests/furnace.rs measures 48 at 1e-12).
-    let t = Tolerance::abs(1e-9);
-    for alpha in [1.0, 10.0, 100.0, 1000.0] {
-        let a = Exponent::new(alpha).unwrap();
-        for deg in [0.0f64, 45.0, 80.0, 89.0] {
-            let l = Vec3::new(deg.to_radians().sin(), 0.0, deg.to_radians().cos());
-            let pf = Frame::Mirror { exponent: alpha };
-            let hf = Frame::Halfway { exponent: alpha };
-            kit::conserves_energy(&gl, |n, l, v| phong_brdf(n, l, v, a), n, l, pf, 1.0, t)
-                .unwrap_or_else(|e| panic!("phong α={alpha} {deg}°: {e}"));
-            kit::conserves_energy(
-                &gl,
-                |n, l, v| blinn_phong_brdf(n, halfway(l, v), a),
-                n,
-                l,
-                hf,
-                1.0,
-                t,
-            )
-            .unwrap_or_else(|e| panic!("blinn-phong α={alpha} {deg}°: {e}"));
-        }
-    }
-    // Caught: the seed's lobe read as a BRDF at α = 1 (albedo 2π/3 at normal incidence), and
-    // the (α + 8)/(8π) Blinn-Phong factor at α = 10 (albedo 1.0748 at normal incidence).
-    let a1 = Exponent::new(1.0).unwrap();
-    let e = kit::conserves_energy(
-        &gl,
-        |n, l, v| phong_lobe(n, l, v, a1),
-        n,
-        n,
-        Frame::Mirror { exponent: 1.0 },
-        1.0,
-        t,
-    )
-    .unwrap_err();
-    assert!(
-        (e.found - 2.0 * std::f64::consts::PI / 3.0).abs() < 1e-9,
-        "{e}"
+fn two_sided_diffuse_is_reported_as_light_from_below() {
+    let shade = by_type::<TwoSided, NoSpecular, f32>;
+    let r = kit::run(fixed(64), kit::cases::<f32>(), |c| {
+        kit::check_shader(shade, c, shader_tol::<f32>())
+    });
+    caught("Shader<TwoSided, NoSpecular>", "below the surface", r);
+}
+
+fn own_brdfs_pass<T: Float>() {
+    let cases = kit::cases::<T>;
+    pass(
+        "Lambert + normalised Phong",
+        kit::run(config(256), cases(), |c| {
+            kit::check_brdf(phong_full, c, brdf_tol(c, phong_normalization))
+        }),
     );
-    let a10 = Exponent::new(10.0).unwrap();
-    let approx = |n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>| {
-        phong::normalized::blinn_phong_normalization_approx(a10)
-            * blinn_phong_lobe(n, halfway(l, v), a10)
-    };
-    let e = kit::conserves_energy(&gl, approx, n, n, Frame::Halfway { exponent: 10.0 }, 1.0, t)
-        .unwrap_err();
-    assert!(e.found > 1.07, "{e}");
+    pass(
+        "Lambert + normalised Blinn-Phong",
+        kit::run(config(256), cases(), |c| {
+            kit::check_brdf(blinn_phong_full, c, brdf_tol(c, blinn_phong_normalization))
+        }),
+    );
+}
+
+#[test]
+fn the_crates_own_brdfs_pass() {
+    own_brdfs_pass::<f32>();
+    own_brdfs_pass::<f64>();
+}
+
+/// 32 nodes: for the crate's normalised Phong and Blinn-Phong, α ∈ {0, 1e-6, 0.5, 1, 3, 10,
+/// 100, 1000, 1e4} and every whole degree of incidence from 0° to 89°, within 8e-13 of the
+/// 48-node value (measured once, release build), which tests/furnace.rs finds within 1e-12 of
+/// an independent semi-analytic integral; 1e-9 leaves a factor of 500.
+const GL_TOL: Tolerance = Tolerance::abs(1e-9);
+const MAX_ALPHA: f64 = 1e4;
+
+fn mirror(a: f64) -> Frame {
+    Frame::Mirror { exponent: a }
+}
+
+fn halfway_frame(a: f64) -> Frame {
+    Frame::Halfway { exponent: a }
+}
+
+#[test]
+fn the_crates_own_brdfs_conserve_energy() {
+    let gl = GaussLegendre::<32>::new();
+    let cases = || kit::energy_cases::<f64>(MAX_ALPHA);
+    pass(
+        "Lambert + normalised Phong",
+        kit::run(config(12), cases(), |c| {
+            kit::check_energy(&gl, mirror, phong_full, c, GL_TOL)
+        }),
+    );
+    pass(
+        "Lambert + normalised Blinn-Phong",
+        kit::run(config(12), cases(), |c| {
+            kit::check_energy(&gl, halfway_frame, blinn_phong_full, c, GL_TOL)
+        }),
+    );
 }
 
 fn wrong_shaders_are_caught<T: Float>() {
-    let cfgs = configs::<T>();
-    let alpha = 10.0;
-    let (m, light, bound) = material::<T>(alpha);
-    let a = Exponent::new(T::from_f64(alpha)).unwrap();
-    let tol = lobe_tol::<T>(alpha);
-    let rs = m.specular.rgb() * light.specular.rgb();
-    let diffuse =
-        |n: Vec3<T>, l: Vec3<T>| m.diffuse.rgb() * light.diffuse.rgb() * n.dot(l).clamp01();
-
-    // 1. Specular on back faces: the lobe without the n·l > 0 cut.
-    let back = |n, l, v| diffuse(n, l) + rs * phong_lobe(n, l, v, a);
-    let (name, e) = check_shader(back, None, bound, &cfgs, tol).unwrap_err();
-    assert!(e.invariant.contains("below the surface"), "{name}: {e}");
-
-    // 2. A negative lobe: the cosine not clamped before the power (odd α = 1 keeps its sign).
-    let a1 = Exponent::new(T::ONE).unwrap();
-    let negative = |n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| v.dot(reflect(l, n)) * a1.get();
-    let shader = |n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
-        diffuse(n, l)
-            + rs * if n.dot(l) > T::ZERO {
-                negative(n, l, v)
-            } else {
-                T::ZERO
-            }
+    let t = shader_tol::<T>();
+    let rs_ls = |m: &Material<T>, light: &Light<T>| m.specular.rgb() * light.specular.rgb();
+    let diffuse = |m: &Material<T>, light: &Light<T>, n: Vec3<T>, l: Vec3<T>| {
+        m.diffuse.rgb() * light.diffuse.rgb() * n.dot(l).clamp01()
     };
-    let (name, e) = check_shader(shader, Some(&negative), bound, &cfgs, tol).unwrap_err();
-    assert!(e.invariant.contains("never negative"), "{name}: {e}");
+    let run = |shade: &ShaderFn<'_, T>| {
+        kit::run(fixed(256), kit::cases::<T>(), |c| {
+            kit::check_shader(shade, c, t)
+        })
+    };
 
-    // 3. A non-reciprocal lobe: the Phong lobe weighted by n·l (the seed's radiance, not a BRDF).
-    let skewed = |n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| n.dot(l).clamp01() * phong_lobe(n, l, v, a);
-    let shader = |n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| phong(&m, &light, n, l, v);
-    let (name, e) = check_shader(shader, Some(&skewed), bound, &cfgs, tol).unwrap_err();
-    assert!(e.invariant.contains("reciprocity"), "{name}: {e}");
+    // Specular on back faces: the bare lobe without the n·l > 0 cut.
+    let back = |m: &Material<T>, light: &Light<T>, n, l, v| {
+        diffuse(m, light, n, l) + rs_ls(m, light) * phong_lobe(n, l, v, m.exponent)
+    };
+    caught("specular on back faces", "below the surface", run(&back));
 
-    // 4. A halfway vector built with n, and GLSL's reflect in place of the model's.
-    let t = Tolerance::abs(16.0 * T::EPSILON.to_f64());
-    let (l, v) = (cfgs[6].l, cfgs[6].v); // the mirror configuration
+    // A negative lobe: the cosine v·r not clamped (its first power keeps the sign).
+    let negative = |m: &Material<T>, light: &Light<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
+        let lobe = if n.dot(l) > T::ZERO {
+            v.dot(reflect(l, n))
+        } else {
+            T::ZERO
+        };
+        diffuse(m, light, n, l) + rs_ls(m, light) * lobe
+    };
+    caught("a negative lobe", "never negative", run(&negative));
+
+    // An over-bright specular: twice the lobe (still cut below the surface).
+    let bright = |m: &Material<T>, light: &Light<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
+        let lobe = if n.dot(l) > T::ZERO {
+            phong_lobe(n, l, v, m.exponent)
+        } else {
+            T::ZERO
+        };
+        phong(m, light, n, l, v) + rs_ls(m, light) * lobe
+    };
+    caught("twice the specular", "at most R·L", run(&bright));
+
+    // A halfway vector built with n, and GLSL's reflect in place of the model's.
+    let dt = direction_tol::<T>();
     let wrong_h = |n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| halfway(l, reflect(v, n));
-    assert!(kit::halfway_independent_of_n(wrong_h, Vec3::Z, Vec3::X, l, v, t).is_err());
-    let e = kit::reflection_law(reflect_incident, Vec3::Z, l, t).unwrap_err();
-    assert!(e.invariant.contains("angle of incidence"), "{e}");
-
-    // 5. A lobe that peaks away from the mirror direction (around n instead of r).
-    let off = |n: Vec3<T>, _l: Vec3<T>, v: Vec3<T>| n.dot(v).clamp01().powf(a.get());
-    let caught = cfgs
-        .iter()
-        .any(|c| kit::peaks_at_mirror(off, c.n, c.l, c.v, tol).is_err());
-    assert!(caught, "a lobe centred on n is not centred on r");
+    let r = kit::run(fixed(256), kit::cases::<T>(), |c| {
+        kit::check_halfway(wrong_h, c, dt)
+    });
+    caught("a halfway vector built with n", "h is independent of n", r);
+    let r = kit::run(fixed(256), kit::cases::<T>(), |c| {
+        kit::check_reflect(reflect_incident, c, dt)
+    });
+    caught("GLSL's reflect(l, n)", "angle of incidence", r);
 }
 
 #[test]
 fn deliberately_wrong_shaders_are_caught() {
     wrong_shaders_are_caught::<f32>();
     wrong_shaders_are_caught::<f64>();
+}
+
+fn wrong_brdfs_are_caught<T: Float>() {
+    let run = |brdf: &BrdfFn<'_, T>| {
+        kit::run(fixed(256), kit::cases::<T>(), |c| {
+            kit::check_brdf(brdf, c, brdf_tol(c, phong_normalization))
+        })
+    };
+
+    // A negative lobe: the cosine v·r not clamped.
+    let negative = |m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
+        lambert_brdf(m.diffuse) + m.specular.rgb() * v.dot(reflect(l, n))
+    };
+    caught("a negative lobe", "never negative", run(&negative));
+
+    // A non-reciprocal lobe: the Phong BRDF weighted by n·l (the seed's radiance, not a BRDF).
+    let skewed = |m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
+        m.specular.rgb() * (n.dot(l).clamp01() * phong_brdf(n, l, v, m.exponent))
+    };
+    caught("a non-reciprocal lobe", "reciprocity", run(&skewed));
+
+    // A reciprocal lobe centred on n instead of the mirror direction.
+    let on_n = |m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
+        let c = n.dot(l).clamp01() * n.dot(v).clamp01();
+        m.specular.rgb() * (phong_normalization(m.exponent) * c.powf(m.exponent.get()))
+    };
+    caught("a lobe centred on n", "mirror direction", run(&on_n));
+}
+
+#[test]
+fn deliberately_wrong_brdfs_are_caught() {
+    wrong_brdfs_are_caught::<f32>();
+    wrong_brdfs_are_caught::<f64>();
+}
+
+#[test]
+fn brdfs_that_do_not_conserve_energy_are_caught() {
+    let gl = GaussLegendre::<32>::new();
+    let cases = || kit::energy_cases::<f64>(MAX_ALPHA);
+    // The seed's Phong lobe read as a BRDF: albedo 2π/(α + 2) at normal incidence, above 1 for
+    // α < 2π − 2.
+    let seed = |m: &Material<f64>, n, l, v| {
+        lambert_brdf(m.diffuse) + m.specular.rgb() * phong_lobe(n, l, v, m.exponent)
+    };
+    let r = kit::run(fixed(32), cases(), |c| {
+        kit::check_energy(&gl, mirror, seed, c, GL_TOL)
+    });
+    caught("the un-normalised seed lobe", "energy is conserved", r);
+    // The (α + 8)/(8π) Blinn-Phong factor: up to 7.5 % too bright near normal incidence.
+    let approx = |m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>| {
+        let k = blinn_phong_normalization_approx(m.exponent);
+        lambert_brdf(m.diffuse)
+            + m.specular.rgb() * (k * blinn_phong_lobe(n, halfway(l, v), m.exponent))
+    };
+    let r = kit::run(fixed(64), cases(), |c| {
+        kit::check_energy(&gl, halfway_frame, approx, c, GL_TOL)
+    });
+    caught("the (α + 8)/(8π) factor", "energy is conserved", r);
+}
+
+/// The energy sweep covers what it says: incidence from 0° to 89° and energy-conserving
+/// materials (Rd + Rs ≤ 1 per channel, up to one rounding).
+#[test]
+fn energy_cases_sweep_incidence_with_conserving_materials() {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::new(fixed(1));
+    let s = kit::energy_cases::<f32>(MAX_ALPHA);
+    let (mut lo, mut hi) = (90.0f64, 0.0f64);
+    for _ in 0..200 {
+        let c = s.new_tree(&mut runner).unwrap().current();
+        let (n, l) = (c.n, c.l);
+        let cos = f64::from(n.dot(l)) / (f64::from(n.length()) * f64::from(l.length()));
+        let deg = cos.clamp(-1.0, 1.0).acos().to_degrees();
+        lo = lo.min(deg);
+        hi = hi.max(deg);
+        // l is rounded to f32 from an f64 direction at most 89° from n: within 1e-5° of it.
+        assert!(deg <= 89.0 + 1e-3, "{deg}");
+        let (rd, rs) = (c.material.diffuse.rgb(), c.material.specular.rgb());
+        for k in 0..3 {
+            let sum = f64::from(rd.to_array()[k]) + f64::from(rs.to_array()[k]);
+            assert!(sum <= 1.0 + f64::from(f32::EPSILON), "{sum}");
+        }
+        assert!(c.material.exponent.get() <= MAX_ALPHA as f32);
+    }
+    assert!(lo < 0.1 && hi > 88.9, "{lo}..{hi}");
 }
