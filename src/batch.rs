@@ -20,6 +20,7 @@
 
 use crate::lambert::Diffuse;
 use crate::math::Float;
+use crate::model::{saturate, saturate_channel};
 use crate::specular::Specular;
 use crate::{Directional, Material, Point, Rgb, Shader, Vec3};
 
@@ -139,7 +140,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         for d in rest {
             let inc = Self::prepare(d.l(), v);
             for (o, &n) in out.iter_mut().zip(normals) {
-                *o += Self::shade(m, &d.light, &inc, n);
+                *o = saturate(*o + Self::shade(m, &d.light, &inc, n));
             }
         }
         len
@@ -194,9 +195,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
             let inc = Self::prepare(d.l(), v);
             for i in 0..len {
                 let c = Self::shade(m, &d.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
-                r[i] += c.r;
-                g[i] += c.g;
-                b[i] += c.b;
+                r[i] = saturate_channel(r[i] + c.r);
+                g[i] = saturate_channel(g[i] + c.g);
+                b[i] = saturate_channel(b[i] + c.b);
             }
         }
         len
@@ -282,7 +283,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     ) -> Rgb<T> {
         let mut acc = Rgb::BLACK;
         for pl in lights {
-            acc += Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n);
+            acc = saturate(acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n));
         }
         acc
     }
@@ -333,6 +334,34 @@ mod tests {
                 pt(light(0.1, 2.0), [0.0, 0.0, 0.0]),
             ],
         )
+    }
+
+    /// Regression: the batch sums over lights did not saturate as the scalar sums do, so three
+    /// lights of intensity `MAX` gave `+∞` instead of `MAX`.
+    #[test]
+    fn bright_lights_saturate_like_the_scalar_sum() {
+        type M = Shader<Clamped, NoSpecular>;
+        let m = Material::<f32>::new([1.0; 3], [1.0; 3], [1.0; 3], 1.0).unwrap();
+        let light = Light::new([f32::MAX; 3], [f32::MAX; 3], [0.0; 3]).unwrap();
+        let dirs = [Directional::new(light, [0.0, 0.0, 1.0]).unwrap(); 3];
+        let points = [Point::new(light, [0.0, 0.0, 1.0]).unwrap(); 3];
+        let want = Rgb::splat(f32::MAX);
+        assert_eq!(M::shade_directional(&m, &dirs, Vec3::Z, Vec3::Z), want);
+        let (normals, positions) = ([Vec3::Z; 4], [Vec3::ZERO; 4]);
+        let mut out = [Rgb::BLACK; 4];
+        M::shade_directional_slice(&m, &dirs, Vec3::Z, &normals, &mut out);
+        assert_eq!(out, [want; 4]);
+        M::shade_point_slice(&m, &points, Vec3::Z, &positions, &normals, &mut out);
+        assert_eq!(out, [want; 4]);
+        let (x, y, z) = ([0.0f32; 4], [0.0f32; 4], [1.0f32; 4]);
+        let (mut r, mut g, mut b) = ([0.0f32; 4], [0.0f32; 4], [0.0f32; 4]);
+        let n = Components::new(&x, &y, &z);
+        M::shade_directional_soa(&m, &dirs, Vec3::Z, n, Channels::new(&mut r, &mut g, &mut b));
+        assert_eq!((r, g, b), ([f32::MAX; 4], [f32::MAX; 4], [f32::MAX; 4]));
+        let p = Components::new(&[0.0f32; 4], &[0.0f32; 4], &[0.0f32; 4]);
+        let out = Channels::new(&mut r, &mut g, &mut b);
+        M::shade_point_soa(&m, &points, Vec3::Z, p, n, out);
+        assert_eq!((r, g, b), ([f32::MAX; 4], [f32::MAX; 4], [f32::MAX; 4]));
     }
 
     fn bits<T: Float>(c: Rgb<T>) -> [u64; 3] {

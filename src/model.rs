@@ -129,8 +129,18 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 /// Limits each channel of a sum of finite non-negative terms to `T::MAX` (an overflow to `+∞`
 /// becomes `T::MAX`); a select per channel, so batch loops still vectorise.
 #[inline]
-fn saturate<T: Float>(i: Rgb<T>) -> Rgb<T> {
-    i.map(|c| if c <= T::MAX { c } else { T::MAX })
+pub(crate) fn saturate<T: Float>(i: Rgb<T>) -> Rgb<T> {
+    i.map(saturate_channel)
+}
+
+/// [`saturate`] for one channel.
+#[inline]
+pub(crate) fn saturate_channel<T: Float>(c: T) -> T {
+    if c <= T::MAX {
+        c
+    } else {
+        T::MAX
+    }
 }
 
 /// The full Phong model for one light, clamped diffuse, exact tier:
