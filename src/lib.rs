@@ -95,7 +95,8 @@ pub use crate::rgb::Rgb;
 pub use crate::specular::{Incidence, NoSpecular, Specular};
 pub use crate::vec3::Vec3;
 
-/// The README's examples, compiled and run as doctests.
-#[cfg(doctest)]
+/// The README's examples, compiled and run as doctests (its test-kit example needs the
+/// `proptest` feature, so they run under the README's test command, `--all-features`).
+#[cfg(all(doctest, feature = "proptest"))]
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
