@@ -52,10 +52,19 @@ pub struct BlinnPhong<P = Exact>(PhantomData<P>);
 
 impl<P: Pow> BlinnPhong<P> {
     /// The lobe `max(0, n·h)^α` at tier `P`; as [`blinn_phong_lobe`] otherwise.
+    ///
+    /// For a [`NearMirror`](crate::precision::NearMirror) tier the lobe is
+    /// `(1 − x)^α` with `x = |n − h|²/2` (equal to `1 − n·h` for unit vectors, without its
+    /// cancellation), and 0 where `n·h ≤ 0` or is NaN.
     #[inline]
     #[must_use]
     pub fn lobe<T: Float>(n: Vec3<T>, h: Vec3<T>, alpha: Exponent<T>) -> T {
-        P::pow(n.dot(h).clamp01(), alpha)
+        if P::NEAR_MIRROR {
+            let x = (n - h).length_squared() * T::HALF;
+            P::pow_one_minus(if n.dot(h) > T::ZERO { x } else { T::ONE }, alpha)
+        } else {
+            P::pow(n.dot(h).clamp01(), alpha)
+        }
     }
 }
 

@@ -76,6 +76,7 @@ pub use crate::math::Float;
 pub use crate::model::{blinn_phong, phong, Shader};
 pub use crate::phong::{phong_lobe, phong_specular, Phong};
 pub use crate::precision::{Exact, Pow};
+pub use crate::precision::{Fast, Integer, NearMirror, Schlick, SphericalGaussian};
 pub use crate::reflect::{reflect, reflect_incident};
 pub use crate::rgb::Rgb;
 pub use crate::specular::{Incidence, NoSpecular, Specular};

@@ -4,8 +4,13 @@
 //! implemented here, on top of [`libm`]. No other module calls `libm` or an inherent float
 //! method such as `f32::sqrt`; swapping or adding a backend is a change to this file only.
 //!
+//! The fast precision tiers' kernels (branch-free `exp2`/`log2` polynomials) live in the private
+//! submodule `fast`, reached only through the trait's `fast_*` methods.
+//!
 //! No FMA contraction is used: `a * b + c` is written as two roundings, so a result is the same
 //! on x86-64, Cortex-M and wasm.
+
+mod fast;
 
 use core::fmt::{Debug, Display};
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
@@ -90,6 +95,26 @@ pub trait Float:
     /// `e^self - 1`, accurate for small `self`.
     fn exp_m1(self) -> Self;
 
+    /// `log2(e)`.
+    const LOG2_E: Self;
+    /// The fast kernels' flush threshold: [`Float::fast_pow01`], [`Float::fast_pow_one_minus`]
+    /// and [`Float::fast_exp2_nonpos`] return `+0` where the exact result is below it (`2^−32`
+    /// for `f32`, `2^−1022` for `f64`), so they never produce a subnormal.
+    const FAST_FLUSH_BELOW: Self;
+
+    /// `self^alpha` for a cosine `self` clamped to `[0, 1]` (NaN gives 0) and `alpha ≥ 0`, by
+    /// the crate's branch-free `exp2`/`log2` polynomials (see
+    /// [`Fast`](crate::precision::Fast) for the method and its bound). `0` gives 0 for every
+    /// `alpha` including 0; `1` gives 1; results below [`Float::FAST_FLUSH_BELOW`] give `+0`.
+    fn fast_pow01(self, alpha: Self) -> Self;
+    /// `(1 − self)^alpha` for `self = 1 − c` given directly, without the cancellation of
+    /// forming `1 − self`; `self ≤ 0` gives 1, `self ≥ 1` and NaN give 0. Same bound and flush
+    /// rule as [`Float::fast_pow01`].
+    fn fast_pow_one_minus(self, alpha: Self) -> Self;
+    /// `2^self` for `self ≤ 0` by the fast polynomial (positive `self` is treated as 0); `+0`
+    /// below [`Float::FAST_FLUSH_BELOW`]; at most 1.
+    fn fast_exp2_nonpos(self) -> Self;
+
     /// Whether the value is neither infinite nor NaN.
     fn is_finite(self) -> bool;
     /// Whether the value is NaN.
@@ -136,7 +161,8 @@ pub trait Float:
 
 macro_rules! impl_float {
     ($t:ty, $sqrt:path, $fabs:path, $pow:path, $exp:path, $exp2:path, $ln:path,
-     $log2:path, $ln1p:path, $expm1:path) => {
+     $log2:path, $ln1p:path, $expm1:path, $flush:expr, $fpow:path, $fpom:path,
+     $fexp2:path, $log2e:expr) => {
         impl Float for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -149,6 +175,8 @@ macro_rules! impl_float {
             const NAN: Self = <$t>::NAN;
             const MANTISSA_DIGITS: u32 = <$t>::MANTISSA_DIGITS;
             const BITS: u32 = (core::mem::size_of::<$t>() * 8) as u32;
+            const LOG2_E: Self = $log2e;
+            const FAST_FLUSH_BELOW: Self = $flush;
 
             #[inline]
             fn from_f64(x: f64) -> Self {
@@ -199,6 +227,18 @@ macro_rules! impl_float {
                 $expm1(self)
             }
             #[inline]
+            fn fast_pow01(self, alpha: Self) -> Self {
+                $fpow(self, alpha)
+            }
+            #[inline]
+            fn fast_pow_one_minus(self, alpha: Self) -> Self {
+                $fpom(self, alpha)
+            }
+            #[inline]
+            fn fast_exp2_nonpos(self) -> Self {
+                $fexp2(self)
+            }
+            #[inline]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
@@ -220,7 +260,12 @@ impl_float!(
     libm::logf,
     libm::log2f,
     libm::log1pf,
-    libm::expm1f
+    libm::expm1f,
+    1.0 / 4_294_967_296.0, // 2^-32, see fast::FLUSH_Y_F32
+    fast::pow01_f32,
+    fast::pow_one_minus_f32,
+    fast::exp2_nonpos_f32,
+    core::f32::consts::LOG2_E
 );
 impl_float!(
     f64,
@@ -232,7 +277,12 @@ impl_float!(
     libm::log,
     libm::log2,
     libm::log1p,
-    libm::expm1
+    libm::expm1,
+    f64::MIN_POSITIVE, // 2^-1022, see fast::FLUSH_Y_F64
+    fast::pow01_f64,
+    fast::pow_one_minus_f64,
+    fast::exp2_nonpos_f64,
+    core::f64::consts::LOG2_E
 );
 
 #[cfg(test)]

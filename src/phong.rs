@@ -54,10 +54,20 @@ pub struct Phong<P = Exact>(PhantomData<P>);
 
 impl<P: Pow> Phong<P> {
     /// The lobe `max(0, v·r)^α` at tier `P`; as [`phong_lobe`] otherwise.
+    ///
+    /// For a [`NearMirror`](crate::precision::NearMirror) tier the lobe is
+    /// `(1 − x)^α` with `x = |v − r|²/2` (equal to `1 − v·r` for unit vectors, without its
+    /// cancellation), and 0 where `v·r ≤ 0` or is NaN.
     #[inline]
     #[must_use]
     pub fn lobe<T: Float>(n: Vec3<T>, l: Vec3<T>, v: Vec3<T>, alpha: Exponent<T>) -> T {
-        P::pow(v.dot(reflect(l, n)).clamp01(), alpha)
+        let r = reflect(l, n);
+        if P::NEAR_MIRROR {
+            let x = (v - r).length_squared() * T::HALF;
+            P::pow_one_minus(if v.dot(r) > T::ZERO { x } else { T::ONE }, alpha)
+        } else {
+            P::pow(v.dot(r).clamp01(), alpha)
+        }
     }
 }
 

@@ -1,0 +1,286 @@
+//! Branch-free polynomial kernels behind the fast precision tiers (private to the math backend).
+//!
+//! Pure `core`, no `unsafe`, no FMA: every `a * b + c` is two roundings, so results are the
+//! same on every target. Hot paths use value selects only (no branches, no table lookups), so
+//! loops over slices auto-vectorise with SSE2 on the default x86-64 target.
+//!
+//! Method: `b^α = 2^(α·log2 b)`. `log2 b` splits `b = 2^e·(1 + t)` with `1 + t ∈ [√½, √2)` by
+//! bit manipulation (subnormal `b` are scaled by `2^23` first), then `log2(1 + t) = t·(log2 e +
+//! t·G(t))`; `2^y` splits `y = n + f` with `n` the nearest integer (the `1.5·2^23` rounding trick)
+//! and `2^f = 1 + f·Q(f)` on `f ∈ [−½, ½]`, and builds `2^n` from its exponent bits. `G` and `Q`
+//! are minimax fits of the *relative* error (Lawson's iteratively re-weighted least squares in
+//! 50-digit `mpmath`, rounded to the target type; the script is `tools/fit.py`).
+//!
+//! Flush rule: where `α·log2 b < −FLUSH_Y` the result is exactly `+0` (no subnormal is ever
+//! produced, none is ever multiplied).
+
+/// `2^y` is flushed to `+0` for `y < −FLUSH_Y_F32` (results below `2^−32 ≈ 2.3e−10`).
+pub(crate) const FLUSH_Y_F32: f32 = 32.0;
+/// `2^y` is flushed to `+0` for `y < −FLUSH_Y_F64` (results below `2^−1022`, the smallest
+/// normal `f64`).
+pub(crate) const FLUSH_Y_F64: f64 = 1022.0;
+
+const LOG2E_F32: f32 = core::f32::consts::LOG2_E;
+const SQRT_HALF_BITS: u32 = 0x3f35_04f3;
+/// `1.5·2^23`: adding and subtracting it rounds an `f32` of magnitude `< 2^22` to an integer.
+const MAGIC32: f32 = 12_582_912.0;
+
+/// `log2(1 + t) = t·(log2 e + t·G(t))` for `t ∈ [√½ − 1, √2 − 1]`.
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const G32: [f32; 7] = [
+    -0.721352219581604,
+    0.480918288230896,
+    -0.36025846004486084,
+    0.28719502687454224,
+    -0.24876944720745087,
+    0.23344139754772186,
+    -0.14545780420303345,
+];
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`.
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const Q32: [f32; 5] = [
+    0.6931470036506653,
+    0.24022242426872253,
+    0.05550733953714371,
+    0.009671534411609173,
+    0.0013264692388474941,
+];
+
+/// `log2 x` for `x ∈ (0, 1]`, normal or subnormal.
+#[inline(always)]
+fn log2_unit_f32(x: f32) -> f32 {
+    // `x·2^23` is normal and exact for every positive `x ≤ 1` (the smallest subnormal is
+    // `2^−149`), so one multiply replaces a subnormal test; the exponent is corrected below.
+    let ix = (x * 8_388_608.0)
+        .to_bits()
+        .wrapping_add(0x3F80_0000 - SQRT_HALF_BITS);
+    let e = ((ix >> 23) as i32 - (127 + 23)) as f32;
+    let t = f32::from_bits((ix & 0x007F_FFFF) + SQRT_HALF_BITS) - 1.0; // Sterbenz: exact
+    log2_parts_f32(e, t)
+}
+
+/// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]`.
+#[inline(always)]
+fn log2_parts_f32(e: f32, t: f32) -> f32 {
+    // Estrin's scheme: short dependency chains, so more loop iterations overlap.
+    let t2 = t * t;
+    let t4 = t2 * t2;
+    let p01 = LOG2E_F32 + G32[0] * t;
+    let p23 = G32[1] + G32[2] * t;
+    let p45 = G32[3] + G32[4] * t;
+    let p67 = G32[5] + G32[6] * t;
+    let p = (p01 + t2 * p23) + t4 * (p45 + t2 * p67);
+    e + t * p
+}
+
+/// `2^y` for `y ≤ 0`; `+0` for `y < −FLUSH_Y_F32` (and for `y = −∞`); at most 1.
+#[inline(always)]
+pub(crate) fn exp2_nonpos_f32(y: f32) -> f32 {
+    let flush = y < -FLUSH_Y_F32;
+    let yc = if flush { -FLUSH_Y_F32 } else { y };
+    let yc = if yc < 0.0 { yc } else { 0.0 };
+    let z = yc + MAGIC32;
+    let n = z - MAGIC32;
+    let f = yc - n; // exact
+    let f2 = f * f;
+    let q = (Q32[0] + Q32[1] * f) + f2 * ((Q32[2] + Q32[3] * f) + f2 * Q32[4]);
+    let p = 1.0 + f * q;
+    let scale = f32::from_bits(z.to_bits().wrapping_add(127) << 23);
+    let r = p * scale;
+    let r = if flush { 0.0 } else { r };
+    if r < 1.0 {
+        r
+    } else {
+        1.0
+    }
+}
+
+/// `c^α` for the clamped cosine: `c` is clamped to `[0, 1]` first (NaN gives 0); `c = 0`
+/// gives 0 for every `α` (including 0), `c = 1` gives 1, `α = 0` gives 1 for `c > 0`.
+#[inline(always)]
+pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
+    let lo = if c > 0.0 { c } else { 0.0 }; // NaN > 0 is false: NaN gives 0
+    let b = if lo < 1.0 { lo } else { 1.0 };
+    let pos = b > 0.0;
+    // b = 0 is evaluated at the smallest subnormal (finite logarithm) and masked below.
+    let bb = if pos { b } else { f32::from_bits(1) };
+    let r = exp2_nonpos_f32(alpha * log2_unit_f32(bb));
+    if pos {
+        r
+    } else {
+        0.0
+    }
+}
+
+/// `(1 − x)^α` for `x = 1 − c` given directly (e.g. `|n − h|²/2`), without forming `1 − x`
+/// where that would round: `log2(1 − x)` comes from an exact reduction (`t = −x` for
+/// `x ≤ 1 − √½`, `e = −1, t = 1 − 2x` up to `x = ½`, the exact `1 − x` above). `x ≤ 0` gives 1,
+/// `x ≥ 1` and NaN give 0, for every `α`.
+#[inline(always)]
+pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
+    let small = x <= 0.292_893_23; // 1 − √½ = 0.292_893_22, rounded up
+    let mid = x <= 0.5;
+    let b = 1.0 - x; // exact for x ∈ [½, 1]
+    let bc = if b > 0.0 { b } else { 1.0 };
+    let ix = bc.to_bits().wrapping_add(0x3F80_0000 - SQRT_HALF_BITS);
+    let ec = ((ix >> 23) as i32 - 127) as f32;
+    let tc = f32::from_bits((ix & 0x007F_FFFF) + SQRT_HALF_BITS) - 1.0;
+    let e = if small {
+        0.0
+    } else if mid {
+        -1.0
+    } else {
+        ec
+    };
+    let t = if small {
+        -x
+    } else if mid {
+        1.0 - 2.0 * x // exact: 2x ∈ [½, 1]
+    } else {
+        tc
+    };
+    let r = exp2_nonpos_f32(alpha * log2_parts_f32(e, t));
+    let r = if x < 1.0 { r } else { 0.0 }; // NaN < 1 is false: NaN gives 0
+    if x > 0.0 {
+        r
+    } else if x <= 0.0 {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+// ------------------------------------------------------------------------------------ f64 --
+
+const SQRT_HALF_BITS64: u64 = 0x3fe6_a09e_667f_3bcd;
+/// `log2(1 + t) = s·(A0 + z·R(z))`, `s = t/(2 + t)`, `z = s² ≤ (3 − 2√2)²`; approximation error
+/// 1.9e−16 relative.
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const A0: f64 = 2.8853900817779268;
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const R64: [f64; 6] = [
+    0.9617966939248779,
+    0.5770780170951987,
+    0.41219841982578803,
+    0.3206153772281144,
+    0.26147176593052374,
+    0.24262844737042372,
+];
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 2.3e−16 relative.
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const Q64: [f64; 10] = [
+    0.6931471805599492,
+    0.24022650695909098,
+    0.055504108664481175,
+    0.009618129107983743,
+    0.0013333558225909461,
+    0.000154035299937721,
+    1.5252659361134735e-05,
+    1.3215653710088098e-06,
+    1.0208336301602484e-07,
+    7.038177680277152e-09,
+];
+/// `1.5·2^52`: adding and subtracting it rounds an `f64` of magnitude `< 2^51` to an integer.
+const MAGIC64: f64 = 6_755_399_441_055_744.0;
+const TWO52: f64 = 4_503_599_627_370_496.0;
+
+#[inline(always)]
+fn horner64<const N: usize>(c: &[f64; N], x: f64) -> f64 {
+    let mut acc = c[N - 1];
+    let mut i = N - 1;
+    while i > 0 {
+        i -= 1;
+        acc = acc * x + c[i];
+    }
+    acc
+}
+
+/// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]`.
+#[inline(always)]
+fn log2_parts_f64(e: f64, t: f64) -> f64 {
+    let s = t / (2.0 + t);
+    let z = s * s;
+    e + (s * A0 + s * (z * horner64(&R64, z)))
+}
+
+/// `(e, t)` with `x = 2^e·(1 + t)`, `1 + t ∈ [√½, √2)`, for a positive normal `x`. Integer
+/// operations only (SSE2 has no `i64 → f64` conversion).
+#[inline(always)]
+fn decompose_f64(x: f64) -> (f64, f64) {
+    let ix = x
+        .to_bits()
+        .wrapping_add(0x3FF0_0000_0000_0000 - SQRT_HALF_BITS64);
+    let e = f64::from_bits((ix >> 52) | 0x4330_0000_0000_0000) - (TWO52 + 1023.0);
+    let t = f64::from_bits((ix & 0x000F_FFFF_FFFF_FFFF) + SQRT_HALF_BITS64) - 1.0;
+    (e, t)
+}
+
+/// `2^y` for `y ≤ 0`; `+0` for `y < −FLUSH_Y_F64` (and for `y = −∞`); at most 1.
+#[inline(always)]
+pub(crate) fn exp2_nonpos_f64(y: f64) -> f64 {
+    let flush = y < -FLUSH_Y_F64;
+    let yc = if flush { -FLUSH_Y_F64 } else { y };
+    let yc = if yc < 0.0 { yc } else { 0.0 };
+    let z = yc + MAGIC64;
+    let n = z - MAGIC64;
+    let f = yc - n; // exact
+    let p = 1.0 + f * horner64(&Q64, f);
+    let scale = f64::from_bits(z.to_bits().wrapping_add(1023) << 52);
+    let r = p * scale;
+    let r = if flush { 0.0 } else { r };
+    if r < 1.0 {
+        r
+    } else {
+        1.0
+    }
+}
+
+/// As [`pow01_f32`], for `f64`.
+#[inline(always)]
+pub(crate) fn pow01_f64(c: f64, alpha: f64) -> f64 {
+    let lo = if c > 0.0 { c } else { 0.0 };
+    let b = if lo < 1.0 { lo } else { 1.0 };
+    let pos = b > 0.0;
+    let bb = if pos { b } else { f64::from_bits(1) };
+    // `x·2^52` is normal and exact for every positive `x ≤ 1`.
+    let (e, t) = decompose_f64(bb * TWO52);
+    let r = exp2_nonpos_f64(alpha * log2_parts_f64(e - 52.0, t));
+    if pos {
+        r
+    } else {
+        0.0
+    }
+}
+
+/// As [`pow_one_minus_f32`], for `f64`.
+#[inline(always)]
+pub(crate) fn pow_one_minus_f64(x: f64, alpha: f64) -> f64 {
+    let small = x <= 0.292_893_218_813_452_5; // 1 − √½, rounded up
+    let mid = x <= 0.5;
+    let b = 1.0 - x;
+    let bc = if b > 0.0 { b } else { 1.0 };
+    let (ec, tc) = decompose_f64(bc);
+    let e = if small {
+        0.0
+    } else if mid {
+        -1.0
+    } else {
+        ec
+    };
+    let t = if small {
+        -x
+    } else if mid {
+        1.0 - 2.0 * x
+    } else {
+        tc
+    };
+    let r = exp2_nonpos_f64(alpha * log2_parts_f64(e, t));
+    let r = if x < 1.0 { r } else { 0.0 };
+    if x > 0.0 {
+        r
+    } else if x <= 0.0 {
+        1.0
+    } else {
+        0.0
+    }
+}
