@@ -99,9 +99,9 @@ impl Pow for Exact {
 /// `exp2` polynomials.
 ///
 /// Method: `c = 2^e·(1 + t)` with `1 + t ∈ [√½, √2)` split off by bit operations (subnormal `c`
-/// scaled by `2^23` first, exactly); `log2(1 + t) = t·(log2 e + t·G(t))` with `G` of degree 6,
-/// evaluated by Estrin's scheme; `y = α·log2 c`; `y = n + f` with `n` the nearest integer;
-/// `2^f = 1 + f·Q(f)` with `Q` of degree 4; `2^n` built from its exponent bits. This is Cody and
+/// scaled by `2^23` first, exactly); `log2(1 + t) = s·L(s²)` with `s = t/(2 + t)` and `L` of
+/// degree 3; `y = α·log2 c`; `y = n + f` with `n` the nearest integer; `2^f = 1 + f·Q(f)` with
+/// `Q` of degree 4; `2^n` built from its exponent bits. This is Cody and
 /// Waite's argument reduction (W. J. Cody, W. Waite, *Software Manual for the Elementary
 /// Functions*, 1980) with minimax polynomials for the *relative* error, fitted by Lawson's
 /// algorithm in 50-digit arithmetic and rounded to the type (`f64`: `log2` in `s = t/(2 + t)`,
@@ -113,8 +113,10 @@ impl Pow for Exact {
 /// `c^α` is at least the flush threshold [`Fast::FLUSH_BELOW_F32`] (`2⁻³²`) or
 /// [`Fast::FLUSH_BELOW_F64`] (`2⁻¹⁰²²`); below it the result is exactly `+0`, so the absolute
 /// error is below the threshold there and no subnormal is ever produced. The error grows with
-/// `|α·log2 c|`; the `f32` threshold `2⁻³²` (invisible in any 8-, 10- or 16-bit output) is what
-/// keeps a single-precision evaluation within 1e−5.
+/// `|α·log2 c|` (each rounding of `y = α·log2 c` costs `|y|·2⁻²⁴·ln 2` relative); the `f32`
+/// threshold `2⁻³²` (invisible in any 8-, 10- or 16-bit output) is what keeps a
+/// single-precision evaluation within 1e−5 without double-word arithmetic (the error grows
+/// about in proportion to `|y|`, so flushing only below `2⁻¹²⁶` would roughly quadruple it).
 ///
 /// Special values: `c = 0` gives 0 for every `α` (including 0), `c = 1` gives 1, `α = 0` gives 1
 /// for `c > 0`, NaN `c` gives 0 (the clamp). Larger `α` than `10⁶` give finite results in
@@ -135,10 +137,14 @@ pub struct Fast;
 
 impl Fast {
     /// Maximum relative error of the `f32` evaluation where `c^α ≥ FLUSH_BELOW_F32`, for
-    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`, checked by `tests/precision.rs` against an `f64` reference.
-    pub const MAX_REL_ERROR_F32: f64 = 8.0e-6;
+    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`: measured 5.07e−6 over every `f32` in `(0, 1)` with
+    /// exponents aimed at the whole range of `α·log2 c` (`examples/fast_sweep.rs --full`, 1.9e9
+    /// points), rounded up; checked against an `f64` reference by `tests/precision.rs` and by
+    /// the sweep in CI.
+    pub const MAX_REL_ERROR_F32: f64 = 6.0e-6;
     /// Maximum relative error of the `f64` evaluation where `c^α ≥ FLUSH_BELOW_F64`, for
-    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`.
+    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]` (measured 2.3e−13 by `tests/precision.rs`; the error grows
+    /// with `|α·log2 c|` up to 1022).
     pub const MAX_REL_ERROR_F64: f64 = 5.0e-13;
     /// `f32` results whose exact value is below `2⁻³²` are returned as `+0`.
     pub const FLUSH_BELOW_F32: f64 = 1.0 / 4_294_967_296.0;

@@ -5,11 +5,14 @@
 //! loops over slices auto-vectorise with SSE2 on the default x86-64 target.
 //!
 //! Method: `b^α = 2^(α·log2 b)`. `log2 b` splits `b = 2^e·(1 + t)` with `1 + t ∈ [√½, √2)` by
-//! bit manipulation (subnormal `b` are scaled by `2^23` first), then `log2(1 + t) = t·(log2 e +
-//! t·G(t))`; `2^y` splits `y = n + f` with `n` the nearest integer (the `1.5·2^23` rounding trick)
-//! and `2^f = 1 + f·Q(f)` on `f ∈ [−½, ½]`, and builds `2^n` from its exponent bits. `G` and `Q`
-//! are minimax fits of the *relative* error (Lawson's iteratively re-weighted least squares in
-//! 50-digit `mpmath`, rounded to the target type; the script is `tools/fit.py`).
+//! bit manipulation (every `b ∈ (0, 1]` is scaled by `2^23` first, exactly, so subnormals need no
+//! test), then `log2(1 + t) = s·L(s²)` with `s = t/(2 + t)`, `|s| ≤ 3 − 2√2`; `2^y` splits
+//! `y = n + f` with `n` the nearest integer (the `1.5·2^23` rounding trick) and `2^f = 1 + f·Q(f)`
+//! on `f ∈ [−½, ½]`, and builds `2^n` from its exponent bits. `L` and `Q` are minimax fits of the
+//! *relative* error (Lawson's iteratively re-weighted least squares in 50-digit `mpmath`, rounded
+//! to the target type; the script is `tools/fit.py`, modes `log32s 3`, `exp32 5`, `log64 6`,
+//! `exp64 10`). The division form of the logarithm measured both cheaper and more accurate in
+//! `f32` than a degree-8 polynomial in `t` (Horner or Estrin).
 //!
 //! Flush rule: where `α·log2 b < −FLUSH_Y` the result is exactly `+0` (no subnormal is ever
 //! produced, none is ever multiplied).
@@ -20,23 +23,20 @@ pub(crate) const FLUSH_Y_F32: f32 = 32.0;
 /// normal `f64`).
 pub(crate) const FLUSH_Y_F64: f64 = 1022.0;
 
-const LOG2E_F32: f32 = core::f32::consts::LOG2_E;
 const SQRT_HALF_BITS: u32 = 0x3f35_04f3;
 /// `1.5·2^23`: adding and subtracting it rounds an `f32` of magnitude `< 2^22` to an integer.
 const MAGIC32: f32 = 12_582_912.0;
 
-/// `log2(1 + t) = t·(log2 e + t·G(t))` for `t ∈ [√½ − 1, √2 − 1]`.
+/// `log2(1 + t) = s·L(s²)`, `s = t/(2 + t)`, `s² ≤ (3 − 2√2)²`; approximation error 1.3e−8
+/// relative.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
-const G32: [f32; 7] = [
-    -0.721352219581604,
-    0.480918288230896,
-    -0.36025846004486084,
-    0.28719502687454224,
-    -0.24876944720745087,
-    0.23344139754772186,
-    -0.14545780420303345,
+const L32: [f32; 4] = [
+    2.885390043258667,
+    0.9617988467216492,
+    0.5767142176628113,
+    0.43173983693122864,
 ];
-/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`.
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 1.1e−7 relative.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const Q32: [f32; 5] = [
     0.6931470036506653,
@@ -62,15 +62,10 @@ fn log2_unit_f32(x: f32) -> f32 {
 /// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]`.
 #[inline(always)]
 fn log2_parts_f32(e: f32, t: f32) -> f32 {
-    // Estrin's scheme: short dependency chains, so more loop iterations overlap.
-    let t2 = t * t;
-    let t4 = t2 * t2;
-    let p01 = LOG2E_F32 + G32[0] * t;
-    let p23 = G32[1] + G32[2] * t;
-    let p45 = G32[3] + G32[4] * t;
-    let p67 = G32[5] + G32[6] * t;
-    let p = (p01 + t2 * p23) + t4 * (p45 + t2 * p67);
-    e + t * p
+    let s = t / (2.0 + t);
+    let z = s * s;
+    let p = L32[0] + z * (L32[1] + z * (L32[2] + z * L32[3]));
+    e + s * p
 }
 
 /// `2^y` for `y ≤ 0`; `+0` for `y < −FLUSH_Y_F32` (and for `y = −∞`); at most 1.

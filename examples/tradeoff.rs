@@ -1,0 +1,267 @@
+//! The speed-against-accuracy table of the README, measured in one run:
+//!
+//! ```sh
+//! cargo run --release --example tradeoff
+//! ```
+//!
+//! Errors: every 257th `f32` in `[0, 1]` and every `f32` in `[1 − 2⁻¹⁰, 1]`, for
+//! α ∈ {1, 10, 100, 1000, 10⁴}, against `f64` (the integer tier at `N = α`). The maximum
+//! relative error is taken where the exact `c^α ≥ 2⁻³²` (the fast tier's flush threshold; below
+//! it every candidate's absolute error is under `2⁻³²`), the maximum absolute error everywhere.
+//!
+//! Timings: ns per evaluation over 4096 cosines with `c^α` uniform in `(0, 1]` at α = 100, and
+//! ns per pixel of whole-buffer Blinn-Phong on 1024² sphere normals (α = 100) beside the glam
+//! `Vec3` + `f32::powf` loop and a plain copy of the buffer. The machine is shared and loaded,
+//! so every figure is the best of many rounds, and the candidates are interleaved within each
+//! round (a burst of load hits all of them alike).
+
+#[path = "../benches/common/mod.rs"]
+mod common;
+
+use common::*;
+use micromath::F32Ext;
+use phong::precision::{Exact, Fast, Integer, NearMirror, Pow, Schlick, SphericalGaussian};
+use phong::{Exponent, Rgb, Vec3};
+use std::hint::black_box;
+use std::time::Instant;
+
+const ALPHAS: [f32; 5] = [1.0, 10.0, 100.0, 1000.0, 10000.0];
+const REL_FROM: f64 = 1.0 / 4_294_967_296.0; // 2^-32
+
+fn bases() -> Vec<f32> {
+    let mut v: Vec<f32> = (0..=1.0f32.to_bits())
+        .step_by(257)
+        .map(f32::from_bits)
+        .collect();
+    let lo = (1.0f32 - 1.0 / 1024.0).to_bits();
+    v.extend((lo..=1.0f32.to_bits()).map(f32::from_bits));
+    v
+}
+
+/// One candidate for the error sweep: `c^α` (or, for the near-mirror form, `(1 − x)^α` with
+/// `x = 1 − c` rounded to `f32`, against its own exact reference).
+#[derive(Clone, Copy)]
+enum Eval {
+    Plain(fn(f32, f32) -> f32),
+    OneMinus(fn(f32, f32) -> f32),
+}
+
+fn tier_fn<P: Pow>(c: f32, a: f32) -> f32 {
+    P::pow(c, Exponent::new(a).unwrap())
+}
+fn one_minus_fn<P: Pow>(x: f32, a: f32) -> f32 {
+    P::pow_one_minus(x, Exponent::new(a).unwrap())
+}
+fn integer_fn(c: f32, a: f32) -> f32 {
+    let e = Exponent::new(a).unwrap();
+    match a as u32 {
+        1 => Integer::<1>::pow(c, e),
+        10 => Integer::<10>::pow(c, e),
+        100 => Integer::<100>::pow(c, e),
+        1000 => Integer::<1000>::pow(c, e),
+        _ => Integer::<10000>::pow(c, e),
+    }
+}
+fn std_fn(c: f32, a: f32) -> f32 {
+    c.powf(a)
+}
+fn libm_fn(c: f32, a: f32) -> f32 {
+    libm::powf(c, a)
+}
+fn micromath_fn(c: f32, a: f32) -> f32 {
+    F32Ext::powf(c, a)
+}
+
+/// (max abs error, max rel error where the exact value is at least 2^-32).
+fn errors(eval: Eval, bases: &[f32]) -> (f64, f64) {
+    let (mut abs, mut rel) = (0.0f64, 0.0f64);
+    for &a in &ALPHAS {
+        let a64 = f64::from(a);
+        for &c in bases {
+            let (got, exact) = match eval {
+                Eval::Plain(f) => {
+                    let e = if c > 0.0 { f64::from(c).powf(a64) } else { 0.0 };
+                    (f(c, a), e)
+                }
+                Eval::OneMinus(f) => {
+                    let x = (1.0 - f64::from(c)) as f32;
+                    let e = if x < 1.0 {
+                        (a64 * (-f64::from(x)).ln_1p()).exp()
+                    } else {
+                        0.0
+                    };
+                    (f(x, a), e)
+                }
+            };
+            let got = f64::from(got);
+            let err = if got.is_finite() {
+                (got - exact).abs()
+            } else {
+                f64::INFINITY
+            };
+            abs = abs.max(err);
+            if exact >= REL_FROM {
+                rel = rel.max(err / exact);
+            }
+        }
+    }
+    (abs, rel)
+}
+
+type Kernel = Box<dyn Fn(&[f32], &mut [f32])>;
+
+fn main() {
+    let bases = bases();
+    let alpha = 100.0f32;
+    let a = Exponent::new(alpha).unwrap();
+    let cos = cosines(alpha);
+    let x: Vec<f32> = cos.iter().map(|&c| 1.0 - c).collect();
+    let x2 = x.clone();
+
+    // (name, error evaluation, timed kernel at α = 100)
+    let rows: Vec<(&str, Eval, Kernel)> = vec![
+        (
+            "Exact (libm pow)",
+            Eval::Plain(tier_fn::<Exact>),
+            Box::new(move |c, o| tier::<Exact>(c, a, o)),
+        ),
+        (
+            "Fast",
+            Eval::Plain(tier_fn::<Fast>),
+            Box::new(move |c, o| tier::<Fast>(c, a, o)),
+        ),
+        (
+            "NearMirror<Fast> ((1-x)^a)",
+            Eval::OneMinus(one_minus_fn::<Fast>),
+            Box::new(move |_, o| one_minus::<Fast>(&x, a, o)),
+        ),
+        (
+            "NearMirror<Exact> (exp(a ln_1p(-x)))",
+            Eval::OneMinus(one_minus_fn::<Exact>),
+            Box::new(move |_, o| one_minus::<Exact>(&x2, a, o)),
+        ),
+        (
+            "Integer<N> (N = a)",
+            Eval::Plain(integer_fn),
+            Box::new(move |c, o| tier::<Integer<100>>(c, a, o)),
+        ),
+        (
+            "SphericalGaussian",
+            Eval::Plain(tier_fn::<SphericalGaussian>),
+            Box::new(move |c, o| tier::<SphericalGaussian>(c, a, o)),
+        ),
+        (
+            "Schlick",
+            Eval::Plain(tier_fn::<Schlick>),
+            Box::new(move |c, o| tier::<Schlick>(c, a, o)),
+        ),
+        (
+            "f32::powf (std)",
+            Eval::Plain(std_fn),
+            Box::new(move |c, o| std_powf(c, alpha, o)),
+        ),
+        (
+            "libm::powf",
+            Eval::Plain(libm_fn),
+            Box::new(move |c, o| libm_powf(c, alpha, o)),
+        ),
+        (
+            "micromath F32Ext::powf",
+            Eval::Plain(micromath_fn),
+            Box::new(move |c, o| micromath_powf(c, alpha, o)),
+        ),
+    ];
+
+    // Timings first (interleaved, best of ROUNDS), then the error sweeps.
+    const ROUNDS: usize = 400;
+    let mut out = vec![0.0f32; LEN];
+    let mut best = vec![f64::INFINITY; rows.len()];
+    for round in 0..ROUNDS {
+        for k in 0..rows.len() {
+            let i = (k + round) % rows.len();
+            let t = Instant::now();
+            (rows[i].2)(black_box(&cos), &mut out);
+            black_box(&out);
+            best[i] = best[i].min(t.elapsed().as_secs_f64() * 1e9 / LEN as f64);
+        }
+    }
+    let ns = |name: &str| best[rows.iter().position(|r| r.0 == name).unwrap()];
+    let (libm_ns, std_ns) = (ns("libm::powf"), ns("f32::powf (std)"));
+
+    println!("pow: c^a for c in [0, 1], f32; errors over a in {{1, 10, 100, 1000, 1e4}}, timing at a = 100");
+    println!("(max rel error where the exact value >= 2^-32; best of {ROUNDS} interleaved rounds)");
+    println!();
+    println!("| tier | max abs error | max rel error | ns/eval | vs libm::powf | vs f32::powf |");
+    println!("|---|---|---|---|---|---|");
+    for (i, (name, eval, _)) in rows.iter().enumerate() {
+        let (abs, rel) = errors(*eval, &bases);
+        println!(
+            "| {name} | {abs:.2e} | {rel:.2e} | {:.2} | {:.1}x | {:.2}x |",
+            best[i],
+            libm_ns / best[i],
+            std_ns / best[i]
+        );
+    }
+
+    // Whole-buffer Blinn-Phong.
+    let raw = sphere_normals();
+    let normals: Vec<Vec3<f32>> = raw.iter().map(|&a| Vec3::from(a)).collect();
+    let gnormals: Vec<glam::Vec3> = raw.iter().map(|&a| glam::Vec3::from(a)).collect();
+    let mut rgb = vec![Rgb::<f32>::BLACK; SIDE * SIDE];
+    let mut gout = vec![glam::Vec3::ZERO; SIDE * SIDE];
+    let s = scene();
+    type Shade = fn(&Scene, &[Vec3<f32>], &mut [Rgb<f32>]);
+    let loops: [(&str, Shade); 6] = [
+        ("BlinnPhong<Exact>", shade_crate::<Exact>),
+        ("BlinnPhong<Fast>", shade_crate::<Fast>),
+        (
+            "BlinnPhong<NearMirror<Fast>>",
+            shade_crate::<NearMirror<Fast>>,
+        ),
+        ("BlinnPhong<Integer<100>>", shade_crate::<Integer<100>>),
+        (
+            "BlinnPhong<SphericalGaussian>",
+            shade_crate::<SphericalGaussian>,
+        ),
+        ("BlinnPhong<Schlick>", shade_crate::<Schlick>),
+    ];
+    const BUF_ROUNDS: usize = 9;
+    let n = loops.len() + 2;
+    let mut bbest = vec![f64::INFINITY; n];
+    let px = (SIDE * SIDE) as f64;
+    for round in 0..BUF_ROUNDS {
+        for k in 0..n {
+            let i = (k + round) % n;
+            let t = Instant::now();
+            if i < loops.len() {
+                (loops[i].1)(&s, black_box(&normals), &mut rgb);
+                black_box(&rgb);
+            } else if i == loops.len() {
+                shade_glam(&s, black_box(&gnormals), &mut gout);
+                black_box(&gout);
+            } else {
+                copy_roof(black_box(&gnormals), &mut gout);
+                black_box(&gout);
+            }
+            bbest[i] = bbest[i].min(t.elapsed().as_secs_f64() * 1e9 / px);
+        }
+    }
+    let (glam_ns, copy_ns) = (bbest[loops.len()], bbest[loops.len() + 1]);
+    println!();
+    println!("Whole-buffer Blinn-Phong, 1024^2 sphere normals, a = 100, f32 RGB out (best of {BUF_ROUNDS} interleaved rounds)");
+    println!();
+    println!("| loop | ns/pixel | vs copy roof | vs glam + f32::powf |");
+    println!("|---|---|---|---|");
+    let names = loops
+        .iter()
+        .map(|l| l.0)
+        .chain(["glam Vec3 + f32::powf", "copy of the buffer (roof)"]);
+    for (i, name) in names.enumerate() {
+        println!(
+            "| {name} | {:.2} | {:.2}x slower | {:.2}x faster |",
+            bbest[i],
+            bbest[i] / copy_ns,
+            glam_ns / bbest[i]
+        );
+    }
+}
