@@ -101,7 +101,7 @@ impl Pow for Exact {
 /// Method: `c = 2^e·(1 + t)` with `1 + t ∈ [√½, √2)` split off by bit operations (subnormal `c`
 /// scaled by `2^23` first, exactly); `log2(1 + t) = s·L(s²)` with `s = t/(2 + t)` and `L` of
 /// degree 3; `y = α·log2 c`; `y = n + f` with `n` the nearest integer; `2^f = 1 + f·Q(f)` with
-/// `Q` of degree 4; `2^n` built from its exponent bits. This is Cody and
+/// `Q` of degree 3; `2^n` built from its exponent bits (about 60 SSE2 instructions per 4 lanes). This is Cody and
 /// Waite's argument reduction (W. J. Cody, W. Waite, *Software Manual for the Elementary
 /// Functions*, 1980) with minimax polynomials for the *relative* error, fitted by Lawson's
 /// algorithm in 50-digit arithmetic and rounded to the type (`f64`: `log2` in `s = t/(2 + t)`,
@@ -137,11 +137,11 @@ pub struct Fast;
 
 impl Fast {
     /// Maximum relative error of the `f32` evaluation where `c^α ≥ FLUSH_BELOW_F32`, for
-    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`: measured 5.07e−6 over every `f32` in `(0, 1)` with
+    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`: measured 7.19e−6 over every `f32` in `(0, 1)` with
     /// exponents aimed at the whole range of `α·log2 c` (`examples/fast_sweep.rs --full`, 1.9e9
     /// points), rounded up; checked against an `f64` reference by `tests/precision.rs` and by
     /// the sweep in CI.
-    pub const MAX_REL_ERROR_F32: f64 = 6.0e-6;
+    pub const MAX_REL_ERROR_F32: f64 = 8.0e-6;
     /// Maximum relative error of the `f64` evaluation where `c^α ≥ FLUSH_BELOW_F64`, for
     /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]` (measured 2.3e−13 by `tests/precision.rs`; the error grows
     /// with `|α·log2 c|` up to 1022).
@@ -161,7 +161,10 @@ impl Pow for Fast {
     }
 
     /// `log2(1 − x)` from an exact reduction of `x` (never forming a rounded `1 − x`), then as
-    /// [`Fast::pow`]; same bound.
+    /// [`Fast::pow`] with a one-degree-higher `exp2` polynomial (1.1e−7 instead of 2.8e−6: this
+    /// form is chosen for accuracy at the peak). Within the same bound everywhere (measured
+    /// 4.8e−6 by `examples/fast_sweep.rs`), and within 1e−6 near the peak (tested at `α = 10⁴`
+    /// on near-mirror configurations).
     #[inline]
     fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
         x.fast_pow_one_minus(alpha.get())
@@ -239,16 +242,17 @@ impl<const N: u32> Pow for Integer<N> {
 ///
 /// Method: the usual spherical-Gaussian fit of a power-cosine lobe (`ln c ≈ c − 1` near the
 /// peak; e.g. Wang et al., "All-Frequency Rendering of Dynamic, Spatially-Varying Reflectance",
-/// SIGGRAPH Asia 2009). It always overestimates: `e^(c − 1) ≥ c`. Bound:
+/// SIGGRAPH Asia 2009). It always overestimates: `e^(c − 1) ≥ c` (up to the `exp2` polynomial's
+/// 2.8e−6 relative). Bound:
 /// [`SphericalGaussian::max_abs_error`]. `c = 0` and NaN give 0 (not `e^−α`), `c = 1` gives 1;
 /// results below `2⁻³²` (`f32`) are `+0`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
 pub struct SphericalGaussian;
 
 impl SphericalGaussian {
-    /// Allowance for the `f32` evaluation (argument rounding, the `exp2` polynomial's 1.1e−7
+    /// Allowance for the `f32` evaluation (argument rounding, the `exp2` polynomial's 2.8e−6
     /// relative, the `2⁻³²` flush) added to the method's error in [`Self::max_abs_error`].
-    pub const EVAL_ABS_ERROR: f64 = 1.0e-6;
+    pub const EVAL_ABS_ERROR: f64 = 4.0e-6;
 
     /// The maximum absolute error against `c^α` over `c ∈ [0, 1]`, for `α ≥ 0`:
     /// `e^(−α)` for `α ≤ 1` (the supremum is approached as `c → 0⁺`) and `e^(−1)/α` for `α ≥ 1`

@@ -10,7 +10,7 @@
 //! `y = n + f` with `n` the nearest integer (the `1.5·2^23` rounding trick) and `2^f = 1 + f·Q(f)`
 //! on `f ∈ [−½, ½]`, and builds `2^n` from its exponent bits. `L` and `Q` are minimax fits of the
 //! *relative* error (Lawson's iteratively re-weighted least squares in 50-digit `mpmath`, rounded
-//! to the target type; the script is `tools/fit.py`, modes `log32s 3`, `exp32 5`, `log64 6`,
+//! to the target type; the script is `tools/fit.py`, modes `log32s 3`, `exp32 4` and `exp32 5`, `log64 6`,
 //! `exp64 10`). The division form of the logarithm measured both cheaper and more accurate in
 //! `f32` than a degree-8 polynomial in `t` (Horner or Estrin).
 //!
@@ -36,14 +36,24 @@ const L32: [f32; 4] = [
     0.5767142176628113,
     0.43173983693122864,
 ];
-/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 1.1e−7 relative.
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 1.1e−7 relative. Used by the
+/// near-mirror form `(1 − x)^α`, which is chosen for accuracy at the peak.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
-const Q32: [f32; 5] = [
+const Q32_HI: [f32; 5] = [
     0.6931470036506653,
     0.24022242426872253,
     0.05550733953714371,
     0.009671534411609173,
     0.0013264692388474941,
+];
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 2.8e−6 relative (one degree less
+/// than [`Q32_HI`]: about 10 % faster, within `Fast`'s bound).
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const Q32: [f32; 4] = [
+    0.6931241750717163,
+    0.24024099111557007,
+    0.05590658262372017,
+    0.009582838043570518,
 ];
 
 /// `log2 x` for `x ∈ (0, 1]`, normal or subnormal.
@@ -68,26 +78,50 @@ fn log2_parts_f32(e: f32, t: f32) -> f32 {
     e + s * p
 }
 
-/// `2^y` for `y ≤ 0`; `+0` for `y < −FLUSH_Y_F32` (and for `y = −∞`); at most 1.
+/// `2^y` for `y ≤ 0` (not checked: the callers' `y = α·log2 b` is never positive, and
+/// `n = 0` then has `f ≤ 0`, so the result is at most 1); `+0` for `y < −FLUSH_Y_F32` and
+/// `y = −∞`. `two_f` is the polynomial `2^f` on `[−½, ½]`.
 #[inline(always)]
-pub(crate) fn exp2_nonpos_f32(y: f32) -> f32 {
+fn exp2_core_with(y: f32, two_f: impl Fn(f32) -> f32) -> f32 {
     let flush = y < -FLUSH_Y_F32;
     let yc = if flush { -FLUSH_Y_F32 } else { y };
-    let yc = if yc < 0.0 { yc } else { 0.0 };
     let z = yc + MAGIC32;
     let n = z - MAGIC32;
     let f = yc - n; // exact
-    let f2 = f * f;
-    let q = (Q32[0] + Q32[1] * f) + f2 * ((Q32[2] + Q32[3] * f) + f2 * Q32[4]);
-    let p = 1.0 + f * q;
     let scale = f32::from_bits(z.to_bits().wrapping_add(127) << 23);
-    let r = p * scale;
-    let r = if flush { 0.0 } else { r };
-    if r < 1.0 {
-        r
+    let r = two_f(f) * scale;
+    if flush {
+        0.0
     } else {
-        1.0
+        r
     }
+}
+
+/// [`exp2_core_with`] with [`Q32`].
+#[inline(always)]
+fn exp2_core_f32(y: f32) -> f32 {
+    exp2_core_with(y, |f| {
+        let f2 = f * f;
+        let q = (Q32[0] + Q32[1] * f) + f2 * (Q32[2] + Q32[3] * f);
+        1.0 + f * q
+    })
+}
+
+/// [`exp2_core_with`] with [`Q32_HI`].
+#[inline(always)]
+fn exp2_core_hi_f32(y: f32) -> f32 {
+    exp2_core_with(y, |f| {
+        let f2 = f * f;
+        let q = (Q32_HI[0] + Q32_HI[1] * f) + f2 * ((Q32_HI[2] + Q32_HI[3] * f) + f2 * Q32_HI[4]);
+        1.0 + f * q
+    })
+}
+
+/// `2^y` for `y ≤ 0` (positive `y` and NaN are treated as 0); `+0` for `y < −FLUSH_Y_F32`
+/// (and for `y = −∞`); at most 1.
+#[inline(always)]
+pub(crate) fn exp2_nonpos_f32(y: f32) -> f32 {
+    exp2_core_f32(if y < 0.0 { y } else { 0.0 })
 }
 
 /// `c^α` for the clamped cosine: `c` is clamped to `[0, 1]` first (NaN gives 0); `c = 0`
@@ -97,9 +131,9 @@ pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
     let lo = if c > 0.0 { c } else { 0.0 }; // NaN > 0 is false: NaN gives 0
     let b = if lo < 1.0 { lo } else { 1.0 };
     let pos = b > 0.0;
-    // b = 0 is evaluated at the smallest subnormal (finite logarithm) and masked below.
-    let bb = if pos { b } else { f32::from_bits(1) };
-    let r = exp2_nonpos_f32(alpha * log2_unit_f32(bb));
+    // b = +0 needs no special input: its logarithm comes out as the finite −150, and the
+    // result is masked below.
+    let r = exp2_core_f32(alpha * log2_unit_f32(b));
     if pos {
         r
     } else {
@@ -134,7 +168,7 @@ pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
     } else {
         tc
     };
-    let r = exp2_nonpos_f32(alpha * log2_parts_f32(e, t));
+    let r = exp2_core_hi_f32(alpha * log2_parts_f32(e, t));
     let r = if x < 1.0 { r } else { 0.0 }; // NaN < 1 is false: NaN gives 0
     if x > 0.0 {
         r
