@@ -19,6 +19,7 @@
 //! [`Shader::shade`]. Each pixel averages 3×3 samples; values are linear radiance clamped to
 //! `[0, 1]` and written as 8-bit RGB without a transfer curve.
 
+use phong::precision::{Fast, NearMirror, Schlick, SphericalGaussian};
 use phong::{
     BlinnPhong, Clamped, Diffuse, Directional, Exact, Finish, Float, Light, Material, NoDiffuse,
     NoSpecular, Phong, Pow, Reflectance, Rgb, Shader, Specular, TwoSided, Vec3,
@@ -31,7 +32,16 @@ use std::time::Instant;
 
 /// The precision tiers shown in `tiers.png`, each as its name and an `f32` evaluation of the
 /// full Phong model at that tier. Adding a tier is one line: `(T::NAME, shade_tier::<T, f32>)`.
-const TIERS: &[(&str, TierFn)] = &[(Exact::NAME, shade_tier::<Exact, f32>)];
+const TIERS: &[(&str, TierFn)] = &[
+    (Exact::NAME, shade_tier::<Exact, f32>),
+    (Fast::NAME, shade_tier::<Fast, f32>),
+    ("near-mirror fast", shade_tier::<NearMirror<Fast>, f32>),
+    (
+        SphericalGaussian::NAME,
+        shade_tier::<SphericalGaussian, f32>,
+    ),
+    (Schlick::NAME, shade_tier::<Schlick, f32>),
+];
 
 /// One tier's `f32` evaluation at a unit normal.
 type TierFn = fn(&Scene<f32>, Vec3<f32>) -> Rgb<f32>;

@@ -11,6 +11,7 @@ use phong::invariants::{
     bounded_by_f64, energy_is_valid, halfway_bisects, in_unit_interval, is_unit, model_bound,
     non_increasing_in_exponent, reflection_law,
 };
+use phong::precision::{Fast, NearMirror, Schlick, SphericalGaussian};
 use phong::tolerance::{ulps_between, Tolerance};
 use phong::{
     ambient, blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse, diffuse_two_sided,
@@ -416,12 +417,19 @@ fn terms_f64() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Precision tiers: generic over `P: Pow`. Add each new tier to `for_each_tier!`.
+// Precision tiers: generic over `P: Pow`. Add each new tier to `for_each_tier!`. `Integer<N>`
+// is not in it: its exponent is its type parameter `N`, not the material's `α`, so the `α = 0`
+// and `α → ∞` rows do not apply (tests/precision.rs checks it against `c^N`).
 // ---------------------------------------------------------------------------------------------
 
 macro_rules! for_each_tier {
     ($f:ident :: <$t:ty>) => {
         $f::<Exact, $t>();
+        $f::<Fast, $t>();
+        $f::<NearMirror<Exact>, $t>();
+        $f::<NearMirror<Fast>, $t>();
+        $f::<SphericalGaussian, $t>();
+        $f::<Schlick, $t>();
     };
 }
 
@@ -442,13 +450,30 @@ fn tier_contract<P: Pow, T: Float>() {
     for &a in &edge::exponents::<T>() {
         assert_eq!(P::pow(T::ONE, alpha(a)), T::ONE, "{}: 1^{a}", P::NAME);
         if a.to_f64() >= 1e30 {
-            // The mirror limit: only the exact mirror direction keeps any light.
-            assert_eq!(P::pow(below_one, alpha(a)), T::ZERO, "{}", P::NAME);
+            // The mirror limit: only the exact mirror direction keeps any light. Schlick's
+            // rational decays only as 1/(α(1 − c)), so it approaches the limit without reaching
+            // 0: bound it by that tail instead (derived from c/(α(1 − c) + c) ≤ 1/(α(1 − c))).
+            let y = P::pow(below_one, alpha(a));
+            if P::NAME == Schlick::NAME {
+                let tail = 1.0 / (a.to_f64() * (1.0 - below_one.to_f64()));
+                assert!(
+                    y.to_f64() <= tail * (1.0 + 4.0 * T::EPSILON.to_f64()),
+                    "{y} > {tail}"
+                );
+            } else {
+                assert_eq!(y, T::ZERO, "{}", P::NAME);
+            }
         }
     }
-    // α = 0 gives 1 wherever the cosine is positive, down to the smallest subnormal.
+    // α = 0 gives 1 wherever the cosine is positive, down to the smallest subnormal (Schlick's
+    // rational documents that it flushes subnormal cosines to 0, so from the smallest normal).
+    let smallest = if P::NAME == Schlick::NAME {
+        T::MIN_POSITIVE
+    } else {
+        T::ZERO
+    };
     for &s in &edge::scalars::<T>() {
-        if s > T::ZERO {
+        if s > T::ZERO && s >= smallest {
             let y = P::pow(s.clamp01(), alpha(T::ZERO));
             assert_eq!(y, T::ONE, "{}: {s}^0", P::NAME);
         }
@@ -522,6 +547,14 @@ fn tiers_contract() {
 fn tiers_monotone_in_exponent_next_to_one() {
     tier_monotone_f32::<Exact>();
     tier_monotone_f64::<Exact>();
+    tier_monotone_f32::<Fast>();
+    tier_monotone_f64::<Fast>();
+    tier_monotone_f32::<NearMirror<Exact>>();
+    tier_monotone_f32::<NearMirror<Fast>>();
+    tier_monotone_f32::<SphericalGaussian>();
+    tier_monotone_f64::<SphericalGaussian>();
+    tier_monotone_f32::<Schlick>();
+    tier_monotone_f64::<Schlick>();
 }
 
 // ---------------------------------------------------------------------------------------------
