@@ -69,7 +69,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     }
 
     /// `Ia + Id + Is` for one light with precomputed geometry, at unit normal `n`.
-    #[inline]
+    ///
+    /// Always inlined: it is the per-pixel body of every loop, and with the fast tier's
+    /// polynomials it is large enough that the inliner would otherwise leave a call per pixel
+    /// in the batch loops (measured: 25–70 ns per pixel instead of 6–7).
+    #[inline(always)]
     #[must_use]
     pub fn shade<T: Float>(
         m: &Material<T>,

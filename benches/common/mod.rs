@@ -7,6 +7,7 @@
 #![allow(dead_code)] // each includer uses part of it
 
 use phong::batch::{Channels, Components};
+use phong::precision::Fast;
 use phong::{
     BlinnPhong, Clamped, Diffuse, Directional, Exact, Light, Material, NoDiffuse, NoSpecular,
     Phong, Point, Rgb, Shader, Specular, TwoSided, Vec3,
@@ -154,11 +155,15 @@ pub fn cases() -> Vec<Case> {
         dir::<Clamped, NoSpecular, 1>("ambient + Lambert, 1 sun"),
         dir::<TwoSided, NoSpecular, 1>("ambient + two-sided Lambert, 1 sun"),
         dir::<Clamped, BlinnPhong<Exact>, 1>("ambient + Lambert + Blinn-Phong (exact), 1 sun"),
+        dir::<Clamped, BlinnPhong<Fast>, 1>("ambient + Lambert + Blinn-Phong (fast), 1 sun"),
         dir::<Clamped, Phong<Exact>, 1>("ambient + Lambert + Phong (exact), 1 sun"),
+        dir::<Clamped, Phong<Fast>, 1>("ambient + Lambert + Phong (fast), 1 sun"),
         dir::<Clamped, NoSpecular, 4>("ambient + Lambert, 4 suns"),
         dir::<Clamped, BlinnPhong<Exact>, 4>("ambient + Lambert + Blinn-Phong (exact), 4 suns"),
+        dir::<Clamped, BlinnPhong<Fast>, 4>("ambient + Lambert + Blinn-Phong (fast), 4 suns"),
         point::<Clamped, NoSpecular, 1>("ambient + Lambert, 1 point light"),
         point::<Clamped, BlinnPhong<Exact>, 1>("ambient + Lambert + Blinn-Phong (exact), 1 point"),
+        point::<Clamped, BlinnPhong<Fast>, 1>("ambient + Lambert + Blinn-Phong (fast), 1 point"),
     ]
 }
 

@@ -5,9 +5,8 @@
 use phong::{BlinnPhong, Clamped};
 use phong_size as _;
 
-/// The precision tier measured: the fast tier belongs here (`phong::Fast`); until it exists,
-/// the exact tier. This line is the only one to change.
-type Tier = phong::Exact;
+/// The precision tier measured: the fast tier (`exp2`/`log2` polynomials, no libm `pow`).
+type Tier = phong::precision::Fast;
 
 #[cortex_m_rt::entry]
 fn main() -> ! {
