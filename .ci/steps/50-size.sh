@@ -15,7 +15,7 @@ nm="$bin/llvm-nm"
 # The programs measured, with what each composes: the ONE list of this step.
 programs=(
   "lambert|ambient + Lambert (clamped)"
-  "lambert_blinn_phong|ambient + Lambert + Blinn-Phong (tier in size/src/bin/lambert_blinn_phong.rs)"
+  "lambert_blinn_phong|ambient + Lambert + Blinn-Phong, fast tier"
   "phong_exact|ambient + Lambert + Phong, exact tier"
 )
 
