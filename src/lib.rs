@@ -22,6 +22,21 @@
 //! | Blinn-Phong specular | `Rs·Ls·max(0, n·h)^α` | [`blinn_phong_specular`] |
 //! | full model | `I = Ia + Id + Is` | [`phong()`], [`blinn_phong()`], [`Shader`] |
 //!
+//! ## Where things are
+//! - **Precision tiers** ([`precision`]): the specular power `c^α` at a tier chosen by type —
+//!   [`Exact`] (`libm`), [`Fast`] (polynomials, bound [`Fast::MAX_REL_ERROR_F32`]),
+//!   [`NearMirror`] (no cancellation near the peak), [`Integer`], [`SphericalGaussian`],
+//!   [`Schlick`] — e.g. `Shader<Clamped, BlinnPhong<Fast>>`.
+//! - **Composition and batches**: [`Shader`] names its terms by type ([`Clamped`],
+//!   [`TwoSided`], [`NoDiffuse`]; [`Phong`], [`BlinnPhong`], [`NoSpecular`]); [`batch`] shades
+//!   slices of normals (array-of-structs and struct-of-arrays).
+//! - **Energy conservation**: [`normalized`] BRDF factors, [`albedo`] quadrature,
+//!   [`phong_to_blinn_phong`].
+//! - **Testing**: [`invariants`] (named physical invariants), [`tolerance`] (the float
+//!   comparison), [`edge`] (the edge-case inputs); with the `proptest` feature, `strategies`
+//!   and `kit` (run the invariants against your own shaders).
+//! - **Interop features**: `mint` and `bytemuck`.
+//!
 //! ## Totality
 //! Materials and lights are validated when built ([`Material::new`], [`Light::new`], returning
 //! [`Error`]); evaluation never panics, never checks, and never returns a negative or non-finite
@@ -89,8 +104,7 @@ pub use crate::material::{Exponent, Finish, Material, Reflectance};
 pub use crate::math::Float;
 pub use crate::model::{blinn_phong, phong, Shader};
 pub use crate::phong::{phong_lobe, phong_specular, Phong};
-pub use crate::precision::{Exact, Pow};
-pub use crate::precision::{Fast, Integer, NearMirror, Schlick, SphericalGaussian};
+pub use crate::precision::{Exact, Fast, Integer, NearMirror, Pow, Schlick, SphericalGaussian};
 pub use crate::reflect::{reflect, reflect_incident};
 pub use crate::rgb::Rgb;
 pub use crate::specular::{Incidence, NoSpecular, Specular};
