@@ -18,7 +18,7 @@
 //! | function | finite input: unit, subnormal, `1e±30`, `±MAX` | zero vector | `±∞` component | NaN component |
 //! |---|---|---|---|---|
 //! | [`Vec3::length`] | within 2 ulps (absolute, 2·tiny, in the subnormal range); `+∞` only if the true length exceeds `MAX` | 0 | `+∞` | NaN |
-//! | [`Vec3::try_normalize`], [`Vec3::normalize_or`] | `Ok`: unit within 2 ulps, same direction, independent of scale (`2^k·u` gives the same bits) | `Err(ZeroVector)` / fallback | `Err(NonFiniteVector)` / fallback | `Err(NonFiniteVector)` / fallback |
+//! | [`Vec3::try_normalize`], [`Vec3::normalize_or`] | `Ok`: unit (length within `2ε` of 1), each component within 7 ulps of the true direction (3 measured), independent of scale (`2^k·u` gives the same bits) | `Err(ZeroVector)` / fallback | `Err(NonFiniteVector)` / fallback | `Err(NonFiniteVector)` / fallback |
 //! | [`Vec3::dot`], [`Vec3::length_squared`] | IEEE: `∞` beyond `√MAX`, 0 below `√MIN_POSITIVE` | 0 | IEEE | NaN |
 //! | [`reflect`](crate::reflect)`(l, n)`, [`reflect_incident`](crate::reflect_incident)`(−l, n)` (equal bit for bit) | reflection law within 8ε for unit `n`, `l`; `l = n` → `n`, `l = −n` → `−n`; finite for unit `n` and `\|l\| ≤ MAX/4` | zero `l` → zero | IEEE | NaN |
 //! | [`halfway`](crate::halfway)`(l, v)` | unit within 5ε, bisects `l` and `v`; `l = −v` (also `l = −n, v = n`) → zero vector; `\|l + v\|²` outside `[MIN_POSITIVE, MAX]` → zero vector | zero vector | zero vector | zero vector |
@@ -52,11 +52,14 @@
 //! | `1e-6`, `0.5` | 0 | `c^α` in `(0, 1]` (`f32` tiny`^1e-6` ≈ 0.9999) | 1 |
 //! | 1, 10, `1e4` | 0 | `c^α` | 1 |
 //! | `1e6` | 0 | `c^α` (`f32`: `(1 − 2^-24)^1e6` ≈ 0.94) | 1 |
-//! | `1e30`, `MAX` | 0 | 0: the mirror limit, no NaN | 1 |
+//! | `1e30`, `MAX` | 0 | 0: the mirror limit, no NaN (Schlick: `≤ 1/(α(1 − c))`, approaching it) | 1 |
 //!
-//! Non-increasing in `α` and non-decreasing in `c`, exactly, for the exact tier: checked for
-//! every `f32` cosine in `[1 − 2^-10, 1]` against 363 exponents from 0 to `MAX`, and an `f64`
-//! subset.
+//! The `c^α` column holds to each tier's bound (see [`precision`](crate::precision)); the fast
+//! tiers give `+0` below their flush threshold, and [`Schlick`](crate::Schlick) flushes
+//! subnormal cosines to 0, so its `α = 0` row starts at the smallest normal. Non-increasing in
+//! `α` and non-decreasing in `c`, exactly, for every tier but `Integer` (whose exponent is its
+//! type parameter): checked for every `f32` cosine in `[1 − 2^-10, 1]` against 363 exponents
+//! from 0 to `MAX`, and an `f64` subset.
 //!
 //! ## Validated values ([`scalars`])
 //!
