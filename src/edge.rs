@@ -58,8 +58,10 @@
 //! tiers give `+0` below their flush threshold, and [`Schlick`](crate::Schlick) flushes
 //! subnormal cosines to 0, so its `α = 0` row starts at the smallest normal. Non-increasing in
 //! `α` and non-decreasing in `c`, exactly, for every tier but `Integer` (whose exponent is its
-//! type parameter): checked for every `f32` cosine in `[1 − 2^-10, 1]` against 363 exponents
-//! from 0 to `MAX`, and an `f64` subset.
+//! type parameter) next to 1: checked for every `f32` cosine in `[1 − 2^-10, 1]` against 363
+//! exponents from 0 to `MAX`, and an `f64` subset. Elsewhere the approximate tiers are monotone
+//! up to rounding (Schlick: one ulp, found by fuzzing); the fuzz target checks the exact tier
+//! exactly and the others within two ulps.
 //!
 //! ## Validated values ([`scalars`])
 //!

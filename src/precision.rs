@@ -312,7 +312,9 @@ impl Pow for SphericalGaussian {
 /// (1994), pp. 385–387. One division, no transcendental function. Bound for `α ≥ 1`:
 /// [`Schlick::MAX_ABS_ERROR`] absolute (exact at `α = 1`); below `α = 1` the rational is a poor
 /// model (the error tends to 1 as `α → 0`). Cosines and results below the smallest normal are
-/// flushed to `+0`; `c = 0` and NaN give 0, `c = 1` and `α = 0` give 1.
+/// flushed to `+0`; `c = 0` and NaN give 0, `c = 1` and `α = 0` give 1. Non-decreasing in `c`
+/// and non-increasing in `α` up to one ulp of rounding (exactly so next to `c = 1`; the fuzzer
+/// found a one-ulp reversal for a subnormal `α` near the smallest normal `c`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
 pub struct Schlick;
 

@@ -91,3 +91,27 @@ fn subnormal_products_stay_within_the_bound() {
         i.r
     );
 }
+
+/// Found by the `tiers` fuzz target: Schlick's rational `c/(α(1 − c) + c)` is monotone in `c`
+/// only up to rounding. With a subnormal exponent `α = 8.8e-44` and two cosines near the smallest
+/// normal, the true difference of the results (about `α·Δc/c² ≈ 1.6e-8`) is below half an ulp of
+/// the results (`≈ 1 − 3.7e-6`), so the larger cosine rounded one ulp lower. The tier's docs now
+/// say "non-decreasing in `c` and non-increasing in `α` up to one ulp of rounding", and the fuzz
+/// target checks Schlick with that tolerance; this pins that the reversal is at most one ulp.
+#[test]
+fn schlick_is_monotone_in_c_up_to_one_ulp() {
+    use phong::tolerance::ulps_between;
+    use phong::{Exponent, Pow, Schlick};
+    let alpha = Exponent::new(8.8e-44f32).unwrap();
+    let (lo, hi) = (2.341_805_2e-38f32, 2.350_988_7e-38f32);
+    let (at_lo, at_hi) = (Schlick::pow(lo, alpha), Schlick::pow(hi, alpha));
+    // Both within Schlick's bound of the true c^α ≈ 1 (α·|ln c| ≈ 8e-42).
+    assert!(
+        (1.0 - at_lo) < 4e-6 && (1.0 - at_hi) < 4e-6,
+        "{at_lo} {at_hi}"
+    );
+    assert!(
+        at_hi >= at_lo || ulps_between(at_hi, at_lo) <= 1,
+        "{at_lo} > {at_hi}"
+    );
+}

@@ -58,7 +58,10 @@ pub fn directions<T: Float>(c: &Case<T>) {
                 "length below max|c|: {u:?} {l}"
             );
             if m * 3f64.sqrt() * (1.0 + 2.0 * eps::<T>()) < T::MAX.to_f64() {
-                assert!(l <= m * 3f64.sqrt() * (1.0 + 2.0 * eps::<T>()) + 2.0 * tiny::<T>(), "{u:?} {l}");
+                assert!(
+                    l <= m * 3f64.sqrt() * (1.0 + 2.0 * eps::<T>()) + 2.0 * tiny::<T>(),
+                    "{u:?} {l}"
+                );
             }
         }
         match u.try_normalize() {
