@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # Fuzz every target of fuzz/ (cargo-fuzz, libFuzzer, nightly) for a bounded time, seeded from
 # phong::edge; fails on any crash (libFuzzer exits non-zero and saves fuzz/artifacts/<target>/).
-# FUZZ_SECONDS per target (default 30); cold build 1.5-4 min on the shared 2-core VM.
+# Deterministic by default: a fixed libFuzzer seed and a fixed number of runs per target on the
+# freshly written seed corpus, so CI explores the same inputs every time and a red run is a
+# reproducible regression, not luck (FUZZ_SEED and FUZZ_RUNS change them; FUZZ_SECONDS caps the
+# time per target, default 60). Cold build 1-4 min on the shared 2-core VM.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 export CARGO_TERM_COLOR=never
-secs="${FUZZ_SECONDS:-30}"
+secs="${FUZZ_SECONDS:-60}"
+seed="${FUZZ_SEED:-1}"
+runs="${FUZZ_RUNS:-1000000}"
 start=$(date +%s)
 
 rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
@@ -23,7 +28,8 @@ targets=$(cargo +nightly fuzz list)
 for t in $targets; do
   log="target/fuzz-$t.log"
   mkdir -p target
-  if ! nice cargo +nightly fuzz run "$t" "fuzz/corpus/$t" -- -max_total_time="$secs" \
+  if ! nice cargo +nightly fuzz run "$t" "fuzz/corpus/$t" -- -seed="$seed" -runs="$runs" \
+      -max_total_time="$secs" \
       >"$log" 2>&1; then
     tail -n 60 "$log" >&2
     echo "fuzz target $t crashed; artifact under fuzz/artifacts/$t/" >&2
