@@ -235,7 +235,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         let (positions, normals, out) = (&positions[..len], &normals[..len], &mut out[..len]);
         // Pixel-outer: `l` and `h` are per pixel anyway, and `out` is written once.
         for ((o, &p), &n) in out.iter_mut().zip(positions).zip(normals) {
-            *o = Self::point_sum(m, lights, p, n, v);
+            *o = Self::shade_point(m, lights, p, n, v);
         }
         len
     }
@@ -262,30 +262,12 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
         for i in 0..len {
             let p = Vec3::new(px[i], py[i], pz[i]);
-            let c = Self::point_sum(m, lights, p, Vec3::new(nx[i], ny[i], nz[i]), v);
+            let c = Self::shade_point(m, lights, p, Vec3::new(nx[i], ny[i], nz[i]), v);
             r[i] = c.r;
             g[i] = c.g;
             b[i] = c.b;
         }
         len
-    }
-
-    /// [`Shader::shade_point`]'s sum, the same additions in the same order, as a plain loop
-    /// (which the compiler inlines into the batch loops, where the iterator `fold` stayed a
-    /// call per pixel).
-    #[inline(always)]
-    fn point_sum<T: Float>(
-        m: &Material<T>,
-        lights: &[Point<T>],
-        p: Vec3<T>,
-        n: Vec3<T>,
-        v: Vec3<T>,
-    ) -> Rgb<T> {
-        let mut acc = Rgb::BLACK;
-        for pl in lights {
-            acc = saturate(acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n));
-        }
-        acc
     }
 }
 

@@ -115,7 +115,10 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// The sum over point lights at surface point `p`, with unit normal `n` and unit `v`; each
     /// light's `l` (and `h`, if needed) is computed here. A light at `p` itself contributes only
     /// its ambient part.
-    #[inline]
+    ///
+    /// A plain loop, always inlined: the batch entry points call it per pixel, where an
+    /// iterator `fold` stayed an out-of-line call (measured about 4× slower).
+    #[inline(always)]
     #[must_use]
     pub fn shade_point<T: Float>(
         m: &Material<T>,
@@ -124,9 +127,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         n: Vec3<T>,
         v: Vec3<T>,
     ) -> Rgb<T> {
-        lights.iter().fold(Rgb::BLACK, |acc, pl| {
-            saturate(acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n))
-        })
+        let mut acc = Rgb::BLACK;
+        for pl in lights {
+            acc = saturate(acc + Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n));
+        }
+        acc
     }
 }
 
