@@ -15,7 +15,7 @@ mod common;
 
 use common::*;
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use phong::precision::{Exact, Fast, Integer, NearMirror, Schlick, SphericalGaussian};
+use phong::precision::{Exact, Faithful, Fast, Integer, NearMirror, SchlickPow, SphericalGaussian};
 use phong::{Exponent, Rgb, Vec3};
 use std::time::Duration;
 
@@ -32,12 +32,13 @@ fn bench_pow(cr: &mut Criterion) {
         let c = cosines(alpha);
         let mut out = vec![0.0f32; LEN];
         let a = Exponent::new(alpha).unwrap();
-        let tiers: [(&str, TierKernel); 6] = [
+        let tiers: [(&str, TierKernel); 7] = [
+            ("faithful", tier::<Faithful>),
             ("exact", tier::<Exact>),
             ("fast", tier::<Fast>),
             ("integer", integer_for(alpha)),
             ("spherical_gaussian", tier::<SphericalGaussian>),
-            ("schlick", tier::<Schlick>),
+            ("schlick", tier::<SchlickPow>),
             ("near_mirror_fast", tier::<NearMirror<Fast>>),
         ];
         for (name, f) in tiers {
@@ -68,12 +69,13 @@ fn bench_buffer(cr: &mut Criterion) {
     let s = scene();
     let mut g = cr.benchmark_group("blinn_phong_1024");
     g.throughput(Throughput::Elements((SIDE * SIDE) as u64));
-    let tiers: [(&str, ShadeKernel); 6] = [
+    let tiers: [(&str, ShadeKernel); 7] = [
+        ("faithful", shade_crate::<Faithful>),
         ("exact", shade_crate::<Exact>),
         ("fast", shade_crate::<Fast>),
         ("integer_100", shade_crate::<Integer<100>>),
         ("spherical_gaussian", shade_crate::<SphericalGaussian>),
-        ("schlick", shade_crate::<Schlick>),
+        ("schlick", shade_crate::<SchlickPow>),
         ("near_mirror_fast", shade_crate::<NearMirror<Fast>>),
     ];
     for (name, f) in tiers {

@@ -7,8 +7,7 @@
 //! functions; `tests/furnace.rs` and `tests/conversion.rs` check the same numbers against
 //! independent references and physical bounds.
 
-#[path = "../tests/common/mod.rs"]
-mod common;
+use phong_support::furnace as common;
 
 fn main() {
     println!(

@@ -17,12 +17,13 @@
 //! The viewer looks down `−z` (so `v = +z` everywhere, orthographic); the light is directional,
 //! so each panel builds its `Incidence` once with [`Shader::prepare`] and shades every pixel with
 //! [`Shader::shade`]. Each pixel averages 3×3 samples; values are linear radiance clamped to
-//! `[0, 1]` and written as 8-bit RGB without a transfer curve.
+//! `[0, 1]` and written as 8-bit sRGB (the transfer function from the `palette` crate).
 
-use phong::precision::{Fast, NearMirror, Schlick, SphericalGaussian};
+use palette::{LinSrgb, Srgb};
+use phong::precision::{Faithful, Fast, NearMirror, SchlickPow, SphericalGaussian};
 use phong::{
-    BlinnPhong, Clamped, Diffuse, Directional, Exact, Finish, Float, Light, Material, NoDiffuse,
-    NoSpecular, Phong, Pow, Reflectance, Rgb, Shader, Specular, TwoSided, Vec3,
+    BlinnPhong, Clamped, Diffuse, DirectionalLight, Exact, Finish, Float, Light, Material,
+    NoDiffuse, NoSpecular, Phong, Pow, Reflectance, Rgb, Shader, Specular, TwoSided, Vec3,
 };
 use std::error::Error;
 use std::fs::{self, File};
@@ -33,6 +34,7 @@ use std::time::Instant;
 /// The precision tiers shown in `tiers.png`, each as its name and an `f32` evaluation of the
 /// full Phong model at that tier. Adding a tier is one line: `(T::NAME, shade_tier::<T, f32>)`.
 const TIERS: &[(&str, TierFn)] = &[
+    (Faithful::NAME, shade_tier::<Faithful, f32>),
     (Exact::NAME, shade_tier::<Exact, f32>),
     (Fast::NAME, shade_tier::<Fast, f32>),
     ("near-mirror fast", shade_tier::<NearMirror<Fast>, f32>),
@@ -40,7 +42,7 @@ const TIERS: &[(&str, TierFn)] = &[
         SphericalGaussian::NAME,
         shade_tier::<SphericalGaussian, f32>,
     ),
-    (Schlick::NAME, shade_tier::<Schlick, f32>),
+    (SchlickPow::NAME, shade_tier::<SchlickPow, f32>),
 ];
 
 /// One tier's `f32` evaluation at a unit normal.
@@ -50,8 +52,9 @@ type TierFn = fn(&Scene<f32>, Vec3<f32>) -> Rgb<f32>;
 const SUPERSAMPLE: usize = 3;
 /// Pixels between panels.
 const GUTTER: usize = 4;
-/// Background grey, between panels and around the spheres.
-const BACKGROUND: [f64; 3] = [0.12, 0.12, 0.12];
+/// Background grey, between panels and around the spheres: linear 0.0137, which encodes to the
+/// display grey 0.12 (31/255) in sRGB.
+const BACKGROUND: [f64; 3] = [0.0137, 0.0137, 0.0137];
 
 /// A linear-radiance image, row-major.
 struct Image {
@@ -103,13 +106,17 @@ impl Image {
         }
     }
 
-    /// Writes the image as 8-bit RGB PNG, each channel clamped to `[0, 1]`.
+    /// Writes the image as 8-bit sRGB PNG: each linear channel clamped to `[0, 1]` and encoded
+    /// with the sRGB transfer function by `palette`.
     fn write_png(&self, path: &Path) -> Result<(), Box<dyn Error>> {
         let bytes: Vec<u8> = self
             .pixels
             .iter()
-            .flatten()
-            .map(|&c| (c.clamp(0.0, 1.0) * 255.0).round() as u8)
+            .flat_map(|&[r, g, b]| {
+                let c = |x: f64| x.clamp(0.0, 1.0) as f32;
+                let s: Srgb<u8> = Srgb::from_linear(LinSrgb::new(c(r), c(g), c(b)));
+                [s.red, s.green, s.blue]
+            })
             .collect();
         let mut encoder = png::Encoder::new(
             BufWriter::new(File::create(path)?),
@@ -163,7 +170,7 @@ fn sphere(px: usize, mut f: impl FnMut(Vec3<f32>) -> [f64; 3]) -> Image {
 #[derive(Clone, Copy)]
 struct Scene<T> {
     material: Material<T>,
-    sun: Directional<T>,
+    sun: DirectionalLight<T>,
     v: Vec3<T>,
 }
 
@@ -187,7 +194,7 @@ impl<T: Float> Scene<T> {
         let l = towards_light.map(t);
         Ok(Self {
             material,
-            sun: Directional::new(light, l)?,
+            sun: DirectionalLight::new(light, l)?,
             v: Vec3::Z,
         })
     }
@@ -234,14 +241,17 @@ fn shade_tier<P: Pow, T: Float>(scene: &Scene<T>, n: Vec3<T>) -> Rgb<T> {
     M::<P>::shade(&scene.material, &scene.sun.light, &inc, n)
 }
 
-/// `d ≥ 0` on a log scale: 0 is black, `1e-9` just above it, `0.1` and above white.
+/// `d ≥ 0` on a log scale: 0 is black, `1e-9` just above it, `0.1` and above white. The scale
+/// is in display (sRGB-encoded) grey, equal steps per decade on screen; returned as the linear
+/// value that [`Image::write_png`]'s encoding turns back into that grey.
 fn log_grey(d: f64) -> [f64; 3] {
     let g = if d > 0.0 {
         ((d.log10() + 9.0) / 8.0).clamp(1.0 / 255.0, 1.0)
     } else {
         0.0
     };
-    [g; 3]
+    let lin: LinSrgb<f64> = Srgb::new(g, g, g).into_linear();
+    [lin.red; 3]
 }
 
 fn tiers(px: usize, alpha: Finish) -> Result<(Image, Vec<String>), Box<dyn Error>> {

@@ -11,7 +11,8 @@
 //!
 //! Timings: ns per evaluation over 4096 cosines with `c^α` uniform in `(0, 1]` at α = 100, and
 //! ns per pixel of whole-buffer Blinn-Phong on 1024² sphere normals (α = 100) beside the glam
-//! `Vec3` + `f32::powf` loop and a plain copy of the buffer. The machine is shared and loaded,
+//! `Vec3` + `f32::powf` loop, the crate's struct-of-arrays batch at the default tier
+//! (`Shader<Clamped, BlinnPhong>::shade_directional_soa`) and a plain copy of the buffer. The machine is shared and loaded,
 //! so every figure is the best of many rounds, and the candidates are interleaved within each
 //! round (a burst of load hits all of them alike).
 
@@ -20,7 +21,9 @@ mod common;
 
 use common::*;
 use micromath::F32Ext;
-use phong::precision::{Exact, Fast, Integer, NearMirror, Pow, Schlick, SphericalGaussian};
+use phong::precision::{
+    Exact, Faithful, Fast, Integer, NearMirror, Pow, SchlickPow, SphericalGaussian,
+};
 use phong::{Exponent, Rgb, Vec3};
 use std::hint::black_box;
 use std::time::Instant;
@@ -72,9 +75,20 @@ fn micromath_fn(c: f32, a: f32) -> f32 {
     F32Ext::powf(c, a)
 }
 
-/// (max abs error, max rel error where the exact value is at least 2^-32).
-fn errors(eval: Eval, bases: &[f32]) -> (f64, f64) {
-    let (mut abs, mut rel) = (0.0f64, 0.0f64);
+/// Spacing of `f32` at the real value `v ≥ 0`.
+fn ulp_at(v: f64) -> f64 {
+    if v < f64::from(f32::MIN_POSITIVE) {
+        2f64.powi(-149)
+    } else {
+        let k = ((v.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+        2f64.powi(k - 23)
+    }
+}
+
+/// (max abs error, max rel error and max error in ulps of `f32` at the exact value, both
+/// where the exact value is at least 2^-32).
+fn errors(eval: Eval, bases: &[f32]) -> (f64, f64, f64) {
+    let (mut abs, mut rel, mut ulps) = (0.0f64, 0.0f64, 0.0f64);
     for &a in &ALPHAS {
         let a64 = f64::from(a);
         for &c in bases {
@@ -101,11 +115,25 @@ fn errors(eval: Eval, bases: &[f32]) -> (f64, f64) {
             };
             abs = abs.max(err);
             if exact >= REL_FROM {
+                ulps = ulps.max(err / ulp_at(exact));
                 rel = rel.max(err / exact);
             }
         }
     }
-    (abs, rel)
+    (abs, rel, ulps)
+}
+
+/// One call at a time (not inlined, so not vectorised): the scalar cost of the faithful tier.
+#[inline(never)]
+fn faithful_call(c: f32, a: Exponent<f32>) -> f32 {
+    Faithful::pow(c, a)
+}
+
+#[inline(never)]
+fn faithful_scalar(c: &[f32], a: Exponent<f32>, out: &mut [f32]) {
+    for (o, &c) in out.iter_mut().zip(c) {
+        *o = faithful_call(c, a);
+    }
 }
 
 type Kernel = Box<dyn Fn(&[f32], &mut [f32])>;
@@ -119,7 +147,23 @@ fn main() {
     let x2 = x.clone();
 
     // (name, error evaluation, timed kernel at α = 100)
+    let x3 = x.clone();
     let rows: Vec<(&str, Eval, Kernel)> = vec![
+        (
+            "Faithful (default)",
+            Eval::Plain(tier_fn::<Faithful>),
+            Box::new(move |c, o| tier::<Faithful>(c, a, o)),
+        ),
+        (
+            "Faithful, scalar calls (not inlined)",
+            Eval::Plain(tier_fn::<Faithful>),
+            Box::new(move |c, o| faithful_scalar(c, a, o)),
+        ),
+        (
+            "NearMirror<Faithful> ((1-x)^a)",
+            Eval::OneMinus(one_minus_fn::<Faithful>),
+            Box::new(move |_, o| one_minus::<Faithful>(&x3, a, o)),
+        ),
         (
             "Exact (libm pow)",
             Eval::Plain(tier_fn::<Exact>),
@@ -152,8 +196,8 @@ fn main() {
         ),
         (
             "Schlick",
-            Eval::Plain(tier_fn::<Schlick>),
-            Box::new(move |c, o| tier::<Schlick>(c, a, o)),
+            Eval::Plain(tier_fn::<SchlickPow>),
+            Box::new(move |c, o| tier::<SchlickPow>(c, a, o)),
         ),
         (
             "f32::powf (std)",
@@ -189,14 +233,14 @@ fn main() {
     let (libm_ns, std_ns) = (ns("libm::powf"), ns("f32::powf (std)"));
 
     println!("pow: c^a for c in [0, 1], f32; errors over a in {{1, 10, 100, 1000, 1e4}}, timing at a = 100");
-    println!("(max rel error where the exact value >= 2^-32; best of {ROUNDS} interleaved rounds)");
+    println!("(max rel error and ulps where the exact value >= 2^-32; best of {ROUNDS} interleaved rounds)");
     println!();
-    println!("| tier | max abs error | max rel error | ns/eval | vs libm::powf | vs f32::powf |");
-    println!("|---|---|---|---|---|---|");
+    println!("| tier | max abs error | max rel error | max ulps (f32) | ns/eval | vs libm::powf | vs f32::powf |");
+    println!("|---|---|---|---|---|---|---|");
     for (i, (name, eval, _)) in rows.iter().enumerate() {
-        let (abs, rel) = errors(*eval, &bases);
+        let (abs, rel, ulps) = errors(*eval, &bases);
         println!(
-            "| {name} | {abs:.2e} | {rel:.2e} | {:.2} | {:.1}x | {:.2}x |",
+            "| {name} | {abs:.2e} | {rel:.2e} | {ulps:.3} | {:.2} | {:.1}x | {:.2}x |",
             best[i],
             libm_ns / best[i],
             std_ns / best[i]
@@ -211,7 +255,8 @@ fn main() {
     let mut gout = vec![glam::Vec3::ZERO; SIDE * SIDE];
     let s = scene();
     type Shade = fn(&Scene, &[Vec3<f32>], &mut [Rgb<f32>]);
-    let loops: [(&str, Shade); 6] = [
+    let loops: [(&str, Shade); 7] = [
+        ("BlinnPhong<Faithful> (default)", shade_crate::<Faithful>),
         ("BlinnPhong<Exact>", shade_crate::<Exact>),
         ("BlinnPhong<Fast>", shade_crate::<Fast>),
         (
@@ -223,10 +268,20 @@ fn main() {
             "BlinnPhong<SphericalGaussian>",
             shade_crate::<SphericalGaussian>,
         ),
-        ("BlinnPhong<Schlick>", shade_crate::<Schlick>),
+        ("BlinnPhong<SchlickPow>", shade_crate::<SchlickPow>),
     ];
+    // The batch API at the default tier, struct of arrays.
+    let (m, dl) = soa_scene(&s);
+    let nx: Vec<f32> = raw.iter().map(|a| a[0]).collect();
+    let ny: Vec<f32> = raw.iter().map(|a| a[1]).collect();
+    let nz: Vec<f32> = raw.iter().map(|a| a[2]).collect();
+    let (mut or, mut og, mut ob) = (
+        vec![0.0f32; nx.len()],
+        vec![0.0f32; nx.len()],
+        vec![0.0f32; nx.len()],
+    );
     const BUF_ROUNDS: usize = 9;
-    let n = loops.len() + 2;
+    let n = loops.len() + 3;
     let mut bbest = vec![f64::INFINITY; n];
     let px = (SIDE * SIDE) as f64;
     for round in 0..BUF_ROUNDS {
@@ -239,6 +294,14 @@ fn main() {
             } else if i == loops.len() {
                 shade_glam(&s, black_box(&gnormals), &mut gout);
                 black_box(&gout);
+            } else if i == loops.len() + 2 {
+                shade_soa_default(
+                    &m,
+                    &dl,
+                    [black_box(&nx), &ny, &nz],
+                    [&mut or, &mut og, &mut ob],
+                );
+                black_box(&or);
             } else {
                 copy_roof(black_box(&gnormals), &mut gout);
                 black_box(&gout);
@@ -252,10 +315,11 @@ fn main() {
     println!();
     println!("| loop | ns/pixel | vs copy roof | vs glam + f32::powf |");
     println!("|---|---|---|---|");
-    let names = loops
-        .iter()
-        .map(|l| l.0)
-        .chain(["glam Vec3 + f32::powf", "copy of the buffer (roof)"]);
+    let names = loops.iter().map(|l| l.0).chain([
+        "glam Vec3 + f32::powf",
+        "copy of the buffer (roof)",
+        "Shader<Clamped, BlinnPhong> (default) shade_directional_soa",
+    ]);
     for (i, name) in names.enumerate() {
         println!(
             "| {name} | {:.2} | {:.2}x slower | {:.2}x faster |",

@@ -24,18 +24,29 @@
 //!
 //! ## Where things are
 //! - **Precision tiers** ([`precision`]): the specular power `c^α` at a tier chosen by type —
-//!   [`Exact`] (`libm`), [`Fast`] (polynomials, bound [`Fast::MAX_REL_ERROR_F32`]),
+//!   [`Faithful`] (the default: within 0.55 ulp in `f32`), [`Exact`] (`libm`), [`Fast`] (polynomials, bound [`Fast::MAX_REL_ERROR_F32`]),
 //!   [`NearMirror`] (no cancellation near the peak), [`Integer`], [`SphericalGaussian`],
-//!   [`Schlick`] — e.g. `Shader<Clamped, BlinnPhong<Fast>>`.
+//!   [`SchlickPow`] — e.g. `Shader<Clamped, BlinnPhong<Fast>>`.
 //! - **Composition and batches**: [`Shader`] names its terms by type ([`Clamped`],
 //!   [`TwoSided`], [`NoDiffuse`]; [`Phong`], [`BlinnPhong`], [`NoSpecular`]); [`batch`] shades
 //!   slices of normals (array-of-structs and struct-of-arrays).
+//! - **Light loops** ([`Shader::ambient`], [`Shader::direct`], [`Shader::shade_scaled`]): scene
+//!   ambient as its own input, each light's direct part on its own, a per-light visibility and
+//!   falloff ([`Shader::shade_directional_visible`], [`Shader::shade_point_visible`], and
+//!   their `_slice` batch forms);
+//!   [`PointLight::incident_at`] gives `l` and the distance, [`Attenuation`] chooses the falloff by
+//!   type ([`NoFalloff`], [`InverseSquare`], [`Gl`]), [`Spot`] adds a cone.
+//! - **Constant tables**: [`reflectance!`], [`intensity!`], [`exponent!`] check a `static`
+//!   material at compile time ([`constants`]).
 //! - **Energy conservation**: [`normalized`] BRDF factors, [`albedo`] quadrature,
 //!   [`phong_to_blinn_phong`].
 //! - **Testing**: [`invariants`] (named physical invariants), [`tolerance`] (the float
 //!   comparison), [`edge`] (the edge-case inputs); with the `proptest` feature, `strategies`
 //!   and `kit` (run the invariants against your own shaders).
-//! - **Interop features**: `mint` and `bytemuck`.
+//! - **Interop features**: `glam` (glam 0.30) and `glam034` (glam 0.34): `From` both ways for
+//!   glam's `Vec3`, `Vec3A`, `DVec3`; `nalgebra` (0.33): `Vector3`, `Point3`, `Unit<Vector3>`;
+//!   `approx`: `AbsDiffEq`, `RelativeEq`, `UlpsEq` for [`Vec3`], [`Rgb`] and the value types;
+//!   `mint` and `bytemuck`. Each is `no_std` and adds no dependency unless enabled.
 //!
 //! ## Totality
 //! Materials and lights are validated when built ([`Material::new`], [`Light::new`], returning
@@ -56,59 +67,56 @@
 //! ```
 #![no_std]
 #![forbid(unsafe_code)]
+// docs.rs (`--cfg docsrs`, nightly): badges naming the Cargo feature of each gated item.
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![warn(missing_docs)]
 
-#[cfg(feature = "proptest")]
+#[cfg(any(test, feature = "proptest"))]
 extern crate std;
 
-pub mod albedo;
-mod ambient;
-pub mod batch;
-mod blinn_phong;
-mod conversion;
-pub mod edge;
-mod error;
-#[cfg(any(feature = "mint", feature = "bytemuck"))]
+mod energy;
+// Always compiled (its files are each behind their feature), so the docs' feature badges read
+// "crate feature mint" rather than "(mint or bytemuck) and mint".
 mod features;
-mod halfway;
-pub mod invariants;
-#[cfg(feature = "proptest")]
-pub mod kit;
-mod lambert;
-mod light;
-mod material;
+mod geometry;
+mod lobes;
 mod math;
-mod model;
-pub mod normalized;
-mod phong;
 pub mod precision;
-mod reflect;
-mod rgb;
-mod specular;
-#[cfg(feature = "proptest")]
-pub mod strategies;
-pub mod tolerance;
-mod triple;
-mod vec3;
+mod scene;
+mod shading;
+mod terms;
+mod testing;
 
-pub use crate::ambient::ambient;
-pub use crate::blinn_phong::{blinn_phong_lobe, blinn_phong_specular, BlinnPhong};
-pub use crate::conversion::{blinn_phong_to_phong, phong_to_blinn_phong};
-pub use crate::error::Error;
-pub use crate::halfway::halfway;
-pub use crate::lambert::{
+pub use crate::energy::conversion::{blinn_phong_to_phong, phong_to_blinn_phong};
+pub use crate::energy::{albedo, normalized};
+pub use crate::geometry::halfway::halfway;
+pub use crate::geometry::reflect::{reflect, reflect_incident};
+pub use crate::geometry::rgb::Rgb;
+pub use crate::geometry::vec3::Vec3;
+pub use crate::lobes::blinn_phong::{blinn_phong_lobe, blinn_phong_specular, BlinnPhong};
+pub use crate::lobes::phong::{phong_lobe, phong_specular, Phong};
+pub use crate::lobes::specular::{
+    Geometry, Incidence, NoSpecular, Specular, WithHalfway, WithoutHalfway,
+};
+pub use crate::math::Float;
+pub use crate::precision::{
+    Exact, Faithful, Fast, Integer, NearMirror, Pow, SchlickPow, SphericalGaussian,
+};
+pub use crate::scene::attenuation::{Attenuation, Gl, InverseSquare, NoFalloff};
+pub use crate::scene::constants;
+pub use crate::scene::error::{Error, ErrorValue};
+pub use crate::scene::light::{DirectionalLight, Intensity, Light, PointLight};
+pub use crate::scene::material::{Exponent, Finish, Material, Reflectance};
+pub use crate::shading::batch;
+pub use crate::shading::lighting::Spot;
+pub use crate::shading::model::{blinn_phong, phong, Shader};
+pub use crate::terms::ambient::ambient;
+pub use crate::terms::lambert::{
     diffuse, diffuse_two_sided, lambert, lambert_two_sided, Clamped, Diffuse, NoDiffuse, TwoSided,
 };
-pub use crate::light::{Directional, Intensity, Light, Point};
-pub use crate::material::{Exponent, Finish, Material, Reflectance};
-pub use crate::math::Float;
-pub use crate::model::{blinn_phong, phong, Shader};
-pub use crate::phong::{phong_lobe, phong_specular, Phong};
-pub use crate::precision::{Exact, Fast, Integer, NearMirror, Pow, Schlick, SphericalGaussian};
-pub use crate::reflect::{reflect, reflect_incident};
-pub use crate::rgb::Rgb;
-pub use crate::specular::{Incidence, NoSpecular, Specular};
-pub use crate::vec3::Vec3;
+pub use crate::testing::{edge, invariants, registry, tolerance};
+#[cfg(feature = "proptest")]
+pub use crate::testing::{kit, strategies};
 
 /// The README's examples, compiled and run as doctests (its test-kit example needs the
 /// `proptest` feature, so they run under the README's test command, `--all-features`).

@@ -1,7 +1,7 @@
 //! Phong ↔ Blinn-Phong exponent conversion (`β = 4α`): how well the two lobes match, against
 //! incidence angle. Print the table: `cargo test --release --test conversion -- --nocapture`.
 
-mod common;
+use phong_support::furnace as common;
 
 use common::{conversion, CONVERSION_ALPHAS, CONVERSION_INCIDENCES};
 

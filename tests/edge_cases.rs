@@ -11,14 +11,15 @@ use phong::invariants::{
     bounded_by_f64, energy_is_valid, halfway_bisects, in_unit_interval, is_unit, model_bound,
     non_increasing_in_exponent, reflection_law,
 };
-use phong::precision::{Fast, NearMirror, Schlick, SphericalGaussian};
+use phong::precision::MirrorLimit;
+use phong::registry::{self, CompositionVisitor, TierVisitor};
 use phong::tolerance::{ulps_between, Tolerance};
 use phong::{
     ambient, blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse, diffuse_two_sided,
     halfway, lambert, lambert_two_sided, phong, phong_lobe, phong_specular, reflect,
-    reflect_incident, BlinnPhong, Clamped, Diffuse, Directional, Error, Exact, Exponent, Float,
-    Incidence, Intensity, Light, Material, NoDiffuse, NoSpecular, Phong, Point, Pow, Reflectance,
-    Rgb, Shader, Specular, TwoSided, Vec3,
+    reflect_incident, BlinnPhong, Clamped, Diffuse, DirectionalLight, Error, Exponent, Float,
+    Incidence, Intensity, Light, Material, NoDiffuse, NoSpecular, Phong, PointLight, Pow,
+    Reflectance, Rgb, Shader, Specular, TwoSided, Vec3,
 };
 
 fn eps<T: Float>() -> f64 {
@@ -57,7 +58,7 @@ fn same_vec<T: Float>(a: Vec3<T>, b: Vec3<T>) -> bool {
 
 /// Every pair of edge vectors, plus the unit configurations' vectors.
 fn vector_pool<T: Float>() -> Vec<Vec3<T>> {
-    let mut pool: Vec<Vec3<T>> = edge::vectors::<T>().to_vec();
+    let mut pool: Vec<Vec3<T>> = edge::vectors::<T>().collect();
     for c in edge::configs::<T>() {
         pool.extend([c.n, c.l, c.v]);
     }
@@ -153,10 +154,10 @@ fn normalize_rows<T: Float>() {
     for u in edge::vectors::<T>() {
         let r = u.try_normalize();
         if !u.is_finite() {
-            assert_eq!(r, Err(Error::NonFiniteVector), "{u:?}");
+            assert!(matches!(r, Err(Error::NonFiniteVector { .. })), "{u:?}");
             assert_eq!(u.normalize_or(Vec3::Y), Vec3::Y);
         } else if u.max_abs() == T::ZERO {
-            assert_eq!(r, Err(Error::ZeroVector), "{u:?}");
+            assert!(matches!(r, Err(Error::ZeroVector { .. })), "{u:?}");
             assert_eq!(u.normalize_or(Vec3::Y), Vec3::Y);
         } else {
             let n = r.unwrap();
@@ -305,8 +306,8 @@ fn term_rows<T: Float>() {
         assert_eq!(lambert_two_sided(c.n, c.l), z.abs().clamp01(), "{}", c.name);
     }
     // Colour terms: exactly R·L for ambient; in [0, fl(R·L)] for diffuse and specular.
-    for &r in &edge::reflectances::<T>() {
-        for &i in &edge::intensities::<T>() {
+    for r in edge::reflectances::<T>() {
+        for i in edge::intensities::<T>() {
             let (r, i) = (
                 Reflectance::new([r; 3]).unwrap(),
                 Intensity::new([i; 3]).unwrap(),
@@ -315,7 +316,7 @@ fn term_rows<T: Float>() {
             assert_eq!(ambient(r, i), bound);
             energy_is_valid(bound).unwrap();
             for c in edge::configs::<T>() {
-                for &a in &edge::exponents::<T>() {
+                for a in edge::exponents::<T>() {
                     let a = alpha(a);
                     let h = halfway(c.l, c.v);
                     for e in [
@@ -355,7 +356,7 @@ fn reference_cosines<T: Float>(c: &Config<T>) -> (f64, Option<f64>) {
 fn lobe_rows<T: Float>() {
     let pool = vector_pool::<T>();
     // For every input: finite and in [0, 1].
-    for &a in &edge::exponents::<T>() {
+    for a in edge::exponents::<T>() {
         let a = alpha(a);
         for &n in &pool {
             for &l in &pool {
@@ -373,7 +374,7 @@ fn lobe_rows<T: Float>() {
     for c in edge::configs::<T>() {
         let (vr, nh) = reference_cosines(&c);
         let h = halfway(c.l, c.v);
-        for &a in &edge::exponents::<T>() {
+        for a in edge::exponents::<T>() {
             let (p, b) = (
                 phong_lobe(c.n, c.l, c.v, alpha(a)),
                 blinn_phong_lobe(c.n, h, alpha(a)),
@@ -398,7 +399,7 @@ fn lobe_rows<T: Float>() {
     }
     // l = v = n: r = n and h = n exactly, so both lobes are exactly 1 for every α.
     let n = Vec3::<T>::Z;
-    for &a in &edge::exponents::<T>() {
+    for a in edge::exponents::<T>() {
         assert_eq!(phong_lobe(n, n, n, alpha(a)), T::ONE);
         assert_eq!(blinn_phong_lobe(n, halfway(n, n), alpha(a)), T::ONE);
     }
@@ -417,27 +418,16 @@ fn terms_f64() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Precision tiers: generic over `P: Pow`. Add each new tier to `for_each_tier!`. `Integer<N>`
-// is not in it: its exponent is its type parameter `N`, not the material's `α`, so the `α = 0`
-// and `α → ∞` rows do not apply (tests/precision.rs checks it against `c^N`).
+// Precision tiers: every tier of `phong::registry`, generic over `P: Pow`; what differs between
+// tiers is read from `P::FACTS`. A tier that does not use the material's exponent (`Integer<N>`)
+// skips the `α = 0` and `α → ∞` rows (tests/precision.rs checks it against `c^N`).
 // ---------------------------------------------------------------------------------------------
-
-macro_rules! for_each_tier {
-    ($f:ident :: <$t:ty>) => {
-        $f::<Exact, $t>();
-        $f::<Fast, $t>();
-        $f::<NearMirror<Exact>, $t>();
-        $f::<NearMirror<Fast>, $t>();
-        $f::<SphericalGaussian, $t>();
-        $f::<Schlick, $t>();
-    };
-}
 
 /// The `Pow` contract on the edge scalars (clamped, as callers do) and exponents: `[0, 1]`,
 /// 0 for `c = 0` and NaN whatever `α`, 1 for `c = 1`, and the α → ∞ mirror limit.
 fn tier_contract<P: Pow, T: Float>() {
-    for &s in &edge::scalars::<T>() {
-        for &a in &edge::exponents::<T>() {
+    for s in edge::scalars::<T>() {
+        for a in edge::exponents::<T>() {
             let y = P::pow(s.clamp01(), alpha(a));
             in_unit_interval(y).unwrap_or_else(|e| panic!("{}: {s} ^ {a}: {e}", P::NAME));
             if s.is_nan() || s <= T::ZERO {
@@ -447,14 +437,14 @@ fn tier_contract<P: Pow, T: Float>() {
         assert_eq!(P::pow(T::NAN, alpha(T::ZERO)), T::ZERO);
     }
     let below_one = T::ONE - T::EPSILON * T::HALF;
-    for &a in &edge::exponents::<T>() {
+    for a in edge::exponents::<T>() {
         assert_eq!(P::pow(T::ONE, alpha(a)), T::ONE, "{}: 1^{a}", P::NAME);
-        if a.to_f64() >= 1e30 {
+        if a.to_f64() >= 1e30 && P::FACTS.uses_exponent {
             // The mirror limit: only the exact mirror direction keeps any light. Schlick's
             // rational decays only as 1/(α(1 − c)), so it approaches the limit without reaching
             // 0: bound it by that tail instead (derived from c/(α(1 − c) + c) ≤ 1/(α(1 − c))).
             let y = P::pow(below_one, alpha(a));
-            if P::NAME == Schlick::NAME {
+            if P::FACTS.mirror_limit == MirrorLimit::RationalTail {
                 let tail = 1.0 / (a.to_f64() * (1.0 - below_one.to_f64()));
                 assert!(
                     y.to_f64() <= tail * (1.0 + 4.0 * T::EPSILON.to_f64()),
@@ -467,12 +457,15 @@ fn tier_contract<P: Pow, T: Float>() {
     }
     // α = 0 gives 1 wherever the cosine is positive, down to the smallest subnormal (Schlick's
     // rational documents that it flushes subnormal cosines to 0, so from the smallest normal).
-    let smallest = if P::NAME == Schlick::NAME {
+    if !P::FACTS.uses_exponent {
+        return;
+    }
+    let smallest = if P::FACTS.subnormal_cosines_are_zero {
         T::MIN_POSITIVE
     } else {
         T::ZERO
     };
-    for &s in &edge::scalars::<T>() {
+    for s in edge::scalars::<T>() {
         if s > T::ZERO && s >= smallest {
             let y = P::pow(s.clamp01(), alpha(T::ZERO));
             assert_eq!(y, T::ONE, "{}: {s}^0", P::NAME);
@@ -480,8 +473,8 @@ fn tier_contract<P: Pow, T: Float>() {
     }
 }
 
-/// Monotonicity in α (non-increasing) and in c (non-decreasing), exactly (no tolerance), for
-/// every f32 cosine in `[1 − 2^-10, 1]` (all 16385 of them) against a grid of 241 exponents
+/// Monotonicity in α (non-increasing) and in c (non-decreasing), within the tier's
+/// `FACTS.monotone.near_one` (0 for most: exactly, no tolerance), for every f32 cosine in `[1 − 2^-10, 1]` (all 16385 of them) against a grid of 241 exponents
 /// from 0 through 1e-6 … 1e30 (log-spaced, 10 per decade) to MAX.
 fn tier_monotone_f32<P: Pow>() {
     let mut alphas = vec![0.0f32];
@@ -492,11 +485,12 @@ fn tier_monotone_f32<P: Pow>() {
         .map(f32::from_bits)
         .collect();
     assert_eq!(cosines.len(), (1 << 14) + 1);
+    let tol = P::FACTS.monotone.near_one.tolerance::<f32>();
     let mut prev_row: Option<Vec<f32>> = None;
     for &c in &cosines {
         let row: Vec<f32> = alphas.iter().map(|&a| P::pow(c, alpha(a))).collect();
         for (k, w) in row.windows(2).enumerate() {
-            non_increasing_in_exponent(w[0], w[1], Tolerance::EXACT).unwrap_or_else(|e| {
+            non_increasing_in_exponent(w[0], w[1], tol).unwrap_or_else(|e| {
                 panic!(
                     "{}: c = {c:e}, α {} → {}: {e}",
                     P::NAME,
@@ -507,12 +501,9 @@ fn tier_monotone_f32<P: Pow>() {
         }
         if let Some(prev) = &prev_row {
             for (k, (&p, &q)) in prev.iter().zip(&row).enumerate() {
-                assert!(
-                    p <= q,
-                    "{}: not monotone in c at α = {}",
-                    P::NAME,
-                    alphas[k]
-                );
+                non_increasing_in_exponent(q, p, tol).unwrap_or_else(|e| {
+                    panic!("{}: not monotone in c at α = {}: {e}", P::NAME, alphas[k])
+                });
             }
         }
         prev_row = Some(row);
@@ -528,33 +519,40 @@ fn tier_monotone_f64<P: Pow>() {
     let one = 1.0f64.to_bits();
     let lo = (1.0f64 - 2f64.powi(-20)).to_bits();
     let cosines = ((one - (1 << 14))..=one).chain((lo..one).step_by(1 << 30));
+    let tol = P::FACTS.monotone.near_one.tolerance::<f64>();
     for c in cosines.map(f64::from_bits) {
         let row: Vec<f64> = alphas.iter().map(|&a| P::pow(c, alpha(a))).collect();
         for w in row.windows(2) {
-            non_increasing_in_exponent(w[0], w[1], Tolerance::EXACT)
+            non_increasing_in_exponent(w[0], w[1], tol)
                 .unwrap_or_else(|e| panic!("{}: c = {c:e}: {e}", P::NAME));
         }
     }
 }
 
-#[test]
-fn tiers_contract() {
-    for_each_tier!(tier_contract::<f32>);
-    for_each_tier!(tier_contract::<f64>);
+struct Contract;
+impl TierVisitor for Contract {
+    fn visit<P: Pow>(&mut self) {
+        tier_contract::<P, f32>();
+        tier_contract::<P, f64>();
+    }
 }
 
 #[test]
-fn tiers_monotone_in_exponent_next_to_one() {
-    tier_monotone_f32::<Exact>();
-    tier_monotone_f64::<Exact>();
-    tier_monotone_f32::<Fast>();
-    tier_monotone_f64::<Fast>();
-    tier_monotone_f32::<NearMirror<Exact>>();
-    tier_monotone_f32::<NearMirror<Fast>>();
-    tier_monotone_f32::<SphericalGaussian>();
-    tier_monotone_f64::<SphericalGaussian>();
-    tier_monotone_f32::<Schlick>();
-    tier_monotone_f64::<Schlick>();
+fn tiers_contract() {
+    registry::for_each_tier(&mut Contract);
+}
+
+struct MonotoneNextToOne;
+impl TierVisitor for MonotoneNextToOne {
+    fn visit<P: Pow>(&mut self) {
+        tier_monotone_f32::<P>();
+        tier_monotone_f64::<P>();
+    }
+}
+
+#[test]
+fn tiers_monotone_next_to_one() {
+    registry::for_each_tier(&mut MonotoneNextToOne);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -562,8 +560,8 @@ fn tiers_monotone_in_exponent_next_to_one() {
 // ---------------------------------------------------------------------------------------------
 
 fn materials<T: Float>() -> Vec<Material<T>> {
-    let r = edge::reflectances::<T>();
-    let a = edge::exponents::<T>();
+    let r: Vec<T> = edge::reflectances::<T>().collect();
+    let a: Vec<T> = edge::exponents::<T>().collect();
     (0..a.len())
         .map(|k| {
             let ch = |o: usize| {
@@ -580,7 +578,7 @@ fn materials<T: Float>() -> Vec<Material<T>> {
 }
 
 fn lights<T: Float>() -> Vec<Light<T>> {
-    let i = edge::intensities::<T>();
+    let i: Vec<T> = edge::intensities::<T>().collect();
     (0..i.len())
         .map(|k| {
             Light::new(
@@ -606,21 +604,23 @@ fn check_model<T: Float, D: Diffuse, S: Specular>(
     // No specular where the light is below the surface (n·l ≤ 0 or NaN).
     let nl = n.dot(l);
     if nl.is_nan() || nl <= T::ZERO {
-        let without = Shader::<D, NoSpecular>::shade(m, light, &Incidence::new(l, v), n);
+        let without =
+            Shader::<D, NoSpecular>::shade(m, light, &Incidence::without_halfway(l, v), n);
         assert_eq!(i, without, "{n:?} {l:?}");
     }
     i
 }
 
+/// Every registered composition on one input; the named entry points agree with theirs.
 fn each_model<T: Float>(m: &Material<T>, light: &Light<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) {
-    check_model::<T, Clamped, Phong>(m, light, n, l, v);
-    check_model::<T, Clamped, BlinnPhong>(m, light, n, l, v);
-    check_model::<T, Clamped, NoSpecular>(m, light, n, l, v);
-    check_model::<T, TwoSided, Phong>(m, light, n, l, v);
-    check_model::<T, TwoSided, BlinnPhong>(m, light, n, l, v);
-    check_model::<T, TwoSided, NoSpecular>(m, light, n, l, v);
-    check_model::<T, NoDiffuse, Phong>(m, light, n, l, v);
-    check_model::<T, NoDiffuse, BlinnPhong>(m, light, n, l, v);
+    struct Each<'a, T: Float>(&'a Material<T>, &'a Light<T>, [Vec3<T>; 3]);
+    impl<T: Float> CompositionVisitor for Each<'_, T> {
+        fn visit<D: Diffuse, S: Specular>(&mut self) {
+            let [n, l, v] = self.2;
+            check_model::<T, D, S>(self.0, self.1, n, l, v);
+        }
+    }
+    registry::for_each_composition(&mut Each(m, light, [n, l, v]));
     let a = check_model::<T, NoDiffuse, NoSpecular>(m, light, n, l, v);
     assert_eq!(a, ambient(m.ambient, light.ambient), "ambient only");
     assert_eq!(
@@ -655,7 +655,7 @@ fn model_rows<T: Float>() {
     let n = Vec3::Z;
     assert_eq!(blinn_phong(&m, &light, n, n, n), Rgb::WHITE);
     assert_eq!(phong(&m, &light, n, n, n), Rgb::WHITE);
-    let c = edge::configs::<T>()[1];
+    let c = edge::configs::<T>().find(|c| c.l == -c.v).unwrap();
     assert_eq!(
         blinn_phong(&m, &light, c.n, c.l, c.v),
         Rgb::BLACK,
@@ -670,20 +670,20 @@ fn multi_light_rows<T: Float>() {
         .iter()
         .map(|l| model_bound(&m, l))
         .fold([0.0; 3], |a, b| [a[0] + b[0], a[1] + b[1], a[2] + b[2]]);
-    let dirs: Vec<Directional<T>> = ls
+    let dirs: Vec<DirectionalLight<T>> = ls
         .iter()
         .zip(vector_pool::<T>().into_iter().cycle())
-        .filter_map(|(&l, d)| Directional::new(l, d).ok())
+        .filter_map(|(&l, d)| DirectionalLight::new(l, d).ok())
         .collect();
-    let points: Vec<Point<T>> = ls
+    let points: Vec<PointLight<T>> = ls
         .iter()
-        .zip(edge::vectors::<T>().into_iter().cycle())
-        .filter_map(|(&l, p)| Point::new(l, p).ok())
+        .zip(edge::vectors::<T>().cycle())
+        .filter_map(|(&l, p)| PointLight::new(l, p).ok())
         .collect();
     assert!(!dirs.is_empty() && !points.is_empty());
     for c in edge::configs::<T>() {
         for p in edge::vectors::<T>() {
-            let i = Shader::<Clamped, BlinnPhong>::shade_point(&m, &points, p, c.n, c.v);
+            let i = Shader::<Clamped, BlinnPhong>::shade_point(&m, &points, c.v, p, c.n);
             energy_is_valid(i).unwrap();
             bounded_by_f64(i, bound, 8.0 * eps::<T>()).unwrap();
             for pl in &points {
@@ -696,7 +696,7 @@ fn multi_light_rows<T: Float>() {
                 );
             }
         }
-        let i = Shader::<TwoSided, Phong>::shade_directional(&m, &dirs, c.n, c.v);
+        let i = Shader::<TwoSided, Phong>::shade_directional(&m, &dirs, c.v, c.n);
         energy_is_valid(i).unwrap();
         bounded_by_f64(i, bound, 8.0 * eps::<T>()).unwrap();
     }
@@ -847,7 +847,7 @@ fn continuity_across_grazing_f64() {
 // ---------------------------------------------------------------------------------------------
 
 fn constructor_rows<T: Float>() {
-    for &s in &edge::scalars::<T>() {
+    for s in edge::scalars::<T>() {
         assert_eq!(
             Reflectance::new([s; 3]).is_ok(),
             s >= T::ZERO && s <= T::ONE,
@@ -877,10 +877,20 @@ fn constructor_rows<T: Float>() {
         }
     }
     for u in edge::vectors::<T>() {
-        let d = Directional::new(Light::<T>::default(), u);
-        assert_eq!(d.map(|d| d.l()), u.try_normalize(), "{u:?}");
+        let d = DirectionalLight::new(Light::<T>::default(), u);
+        match (d.map(|d| d.l()), u.try_normalize()) {
+            (Ok(a), Ok(b)) => assert_eq!(a, b, "{u:?}"),
+            // The same error, about the light's direction (NaN components compare by text).
+            (Err(a), Err(b)) => assert_eq!(
+                a.to_string(),
+                b.to_string()
+                    .replacen("vector", "direction towards the directional light", 1),
+                "{u:?}"
+            ),
+            (a, b) => panic!("{u:?}: {a:?} and {b:?}"),
+        }
         assert_eq!(
-            Point::new(Light::<T>::default(), u).is_ok(),
+            PointLight::new(Light::<T>::default(), u).is_ok(),
             u.is_finite(),
             "{u:?}"
         );

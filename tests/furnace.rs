@@ -1,11 +1,11 @@
 //! White-furnace tests: the directional albedo `ρ(l) = ∫ f(l, v)(n·v) dω_v` of every normalised
 //! model is at most 1 (plus the quadrature's stated error), for `α` from 1 to 10⁴ and incidence
-//! from 0° to 89°; the un-normalised seed lobes' albedo is measured and printed.
+//! from 0° to 89°; the un-normalised classic lobes' albedo is measured and printed.
 //!
 //! Print the table: `cargo test --release --test furnace -- --nocapture` (or
 //! `cargo run --release --example albedo`).
 
-mod common;
+use phong_support::furnace as common;
 
 use common::{albedo, reference, Model, ALPHAS, INCIDENCES};
 use phong::albedo::GaussLegendre;
@@ -84,7 +84,7 @@ fn normalised_models_conserve_energy() {
             Model::Lambert | Model::Phong | Model::BlinnPhongExact => 1.0,
             // The approximate factor exceeds the exact one by up to this ratio.
             Model::BlinnPhongApprox => BLINN_PHONG_APPROX_MAX_RATIO,
-            Model::SeedPhong | Model::SeedBlinnPhong => continue,
+            Model::ClassicPhong | Model::ClassicBlinnPhong => continue,
         };
         assert!(rho <= bound * (1.0 + EPS), "{m:?} α={a} {d}°: albedo {rho}");
         assert!(rho > 0.0 && rho.is_finite(), "{m:?} α={a} {d}°: {rho}");
@@ -134,15 +134,15 @@ fn seed_lobes_albedo_at_normal_incidence() {
         let phong = 2.0 * std::f64::consts::PI / (a + 2.0);
         let blinn = 8.0 * std::f64::consts::PI * (a + (-a / 2.0).exp2()) / ((a + 2.0) * (a + 4.0));
         let (p, b) = (
-            albedo(Model::SeedPhong, a, 0.0),
-            albedo(Model::SeedBlinnPhong, a, 0.0),
+            albedo(Model::ClassicPhong, a, 0.0),
+            albedo(Model::ClassicBlinnPhong, a, 0.0),
         );
         assert!((p / phong - 1.0).abs() <= EPS, "α={a}: {p} vs {phong}");
         assert!((b / blinn - 1.0).abs() <= EPS, "α={a}: {b} vs {blinn}");
     }
     assert!(
-        albedo(Model::SeedPhong, 1.0, 0.0) > 2.0,
-        "the α = 1 seed lobe doubles energy"
+        albedo(Model::ClassicPhong, 1.0, 0.0) > 2.0,
+        "the α = 1 classic lobe doubles energy"
     );
 }
 

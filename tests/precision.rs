@@ -5,11 +5,12 @@
 //! the tiers' public constants, the same ones their docs state.
 
 use phong::edge;
-use phong::precision::{Exact, Fast, Integer, NearMirror, Pow, Schlick, SphericalGaussian};
+use phong::precision::{Exact, Fast, Integer, NearMirror, Pow, SchlickPow, SphericalGaussian};
+use phong::registry::{self, TierVisitor};
 use phong::tolerance::{check, Tolerance};
-use phong::{halfway, reflect, BlinnPhong, Exponent, Phong, Vec3};
+use phong::{halfway, BlinnPhong, Exponent, Phong, Vec3};
 
-/// The exponent grid of the sweeps (the list plus a few in between and below 1).
+/// The exponent grid of the sweeps (the documented range's landmarks plus a few in between and below 1).
 const ALPHAS: [f64; 16] = [
     0.0, 0.25, 0.5, 1.0, 2.0, 5.0, 7.5, 10.0, 33.3, 100.0, 1000.0, 4321.0, 1e4, 1e5, 3.3e5, 1e6,
 ];
@@ -212,10 +213,10 @@ fn schlick_absolute_bound() {
     let mut worst = 0.0f64;
     for &a in ALPHAS.iter().filter(|&&a| a >= 1.0) {
         for &b in &bases {
-            let got = f64::from(Schlick::pow(b, exp_of(a)));
+            let got = f64::from(SchlickPow::pow(b, exp_of(a)));
             let reference = reference_pow(f64::from(b), a);
-            let r = check(got, reference, Tolerance::abs(Schlick::MAX_ABS_ERROR));
-            assert!(r.is_ok(), "Schlick({b:e}, {a}): {r:?}");
+            let r = check(got, reference, Tolerance::abs(SchlickPow::MAX_ABS_ERROR));
+            assert!(r.is_ok(), "SchlickPow({b:e}, {a}): {r:?}");
             worst = worst.max((got - reference).abs());
         }
     }
@@ -225,16 +226,13 @@ fn schlick_absolute_bound() {
 
 /// Every tier on `c ∈ [0, 1]` and the edge list: finite, in `[0, 1]`, never subnormal (except
 /// [`Exact`], which is libm and documented not to flush), 0 at `c = 0` for every `α`.
-fn range_checks<P: Pow>(may_be_subnormal: bool) {
+fn range_checks<P: Pow>() {
+    let may_be_subnormal = P::FACTS.subnormal_results;
     let mut alphas: Vec<f32> = ALPHAS.iter().map(|&a| a as f32).collect();
     alphas.extend(edge::exponents::<f32>());
     let mut bases = strided_unit();
     // The edge list's values in [0, 1] (the domain of `Pow`), NaN included (it gives 0).
-    bases.extend(
-        edge::scalars::<f32>()
-            .into_iter()
-            .filter(|&x| x.is_nan() || (0.0..=1.0).contains(&x)),
-    );
+    bases.extend(edge::scalars::<f32>().filter(|&x| x.is_nan() || (0.0..=1.0).contains(&x)));
     bases.extend(near_one().into_iter().step_by(97));
     for &a in &alphas {
         let alpha = Exponent::new(a).unwrap();
@@ -260,19 +258,69 @@ fn range_checks<P: Pow>(may_be_subnormal: bool) {
     }
 }
 
+struct RangeChecks;
+impl TierVisitor for RangeChecks {
+    fn visit<P: Pow>(&mut self) {
+        range_checks::<P>();
+    }
+}
+
 #[test]
 fn every_tier_stays_in_range_and_never_subnormal() {
-    range_checks::<Exact>(true);
-    range_checks::<Fast>(false);
-    range_checks::<SphericalGaussian>(false);
-    range_checks::<Schlick>(false);
-    range_checks::<Integer<5>>(false);
-    range_checks::<NearMirror<Fast>>(false);
+    registry::for_each_tier(&mut RangeChecks);
+    range_checks::<Integer<5>>();
     // 0.5^10000 and friends: flushed, exactly +0.
     let a = Exponent::new(1e4f32).unwrap();
     assert_eq!(Fast::pow(0.5f32, a).to_bits(), 0);
     assert_eq!(SphericalGaussian::pow(0.5f32, a).to_bits(), 0);
     assert_eq!(Integer::<10000>::pow(0.5f32, a).to_bits(), 0);
+}
+
+/// Every registered tier within its own stated bound ([`Pow::bound`], from `Pow::FACTS`) on a
+/// stride through `(0, 1]` and the grid next to 1, in `f32` against `f64`'s `powf` (glibc, whose
+/// error is a few `f64` ulps: 2⁻²⁹ of an `f32` ulp) and in `f64` against the same `f64`
+/// evaluation where the bound is far above `f64`'s rounding.
+fn within_bound<P: Pow>() {
+    let bases: Vec<f32> = strided_unit()
+        .into_iter()
+        .step_by(7)
+        .chain(near_one().into_iter().step_by(211))
+        .collect();
+    for a in ALPHAS {
+        let a32 = a as f32;
+        let alpha = Exponent::new(a32).unwrap();
+        let power = if P::FACTS.uses_exponent {
+            f64::from(a32)
+        } else {
+            f64::from(registry::INTEGER_N)
+        };
+        let bound = P::bound::<f32>(f64::from(a32));
+        for &b in &bases {
+            let exact = if b > 0.0 {
+                f64::from(b).powf(power)
+            } else {
+                0.0
+            }; // the 0^0 = 0 rule
+            let got = f64::from(P::pow(b, alpha));
+            assert!(
+                bound.allows(exact, got),
+                "{}: {b:e}^{a:e} = {got:e}, exact {exact:e}, bound {bound:?}",
+                P::NAME
+            );
+        }
+    }
+}
+
+struct WithinBound;
+impl TierVisitor for WithinBound {
+    fn visit<P: Pow>(&mut self) {
+        within_bound::<P>();
+    }
+}
+
+#[test]
+fn every_tier_within_its_stated_bound() {
+    registry::for_each_tier(&mut WithinBound);
 }
 
 #[test]
@@ -358,11 +406,25 @@ fn to64(v: Vec3<f32>) -> [f64; 3] {
     normalize([f64::from(v.x), f64::from(v.y), f64::from(v.z)])
 }
 /// `cos^α` of the angle between two `f32` vectors, in `f64` without cancellation.
+/// `cos^α` of the angle between the given `a` and `b` (normalised by their lengths), in `f64`:
+/// `1 − cos` is within about 1e−16 absolute, far below what `α = 10⁴` amplifies to 1e−6.
 fn reference_lobe(a: Vec3<f32>, b: Vec3<f32>, alpha: f64) -> f64 {
-    let (a, b) = (to64(a), to64(b));
-    let d = [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-    let x = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / 2.0;
+    reference_lobe64(to64(a), to64(b), alpha)
+}
+
+fn reference_lobe64(a: [f64; 3], b: [f64; 3], alpha: f64) -> f64 {
+    let dot = |p: [f64; 3], q: [f64; 3]| p[0] * q[0] + p[1] * q[1] + p[2] * q[2];
+    let x = 1.0 - dot(a, b) / (dot(a, a) * dot(b, b)).sqrt();
     (alpha * (-x).ln_1p()).exp()
+}
+
+/// The exact mirror direction of `l` about `n`, `2(n·l)/(n·n)·n − l`, in `f64` (not the
+/// crate's rounded `reflect`).
+fn mirror64(l: Vec3<f32>, n: Vec3<f32>) -> [f64; 3] {
+    let (l, n) = (to64(l), to64(n));
+    let k =
+        2.0 * (n[0] * l[0] + n[1] * l[1] + n[2] * l[2]) / (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    [k * n[0] - l[0], k * n[1] - l[1], k * n[2] - l[2]]
 }
 
 #[test]
@@ -384,9 +446,9 @@ fn near_mirror_at_alpha_1e4_within_1e6() {
         worst_fast = worst_fast.max(rel(fast));
         worst_naive = worst_naive.max(rel(BlinnPhong::<Exact>::lobe(n, h, alpha)));
 
-        // Phong: v against the mirror direction r of l, with l placed so that r is near v.
-        let r = reflect(l, n);
-        let reference = reference_lobe(v, r, 1e4);
+        // Phong: v against the exact mirror direction of l (the lobe does not use the rounded
+        // `reflect`), with l placed so that the mirror is near v.
+        let reference = reference_lobe64(to64(v), mirror64(l, n), 1e4);
         let got = Phong::<NearMirror<Fast>>::lobe(n, l, v, alpha);
         let c = check(f64::from(got), reference, Tolerance::rel(BOUND));
         assert!(

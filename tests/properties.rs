@@ -1,4 +1,4 @@
-//! Property tests of the model's physical invariants (issue 2, item 7), for `f32` and `f64`.
+//! Property tests of the model's physical invariants, for `f32` and `f64`.
 //!
 //! Inputs come from [`phong::strategies`]; the checks are the named invariants of
 //! [`phong::invariants`], compared through [`phong::tolerance`]. Each tolerance is derived below
@@ -6,7 +6,7 @@
 //!
 //! # Notation for the tolerances
 //! - `u = T::EPSILON / 2`, the unit roundoff; every `+ − × ÷ √` result is within a factor
-//!   `(1 + θ)`, `|θ| ≤ u`, of the exact one (round to nearest, no FMA: see `src/math.rs`).
+//!   `(1 + θ)`, `|θ| ≤ u`, of the exact one (round to nearest, no FMA: see `src/math/mod.rs`).
 //! - `γ_k = k·u / (1 − k·u)` (Higham, *Accuracy and Stability of Numerical Algorithms*, §3.1):
 //!   a product of `k` such factors is within `γ_k` of 1.
 //! - `δ = strategies::unit_length_error::<T>()`: how far from 1 the length of a "unit" vector
@@ -229,18 +229,7 @@ fn halfway_tolerance<T: Float>(l: Vec3<T>, v: Vec3<T>) -> Tolerance {
 /// `ξ^(α−1) ≤ min(x, y)^(α−1)`, and also `|x^α − y^α| ≤ |x − y|^α` (x^α is α-Hölder with
 /// constant 1). At `α = 0` the lobe steps from 0 to 1 at `c = 0`, and the bound is 1 there.
 fn pow_spread(alpha: f64, x: f64, y: f64, dc: f64) -> f64 {
-    let (lo, hi) = (x.min(y), x.max(y));
-    let b = if alpha >= 1.0 {
-        alpha * Float::powf(hi, alpha - 1.0) * dc
-    } else {
-        let holder = Float::powf(dc, alpha);
-        if lo > 0.0 {
-            holder.min(alpha * Float::powf(lo, alpha - 1.0) * dc)
-        } else {
-            holder
-        }
-    };
-    b.min(1.0)
+    phong_support::model::pow_spread(alpha, x.min(y), x.max(y), dc)
 }
 
 /// Helmholtz reciprocity of the Phong specular term: `v·r(l) = 2(n·l)(n·v) − l·v` exactly

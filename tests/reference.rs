@@ -1,4 +1,4 @@
-//! Reference tests (issue 2, item 8): hand-derived cases, and every `f32` public function
+//! Reference tests: hand-derived cases, and every `f32` public function
 //! against an `f64` evaluation of the same formula on the same (exactly representable) inputs,
 //! with its maximum error measured in ulps and absolutely and asserted against a derived bound.
 //!
@@ -28,7 +28,7 @@ use phong::tolerance::{check, ulps_between, Tolerance};
 use phong::{
     ambient, blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse, halfway, lambert,
     lambert_two_sided, phong, phong_lobe, phong_specular, reflect, reflect_incident, Exact,
-    Exponent, Finish, Float, Intensity, Light, Material, Pow, Reflectance, Rgb, Vec3,
+    Exponent, Finish, Float, Intensity, Light, Material, Pow, Reflectance, Vec3,
 };
 use std::fmt::Write as _;
 
@@ -36,176 +36,21 @@ use std::fmt::Write as _;
 // Hand-derived cases, for f32 and f64.
 // ---------------------------------------------------------------------------------------------
 
-fn v3<T: Float>(x: f64, y: f64, z: f64) -> Vec3<T> {
-    Vec3::new(T::from_f64(x), T::from_f64(y), T::from_f64(z))
-}
-
-fn rgb<T: Float>(r: f64, g: f64, b: f64) -> Rgb<T> {
-    Rgb::new(T::from_f64(r), T::from_f64(g), T::from_f64(b))
-}
-
-fn unit_roundoff<T: Float>() -> f64 {
-    T::EPSILON.to_f64() / 2.0
-}
-
-fn assert_close<T: Float>(what: &str, found: T, want: f64, tol: Tolerance) {
-    assert!(
-        check(found, T::from_f64(want), tol).is_ok(),
-        "{what}: found {found}, want {want} (within {tol:?})"
-    );
-}
-
-fn hand_derived<T: Float>() {
-    let u = unit_roundoff::<T>();
-    let z = Vec3::<T>::Z;
-
-    // A light 60° from the normal: cos 60° = 1/2. With n = z only the z component survives,
-    // and 0·x + 0·0 + 1·0.5 is exact.
-    let l60 = v3::<T>(0.75f64.sqrt(), 0.0, 0.5);
-    assert_eq!(lambert(z, l60), T::HALF);
-    assert_eq!(lambert(z, -l60), T::ZERO);
-    assert_eq!(lambert_two_sided(z, -l60), T::HALF);
-    // The same angle about a tilted normal n = (0.6, 0.8, 0), l = n/2 + (√3/2)·(−0.8, 0.6, 0):
-    // the dot product is within γ₃·S ≤ 3u of n·l, and n·l is 1/2 up to the rounding of the
-    // inputs (each component within u relative, so n·l within 2u·S): 5u.
-    let n = v3::<T>(0.6, 0.8, 0.0);
-    let s3 = 0.75f64.sqrt();
-    let l = v3::<T>(0.3 - 0.8 * s3, 0.4 + 0.6 * s3, 0.0);
-    assert_close(
-        "Lambert at 60° (tilted)",
-        lambert(n, l),
-        0.5,
-        Tolerance::abs(6.0 * u),
-    );
-
-    // 3-4-5 triangle: n = (0, 0.6, 0.8), l = z gives n·l = 0.8 exactly as rounded;
-    // Rd·Ld with powers of two keeps it exact: (1, 0.5, 0.25)·2·0.8 = (1.6, 0.8, 0.4).
-    let n345 = v3::<T>(0.0, 0.6, 0.8);
-    assert_eq!(lambert(n345, z), T::from_f64(0.8));
-    let rd = Reflectance::new(rgb::<T>(1.0, 0.5, 0.25)).unwrap();
-    let ld = Intensity::new(Rgb::splat(T::TWO)).unwrap();
-    assert_eq!(diffuse(rd, ld, n345, z), rgb::<T>(1.6, 0.8, 0.4));
-    // Its mirror image about z: r = 2(0.8)z − (0.6, 0, 0.8) = (−0.6, 0, 0.8), exact
-    // (1.6 − 0.8 = 0.8 and 0·1.6 − 0.6 = −0.6 in floating point).
-    let l345 = v3::<T>(0.6, 0.0, 0.8);
-    let mirror = v3::<T>(-0.6, 0.0, 0.8);
-    assert_eq!(reflect(l345, z), mirror);
-    assert_eq!(reflect_incident(-l345, z), mirror);
-
-    // Mirror configuration gives full specular Rs·Ls. Along the normal v·r = 1 exactly, so
-    // every exponent, 0 and MAX included, gives exactly Rs·Ls.
-    let rs = Reflectance::new(rgb::<T>(0.5, 0.25, 1.0)).unwrap();
-    let ls = Intensity::new(rgb::<T>(2.0, 4.0, 0.5)).unwrap();
-    let rsls = rgb::<T>(1.0, 1.0, 0.5);
-    for a in edge::exponents::<T>() {
-        let a = Exponent::new(a).unwrap();
-        assert_eq!(phong_specular(rs, ls, a, z, z, z), rsls);
-        assert_eq!(blinn_phong_specular(rs, ls, a, z, z), rsls);
-    }
-    // Tilted (3-4-5) mirror: r is exact (above), v·r = fl(0.6)² + fl(0.8)² is within 2u (input
-    // rounding, doubled by squaring) + γ₂ of 1, so the lobe is ≥ (1 − 4u)^α ≥ 1 − 4uα, and pow
-    // adds 2u: |lobe − 1| ≤ 4uα + 2u.
-    for alpha in [1.0, 10.0, 100.0, 1000.0] {
-        let a = Exponent::new(T::from_f64(alpha)).unwrap();
-        let tol = Tolerance::abs((4.0 * alpha + 2.0) * u);
-        assert_close(
-            "Phong lobe at the mirror",
-            phong_lobe(z, l345, mirror, a),
-            1.0,
-            tol,
-        );
-    }
-
-    // h for perpendicular l, v: (1, 1, 0)/√2. l + v and |l + v|² = 2 are exact; √2 and its
-    // reciprocal round once each: 2u relative, so within 2 ulps of 1/√2 rounded (⌊2⌋ + 1 = 3
-    // would be the general rule; here the final product by 1 is exact, so 2).
-    let h = halfway(Vec3::<T>::X, Vec3::Y);
-    let r2 = core::f64::consts::FRAC_1_SQRT_2;
-    assert_close("h.x for perpendicular l, v", h.x, r2, Tolerance::ulps(2));
-    assert_close("h.y for perpendicular l, v", h.y, r2, Tolerance::ulps(2));
-    assert_eq!(h.z, T::ZERO);
-    // Perpendicular and 3-4-5: l = (0.6, 0, 0.8), v = (−0.6, 0, 0.8) gives h = z: l + v =
-    // (0, 0, 1.6) exactly, sqrt(fl(1.6²)) = 1.6 (correctly rounded square root of a correctly
-    // rounded square), and 1.6·fl(1/1.6) within 1 ulp of 1.
-    let h = halfway(l345, mirror);
-    assert_eq!((h.x, h.y), (T::ZERO, T::ZERO));
-    assert_close("h for the 3-4-5 mirror", h.z, 1.0, Tolerance::ulps(1));
-    // Blinn-Phong at the mirror: n·h = h.z within 1 ulp (2u) of 1, so the lobe within 2uα of
-    // 1, plus 2u for pow.
-    for alpha in [4.0, 40.0, 400.0, 4000.0] {
-        let a = Exponent::new(T::from_f64(alpha)).unwrap();
-        let tol = Tolerance::abs((2.0 * alpha + 2.0) * u);
-        assert_close(
-            "Blinn-Phong lobe at the mirror",
-            blinn_phong_lobe(z, h, a),
-            1.0,
-            tol,
-        );
-    }
-
-    // Ambient products: powers of two times decimals scale exactly: 0.5·0.2 = 0.1,
-    // 0.25·0.4 = 0.1 (fl(0.4) = 4·fl(0.1)), 1·3 = 3.
-    let ra = Reflectance::new(rgb::<T>(0.5, 0.25, 1.0)).unwrap();
-    let la = Intensity::new(rgb::<T>(0.2, 0.4, 3.0)).unwrap();
-    assert_eq!(ambient(ra, la), rgb::<T>(0.1, 0.1, 3.0));
-
-    // A full model by hand. n = z, l = (0, 0.6, 0.8), v = z, α = 2; Ra = (0.1, 0.2, 0),
-    // Rd = (0.5, 0.25, 1), Rs = 0.5; La = Ld = Ls = 1.
-    //   Ia = (0.1, 0.2, 0);  n·l = 0.8, Id = (0.4, 0.2, 0.8).
-    //   Phong: r = 1.6z − l = (0, −0.6, 0.8), v·r = 0.8, lobe 0.64, Is = 0.32:
-    //     I = (0.82, 0.72, 1.12).
-    //   Blinn-Phong: l + v = (0, 0.6, 1.8), n·h = 1.8/√3.6 = √0.9, lobe 0.9, Is = 0.45:
-    //     I = (0.95, 0.85, 1.25).
-    // Each term is within 8u relative (decimal inputs u each, the cosine u–2u, squared 2×,
-    // pow 2u, two products 2u; Blinn-Phong's h within 6.5u); the sum adds 2u: 16u.
-    let m = Material::<T>::new(
-        rgb::<T>(0.1, 0.2, 0.0),
-        rgb::<T>(0.5, 0.25, 1.0),
-        Rgb::splat(T::HALF),
-        T::TWO,
-    )
-    .unwrap();
-    let light = Light::new(Rgb::<T>::WHITE, Rgb::WHITE, Rgb::WHITE).unwrap();
-    let l = v3::<T>(0.0, 0.6, 0.8);
-    let tol = Tolerance::rel(16.0 * u);
-    let p = phong(&m, &light, z, l, z);
-    let b = blinn_phong(&m, &light, z, l, z);
-    for (found, want) in p.to_array().into_iter().zip([0.82, 0.72, 1.12]) {
-        assert_close("full Phong by hand", found, want, tol);
-    }
-    for (found, want) in b.to_array().into_iter().zip([0.95, 0.85, 1.25]) {
-        assert_close("full Blinn-Phong by hand", found, want, tol);
-    }
-    // The light below the surface: ambient only, whatever the viewer.
-    let below = v3::<T>(0.0, 0.6, -0.8);
-    assert_eq!(phong(&m, &light, z, below, z), m.ambient.rgb());
-    assert_eq!(blinn_phong(&m, &light, z, below, below), m.ambient.rgb());
-
-    // Robust normalisation and length on a 3-4-5 vector at the extremes of the range: 3·2^k,
-    // 4·2^k scale exactly, so the result is (0.6, 0.8, 0) and 5·2^k up to the 4.5u and 6.5u
-    // relative bounds measured below (within 5 and 7 ulps).
-    for k in [-140i32, -60, 0, 60, 120] {
-        let s = Float::powf(2.0f64, f64::from(k));
-        if T::from_f64(3.0 * s) == T::ZERO || !T::from_f64(5.0 * s).is_finite() {
-            continue;
-        }
-        let w = v3::<T>(3.0 * s, 4.0 * s, 0.0);
-        assert_close("|(3, 4, 0)·2^k|", w.length(), 5.0 * s, Tolerance::ulps(5));
-        let n = w.try_normalize().unwrap();
-        assert_close("x of (3, 4, 0)/5", n.x, 0.6, Tolerance::ulps(7));
-        assert_close("y of (3, 4, 0)/5", n.y, 0.8, Tolerance::ulps(7));
-        assert_eq!(n.z, T::ZERO);
-    }
-}
+// The cases live in the shared test-support crate, so that the firmware (embedded/) runs the
+// same ones on the Cortex-M4F.
 
 #[test]
 fn hand_derived_f32() {
-    hand_derived::<f32>();
+    let mut k = phong_support::hand::Assert::default();
+    phong_support::hand::run::<f32>(&mut k);
+    assert!(k.passed > 60, "{}", k.passed);
 }
 
 #[test]
 fn hand_derived_f64() {
-    hand_derived::<f64>();
+    let mut k = phong_support::hand::Assert::default();
+    phong_support::hand::run::<f64>(&mut k);
+    assert!(k.passed > 60, "{}", k.passed);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -294,51 +139,11 @@ fn ulps_bound(name: &str) -> Option<u64> {
         .1
 }
 
-/// A small, fixed-seed generator (SplitMix64), so the measured table is reproducible.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next_u64() % n as u64) as usize
-    }
-    /// Uniform on the sphere, in f64 (Marsaglia 1972).
-    fn sphere(&mut self) -> Vec3<f64> {
-        loop {
-            let (a, b) = (self.range(-1.0, 1.0), self.range(-1.0, 1.0));
-            let s = a * a + b * b;
-            if s > 0.0 && s < 1.0 {
-                let k = 2.0 * Float::sqrt(1.0 - s);
-                let w = Vec3::new(a * k, b * k, 1.0 - 2.0 * s);
-                return w * (1.0 / Float::sqrt(w.length_squared()));
-            }
-        }
-    }
-}
+use phong_support::convert::{rgb_to_f64 as f64c, vec_from_f64, vec_to_f64 as f64v};
+use phong_support::Rng;
 
 fn f32v(v: Vec3<f64>) -> Vec3<f32> {
-    Vec3::new(v.x as f32, v.y as f32, v.z as f32)
-}
-
-fn f64v(v: Vec3<f32>) -> Vec3<f64> {
-    Vec3::new(f64::from(v.x), f64::from(v.y), f64::from(v.z))
-}
-
-fn f64c(c: Rgb<f32>) -> Rgb<f64> {
-    Rgb::new(f64::from(c.r), f64::from(c.g), f64::from(c.b))
+    vec_from_f64(v)
 }
 
 fn sum_abs(a: Vec3<f64>, b: Vec3<f64>) -> f64 {
@@ -378,7 +183,7 @@ fn config(rng: &mut Rng) -> (Vec3<f32>, Vec3<f32>, Vec3<f32>) {
             (f32v(n), f32v(l), f32v(-l))
         }
         _ => {
-            let c = edge::configs::<f32>()[rng.below(10)];
+            let c = rng.pick(edge::configs::<f32>()).unwrap();
             (c.n, c.l, c.v)
         }
     }
@@ -388,8 +193,14 @@ fn config(rng: &mut Rng) -> (Vec3<f32>, Vec3<f32>, Vec3<f32>) {
 /// in [0, 10] and log-uniform in [1e-6, 1e6].
 fn exponent(rng: &mut Rng) -> f32 {
     match rng.below(5) {
-        0 => edge::exponents::<f32>()[rng.below(8)],
-        1 => Finish::ALL[rng.below(6)].exponent::<f32>().get() * [1.0, 4.0][rng.below(2)],
+        0 => rng.pick(edge::exponents::<f32>()).unwrap(),
+        1 => {
+            rng.pick(Finish::ALL.iter())
+                .unwrap()
+                .exponent::<f32>()
+                .get()
+                * [1.0, 4.0][rng.below(2)]
+        }
         2 => rng.below(1001) as f32,
         3 => rng.range(0.0, 10.0) as f32,
         _ => Float::powf(10.0, rng.range(-6.0, 6.0)) as f32,
@@ -503,18 +314,7 @@ impl Table {
 /// for `α < 1`) and, for `α < 1`, Hölder continuity (`≤ dc^α`). At `α = 0` the lobe steps
 /// from 0 to 1 at the clamp, and the bound is 1 within `dc` of 0. Never above 1.
 fn pow_spread(alpha: f64, c: f64, dc: f64) -> f64 {
-    let b = if alpha >= 1.0 {
-        alpha * Float::powf((c + dc).min(1.0), alpha - 1.0) * dc
-    } else {
-        let holder = Float::powf(dc, alpha);
-        let lo = c - dc;
-        if lo > 0.0 {
-            holder.min(alpha * Float::powf(lo, alpha - 1.0) * dc)
-        } else {
-            holder
-        }
-    };
-    b.min(1.0)
+    phong_support::model::pow_spread(alpha, c - dc, (c + dc).min(1.0), dc)
 }
 
 /// The lobe's absolute error model for a cosine `c` (unclamped reference) with error `e`.
@@ -559,7 +359,7 @@ fn is_unit(v: Vec3<f32>) -> bool {
 #[test]
 fn f32_against_f64() {
     let mut t = Table::new();
-    let mut rng = Rng(0x005e_ed0f_9407_2024);
+    let mut rng = Rng::new(0x005e_ed0f_9407_2024);
 
     for _ in 0..SAMPLES {
         let (n, l, v) = config(&mut rng);
@@ -816,7 +616,6 @@ fn f32_against_f64() {
 
     // Length and robust normalisation over every magnitude an f32 can hold.
     let mut edge_vectors = edge::vectors::<f32>()
-        .into_iter()
         .filter(|w| w.is_finite() && *w != Vec3::ZERO)
         .collect::<Vec<_>>()
         .into_iter();
@@ -873,7 +672,7 @@ fn f32_against_f64() {
         }
     }
 
-    // The table, as the lead pastes it.
+    // The table, as printed.
     let mut out = String::new();
     writeln!(
         out,

@@ -3,8 +3,8 @@
 
 use phong::invariants::energy_is_valid;
 use phong::{
-    BlinnPhong, Clamped, Directional, Light, Material, NoDiffuse, Phong, Point, Shader, TwoSided,
-    Vec3,
+    BlinnPhong, Clamped, DirectionalLight, Light, Material, NoDiffuse, Phong, PointLight, Shader,
+    TwoSided, Vec3,
 };
 
 /// Found by the edge-case table (intensity class `MAX`): valid lights of intensity `f32::MAX`
@@ -25,11 +25,11 @@ fn full_model_sum_of_max_intensities_is_finite() {
     }
     // Two lights whose sum overflows even though each light's sum does not.
     let half = Light::new([0.0; 3], [f32::MAX * 0.75; 3], [0.0; 3]).unwrap();
-    let lights = [Directional::new(half, n).unwrap(); 2];
+    let lights = [DirectionalLight::new(half, n).unwrap(); 2];
     let i = Shader::<Clamped, BlinnPhong>::shade_directional(&m, &lights, n, n);
     assert!(energy_is_valid(i).is_ok(), "{i:?}");
-    let points = [Point::new(half, [0.0, 0.0, 1.0]).unwrap(); 2];
-    let i = Shader::<Clamped, NoSpecular>::shade_point(&m, &points, Vec3::ZERO, n, n);
+    let points = [PointLight::new(half, [0.0, 0.0, 1.0]).unwrap(); 2];
+    let i = Shader::<Clamped, NoSpecular>::shade_point(&m, &points, n, Vec3::ZERO, n);
     assert!(energy_is_valid(i).is_ok(), "{i:?}");
     let _ = NoDiffuse;
 }
@@ -41,9 +41,9 @@ use phong::NoSpecular;
 /// the light was ignored although it has a well-defined direction `+x`.
 #[test]
 fn point_light_direction_survives_overflowing_difference() {
-    let p = Point::new(Light::<f32>::default(), [f32::MAX, 0.0, 0.0]).unwrap();
+    let p = PointLight::new(Light::<f32>::default(), [f32::MAX, 0.0, 0.0]).unwrap();
     assert_eq!(p.l_at(Vec3::new(-f32::MAX, 0.0, 0.0)), Vec3::X);
-    let p = Point::new(Light::<f64>::default(), [-f64::MAX, f64::MAX, 0.0]).unwrap();
+    let p = PointLight::new(Light::<f64>::default(), [-f64::MAX, f64::MAX, 0.0]).unwrap();
     let l = p.l_at(Vec3::new(f64::MAX, -f64::MAX, 0.0));
     let want = core::f64::consts::FRAC_1_SQRT_2;
     assert!((l.x + want).abs() <= 2.0 * f64::EPSILON && (l.y - want).abs() <= 2.0 * f64::EPSILON);
@@ -95,16 +95,16 @@ fn subnormal_products_stay_within_the_bound() {
 /// Found by the `tiers` fuzz target: Schlick's rational `c/(α(1 − c) + c)` is monotone in `c`
 /// only up to rounding. With a subnormal exponent `α = 8.8e-44` and two cosines near the smallest
 /// normal, the true difference of the results (about `α·Δc/c² ≈ 1.6e-8`) is below half an ulp of
-/// the results (`≈ 1 − 3.7e-6`), so the larger cosine rounded one ulp lower. The tier's docs now
-/// say "non-decreasing in `c` and non-increasing in `α` up to one ulp of rounding", and the fuzz
-/// target checks Schlick with that tolerance; this pins that the reversal is at most one ulp.
+/// the results (`≈ 1 − 3.7e-6`), so the larger cosine rounded one ulp lower. The tier's docs
+/// say monotone up to `4ε` relative (two-ulp reversals exist elsewhere, `tests/claims.rs`), and
+/// the fuzz target checks Schlick with that tolerance; this pins that this reversal is one ulp.
 #[test]
 fn schlick_is_monotone_in_c_up_to_one_ulp() {
     use phong::tolerance::ulps_between;
-    use phong::{Exponent, Pow, Schlick};
+    use phong::{Exponent, Pow, SchlickPow};
     let alpha = Exponent::new(8.8e-44f32).unwrap();
     let (lo, hi) = (2.341_805_2e-38f32, 2.350_988_7e-38f32);
-    let (at_lo, at_hi) = (Schlick::pow(lo, alpha), Schlick::pow(hi, alpha));
+    let (at_lo, at_hi) = (SchlickPow::pow(lo, alpha), SchlickPow::pow(hi, alpha));
     // Both within Schlick's bound of the true c^α ≈ 1 (α·|ln c| ≈ 8e-42).
     assert!(
         (1.0 - at_lo) < 4e-6 && (1.0 - at_hi) < 4e-6,

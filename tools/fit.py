@@ -1,5 +1,25 @@
-# Lawson (IRLS) minimax fits in mpmath for the pow kernels.
-import mpmath as mp, sys, struct
+"""Lawson (IRLS) minimax fits in mpmath for the fast tier's polynomial kernels.
+
+Each mode fits one polynomial of src/math/fast.rs for the *relative* error, in 50-digit
+arithmetic, rounds the coefficients to the kernel's type and prints the fitted and the rounded
+error, then the coefficients, lowest degree first:
+
+    pip install mpmath            # 1.3
+    python3 tools/fit.py log32s 3   # L32:    log2(1 + t) = s*L(s^2), s = t/(2 + t)
+    python3 tools/fit.py exp32 4    # Q32:    2^f = 1 + f*Q(f), f in [-1/2, 1/2]
+    python3 tools/fit.py exp32 5    # Q32_HI: the same, one degree more (near-mirror form)
+    python3 tools/fit.py log64 6    # A0, R64 (f64 logarithm)
+    python3 tools/fit.py exp64 10   # Q64 (f64 exponential)
+
+    python3 tools/fit.py --check        # the f32 modes, compared with the constants in the
+                                        # source; exits 1 on any difference (CI runs it)
+    python3 tools/fit.py --check --all  # the f64 modes as well
+
+The --check fits run in parallel, one process each. On the project's 2-core VM one f32 fit
+takes about a minute, the f64 ones three to five; the fits are deterministic, so --check
+reproduces the source's constants bit for bit.
+"""
+import mpmath as mp, sys, struct, re, os
 mp.mp.dps = 50
 
 def f32(x):  # round to nearest f32
@@ -37,6 +57,47 @@ def cheb(a, b, N):
     return [ (a+b)/2 + (b-a)/2*mp.cos(mp.pi*(2*i+1)/(2*N)) for i in range(N)]
 
 LOG2E = 1/mp.log(2)
+
+# The source's constant arrays each mode reproduces, in order (A0 is printed first by log64).
+CHECKS = [('log32s', 3, ['L32']), ('exp32', 4, ['Q32']), ('exp32', 5, ['Q32_HI']),
+          ('log64', 6, ['A0', 'R64']), ('exp64', 10, ['Q64'])]
+
+def source_constants():
+    """The named constants of src/math/fast.rs, as lists of floats."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src', 'math', 'fast.rs')
+    src = open(path).read()
+    out = {}
+    for m in re.finditer(r'const (\w+): (?:\[f(?:32|64); \d+\] = \[([^\]]*)\]|f64 = ([^;]*));', src):
+        body = m.group(2) if m.group(2) is not None else m.group(3)
+        nums = re.findall(r'[-+]?\d[\d_]*\.\d*(?:e[-+]?\d+)?', body)
+        out[m.group(1)] = [float(x.replace('_', '')) for x in nums]
+    return out
+
+if sys.argv[1] == '--check':
+    import subprocess
+    consts = source_constants()
+    bad = 0
+    todo = [c for c in CHECKS if '--all' in sys.argv or c[0].endswith('32') or c[0] == 'log32s']
+    procs = [subprocess.Popen([sys.executable, os.path.abspath(__file__), m, str(d)],
+                              stdout=subprocess.PIPE, text=True) for m, d, _ in todo]
+    for (mode, deg, names), proc in zip(todo, procs):
+        out = proc.communicate()[0].split('\n')
+        if proc.returncode != 0:
+            sys.exit(f'{mode} {deg} failed')
+        got = []
+        for line in out:
+            if line.startswith('A0 '):
+                got.append(float(line.split()[1]))
+            elif line and not line.startswith('fit'):
+                got.append(float(line))
+        want = [x for n in names for x in consts[n]]
+        ok = got == want
+        bad += not ok
+        print(f"{mode} {deg} -> {'+'.join(names)}: {'same' if ok else 'DIFFERENT'} ({len(got)} coefficients)")
+        if not ok:
+            print('  fitted:', got, '\n  source:', want)
+    sys.exit(1 if bad else 0)
+
 what = sys.argv[1]; deg = int(sys.argv[2])
 if what == 'log32':
     a = mp.sqrt(0.5)-1; b = mp.sqrt(2)-1
@@ -78,8 +139,10 @@ elif what == 'log64':
     e = max(abs((A0 + z*mp.polyval([mp.mpf(x) for x in cr[::-1]], z) - T(z))/T(z)) for z in grid)
     print('A0', repr(A0), 'fit', mp.nstr(m, 5), 'rounded', mp.nstr(e, 5))
     for x in cr: print(repr(x))
-elif what == 'log32s':
-    # log2(1+t) = s*P(z), s = t/(2+t), z = s^2; all deg+1 coefficients fitted, rounded to f32.
+elif what in ('log32s', 'log64s'):
+    # log2(1+t) = s*P(z), s = t/(2+t), z = s^2; all deg+1 coefficients fitted, rounded to f32
+    # (log32s) or f64 (log64s).
+    rnd = f32 if what == 'log32s' else f64
     smax = (3-2*mp.sqrt(2))*1.0001
     zmax = smax**2
     T = lambda z: 2*LOG2E*(mp.atanh(mp.sqrt(z))/mp.sqrt(z)) if z > 0 else 2*LOG2E
@@ -87,7 +150,7 @@ elif what == 'log32s':
     target = lambda z: mp.mpf(1)
     basis = [ (lambda k: (lambda z: z**k/T(z)))(k) for k in range(deg+1)]
     m, c = lawson(target, basis, pts)
-    cr = [f32(x) for x in c]
+    cr = [rnd(x) for x in c]
     grid = cheb(mp.mpf(0), zmax, 2000)
     e = max(abs((mp.polyval([mp.mpf(x) for x in cr[::-1]], z) - T(z))/T(z)) for z in grid)
     print('fit', mp.nstr(m, 5), 'rounded', mp.nstr(e, 5))

@@ -9,8 +9,8 @@
 use phong::batch::{Channels, Components};
 use phong::precision::Fast;
 use phong::{
-    BlinnPhong, Clamped, Diffuse, Directional, Exact, Light, Material, NoDiffuse, NoSpecular,
-    Phong, Point, Rgb, Shader, Specular, TwoSided, Vec3,
+    BlinnPhong, Clamped, Diffuse, DirectionalLight, Exact, Light, Material, NoDiffuse, NoSpecular,
+    Phong, PointLight, Rgb, Shader, Specular, TwoSided, Vec3,
 };
 use std::hint::black_box;
 
@@ -21,8 +21,8 @@ pub const TILE: usize = 64;
 
 pub struct Scene {
     pub m: Material<f32>,
-    pub suns: [Directional<f32>; 4],
-    pub bulbs: [Point<f32>; 4],
+    pub suns: [DirectionalLight<f32>; 4],
+    pub bulbs: [PointLight<f32>; 4],
     pub v: Vec3<f32>,
     /// For the glam loop: the first sun's `l`, `h` and colours.
     pub glam: GlamScene,
@@ -40,8 +40,8 @@ pub struct GlamScene {
 pub fn scene() -> Scene {
     let m = Material::new([0.1; 3], [0.8, 0.3, 0.2], [0.5; 3], 40.0).unwrap();
     let light = |a: f32, d: f32| Light::new([a; 3], [d; 3], [d; 3]).unwrap();
-    let sun = |l: [f32; 3]| Directional::new(light(0.05, 0.8), l).unwrap();
-    let bulb = |p: [f32; 3]| Point::new(light(0.05, 0.8), p).unwrap();
+    let sun = |l: [f32; 3]| DirectionalLight::new(light(0.05, 0.8), l).unwrap();
+    let bulb = |p: [f32; 3]| PointLight::new(light(0.05, 0.8), p).unwrap();
     let suns = [
         sun([-1.0, 1.0, 1.0]),
         sun([1.0, 0.5, 0.8]),
@@ -218,7 +218,7 @@ pub fn dir_soa<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bufs)
 pub fn point_scalar<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bufs) {
     let lights = black_box(&s.bulbs[..K]);
     for ((o, &p), &n) in b.out.iter_mut().zip(black_box(&b.p)).zip(&b.n) {
-        *o = Shader::<D, S>::shade_point(&s.m, lights, p, n, s.v);
+        *o = Shader::<D, S>::shade_point(&s.m, lights, s.v, p, n);
     }
     black_box(&mut b.out);
 }

@@ -181,3 +181,30 @@ pub fn one_minus<P: Pow>(x: &[f32], alpha: Exponent<f32>, out: &mut [f32]) {
         *o = P::pow_one_minus(x, alpha);
     }
 }
+
+/// The same scene for the crate's batch API: material, one directional light (intensities 1).
+pub fn soa_scene(s: &Scene) -> (phong::Material<f32>, phong::DirectionalLight<f32>) {
+    let m = phong::Material::new(s.ambient, s.diffuse, s.specular, s.alpha).unwrap();
+    let light = phong::Light::new([1.0f32; 3], [1.0; 3], [1.0; 3]).unwrap();
+    (m, phong::DirectionalLight::new(light, s.l).unwrap())
+}
+
+/// Whole-buffer Blinn-Phong through the crate's struct-of-arrays batch at the default tier:
+/// `Shader<Clamped, BlinnPhong>::shade_directional_soa` (what a user gets without choosing).
+#[inline(never)]
+pub fn shade_soa_default(
+    m: &phong::Material<f32>,
+    d: &phong::DirectionalLight<f32>,
+    n: [&[f32]; 3],
+    out: [&mut [f32]; 3],
+) {
+    use phong::batch::{Channels, Components};
+    let [r, g, b] = out;
+    phong::Shader::<phong::Clamped, BlinnPhong>::shade_directional_soa(
+        m,
+        core::slice::from_ref(d),
+        Vec3::Z,
+        Components::new(n[0], n[1], n[2]),
+        Channels::new(r, g, b),
+    );
+}

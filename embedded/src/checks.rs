@@ -15,8 +15,8 @@ use phong::invariants::{
 use phong::tolerance::{check, Tolerance};
 use phong::{
     blinn_phong, blinn_phong_lobe, edge, halfway, lambert, lambert_two_sided, phong, phong_lobe,
-    reflect, BlinnPhong, Error, Exponent, Float, Intensity, Light, Material, Phong, Reflectance,
-    Rgb, Shader, TwoSided, Vec3,
+    reflect, BlinnPhong, Exponent, Float, Intensity, Light, Material, Phong, Reflectance, Rgb,
+    Shader, TwoSided,
 };
 
 /// Failures printed in full; later ones are only counted.
@@ -72,14 +72,6 @@ impl Kit {
     }
 }
 
-fn v3<T: Float>(x: f64, y: f64, z: f64) -> Vec3<T> {
-    black_box(Vec3::new(T::from_f64(x), T::from_f64(y), T::from_f64(z)))
-}
-
-fn alpha<T: Float>(a: f64) -> Exponent<T> {
-    Exponent::new(T::from_f64(a)).expect("a valid exponent")
-}
-
 /// `k` machine epsilons of `T`, as an absolute tolerance.
 fn eps<T: Float>(k: f64) -> Tolerance {
     Tolerance::abs(k * T::EPSILON.to_f64())
@@ -108,208 +100,24 @@ pub fn run<T: Float>(kit: &mut Kit, ty: &str) {
     }
 }
 
-/// Hand-derived values of the terms and the full models.
+/// The hand-derived reference cases, shared with the host tests (`phong-support`).
 fn reference<T: Float>(k: &mut Kit, ty: &str) {
-    let exact = Tolerance::EXACT;
-    let z = v3::<T>(0.0, 0.0, 1.0);
-    let zero = T::ZERO;
-    let one = T::ONE;
-    let c60 = T::from_f64(0.75).sqrt(); // sin 60°
-    let l60 = black_box(Vec3::new(c60, zero, T::HALF));
-    let l = v3::<T>(0.6, 0.0, 0.8);
-    let mirror = v3::<T>(-0.6, 0.0, 0.8);
+    phong_support::hand::run::<T>(&mut Typed { kit: k, ty });
+}
 
-    // n = z, so n·l = l.z with the other products exactly 0: no rounding at all.
-    k.close(ty, "Lambert at 60° = 1/2", lambert(z, l60), T::HALF, exact);
-    k.close(
-        ty,
-        "Lambert 3-4-5 = 0.8",
-        lambert(z, l),
-        T::from_f64(0.8),
-        exact,
-    );
-    k.close(ty, "Lambert, light below = 0", lambert(z, -l), zero, exact);
-    k.close(
-        ty,
-        "Lambert, grazing = 0",
-        lambert(z, v3(1.0, 0.0, 0.0)),
-        zero,
-        exact,
-    );
-    k.close(
-        ty,
-        "two-sided Lambert, light behind = |n·l| = 0.8",
-        lambert_two_sided(z, v3(0.0, 0.6, -0.8)),
-        T::from_f64(0.8),
-        exact,
-    );
+/// The kit with the float type's name, as the shared cases report to it.
+struct Typed<'a> {
+    kit: &'a mut Kit,
+    ty: &'a str,
+}
 
-    // r = 2(n·l)n − l = (0, 0, 1.6) − (0.6, 0, 0.8): 2·0.8 is exact and 1.6 − 0.8 = 0.8 exactly
-    // (Sterbenz), so r is exactly the mirror direction (−0.6, 0, 0.8).
-    let r = reflect(l, z);
-    k.close(ty, "reflect: r.x = -l.x", r.x, mirror.x, exact);
-    k.close(ty, "reflect: r.y = 0", r.y, zero, exact);
-    k.close(ty, "reflect: r.z = l.z", r.z, mirror.z, exact);
-    k.close(ty, "reflect(n, n) = n", reflect(z, z).z, one, exact);
-
-    // h = (1, 1, 0)/√2: one correctly rounded sqrt and one division, ≤ 1 ulp each.
-    let h = halfway(v3::<T>(1.0, 0.0, 0.0), v3(0.0, 1.0, 0.0));
-    let s = T::from_f64(core::f64::consts::FRAC_1_SQRT_2);
-    k.close(ty, "halfway(x, y).x = 1/√2", h.x, s, Tolerance::ulps(2));
-    k.close(ty, "halfway(x, y).y = 1/√2", h.y, s, Tolerance::ulps(2));
-    k.close(ty, "halfway(x, y).z = 0", h.z, zero, exact);
-    let h = halfway(l, -l);
-    k.holds(ty, "halfway(l, -l) is the zero vector", h == Vec3::ZERO);
-
-    // Mirror configuration, v = r: the cosine v·r = 0.6² + 0.8² is 1 within 3 roundings of the
-    // products and sums plus |l|² − 1 within 2 roundings (0.6 and 0.8 are not representable), so
-    // c ≥ 1 − 5u (u = ε/2) and c^α ≥ 1 − 5uα: a tolerance of (2.5α + 1)ε.
-    for a in [1.0, 10.0, 100.0, 1000.0] {
-        let tol = eps::<T>(2.5 * a + 1.0);
-        k.close(
-            ty,
-            "Phong lobe at the mirror = 1",
-            phong_lobe(z, l, mirror, alpha(a)),
-            one,
-            tol,
-        );
-        k.close(
-            ty,
-            "Blinn-Phong lobe at the mirror = 1",
-            blinn_phong_lobe(z, halfway(l, mirror), alpha(a)),
-            one,
-            tol,
-        );
+impl phong_support::hand::Report for Typed<'_> {
+    fn close<T: Float>(&mut self, name: &str, got: T, want: T, tol: Tolerance) {
+        self.kit.close(self.ty, name, got, want, tol);
     }
-    // n = l = z gives r = z exactly; v at 60° gives v·r = 1/2 exactly (as for Lambert), and
-    // pow(1/2, 2) = 1/4 within libm pow's 1 ulp.
-    k.close(
-        ty,
-        "Phong lobe cos = 1/2, α = 2: 1/4",
-        phong_lobe(z, z, l60, alpha(2.0)),
-        T::from_f64(0.25),
-        Tolerance::ulps(1),
-    );
-    // h = halfway(z, z) = z exactly (s = (0, 0, 2), |s| = 2); n at 60° gives n·h = 1/2.
-    k.close(
-        ty,
-        "Blinn-Phong lobe cos = 1/2, α = 3: 1/8",
-        blinn_phong_lobe(l60, halfway(z, z), alpha(3.0)),
-        T::from_f64(0.125),
-        Tolerance::ulps(1),
-    );
-    // A cosine of 0 gives 0 for every exponent, 0 included: no pow(0, 0) = 1 artefact.
-    let x = v3::<T>(1.0, 0.0, 0.0);
-    k.close(
-        ty,
-        "Phong lobe, cos = 0, α = 0: 0",
-        phong_lobe(z, z, x, alpha(0.0)),
-        zero,
-        exact,
-    );
-    k.close(
-        ty,
-        "Blinn-Phong lobe, cos = 0, α = 0: 0",
-        blinn_phong_lobe(z, x, alpha(0.0)),
-        zero,
-        exact,
-    );
-    k.close(
-        ty,
-        "Phong lobe, cos = 1/2, α = 0: 1",
-        phong_lobe(z, z, l60, alpha(0.0)),
-        one,
-        exact,
-    );
-
-    // Full models. Ra = 0, Rd = Rs = 1/2, white light 1, n = l = v: 0 + 1/2·1 + 1/2·1^α = 1.
-    let m = Material::new(
-        Rgb::splat(zero),
-        Rgb::splat(T::HALF),
-        Rgb::splat(T::HALF),
-        T::from_f64(10.0),
-    )
-    .expect("valid");
-    let white = Light::white(one).expect("valid");
-    let i = phong(&m, &white, z, z, z);
-    k.close(ty, "full Phong, n = l = v: 1", i.g, one, exact);
-    let i = blinn_phong(&m, &white, z, z, z);
-    k.close(ty, "full Blinn-Phong, n = l = v: 1", i.b, one, exact);
-    // Mirror gives full specular: Ra = Rd = 0, Rs = Ls = 1, tolerance as for the lobe.
-    let shiny = Material::new(
-        Rgb::splat(zero),
-        Rgb::splat(zero),
-        Rgb::splat(one),
-        T::from_f64(100.0),
-    )
-    .expect("valid");
-    let tol = eps::<T>(2.5 * 100.0 + 1.0);
-    k.close(
-        ty,
-        "full Phong at the mirror: Rs·Ls",
-        phong(&shiny, &white, z, l, mirror).r,
-        one,
-        tol,
-    );
-    k.close(
-        ty,
-        "full Blinn-Phong at the mirror: Rs·Ls",
-        blinn_phong(&shiny, &white, z, l, mirror).r,
-        one,
-        tol,
-    );
-    // Light below the surface: no diffuse, no specular, only ambient (0 here).
-    let below = v3::<T>(0.0, 0.6, -0.8);
-    k.holds(
-        ty,
-        "full Blinn-Phong, light below: black",
-        blinn_phong(&m, &white, z, below, below) == Rgb::BLACK,
-    );
-    k.holds(
-        ty,
-        "full Phong, light below: black",
-        phong(&m, &white, z, below, below) == Rgb::BLACK,
-    );
-    // Two-sided diffuse lights the back (|n·l| = 0.8 → 1/2·0.8) but still no specular there.
-    type TwoSidedPhong = Shader<TwoSided, Phong>;
-    let inc = TwoSidedPhong::prepare(below, z);
-    let i = TwoSidedPhong::shade(&m, &white, &inc, z);
-    k.close(
-        ty,
-        "two-sided Phong, light behind: Rd·|n·l| = 0.4",
-        i.r,
-        T::from_f64(0.4),
-        Tolerance::ulps(1),
-    );
-
-    // Robust normalisation.
-    let tiny = T::MIN_POSITIVE * T::EPSILON;
-    k.holds(
-        ty,
-        "try_normalize(smallest subnormal, 0, 0) = x",
-        Vec3::new(tiny, zero, zero).try_normalize() == Ok(Vec3::X),
-    );
-    match Vec3::new(T::MAX, T::MAX, zero).try_normalize() {
-        // Division by the max component is exact, then one sqrt and one division.
-        Ok(u) => k.close(
-            ty,
-            "try_normalize(MAX, MAX, 0).x = 1/√2",
-            u.x,
-            s,
-            Tolerance::ulps(2),
-        ),
-        Err(e) => k.fail("try_normalize(MAX, MAX, 0)", format_args!("[{ty}] {e}")),
+    fn holds(&mut self, name: &str, ok: bool) {
+        self.kit.holds(self.ty, name, ok);
     }
-    k.holds(
-        ty,
-        "try_normalize(0) = ZeroVector",
-        Vec3::<T>::ZERO.try_normalize() == Err(Error::ZeroVector),
-    );
-    k.holds(
-        ty,
-        "try_normalize(NaN, 0, 0) = NonFiniteVector",
-        Vec3::new(T::NAN, zero, zero).try_normalize() == Err(Error::NonFiniteVector),
-    );
 }
 
 /// Constructors accept exactly the documented domains, over the scalar edge list.
@@ -358,11 +166,11 @@ fn invariants<T: Float>(k: &mut Kit, ty: &str) {
 
     let vectors = black_box(edge::vectors::<T>());
     let exponents = black_box(edge::exponents::<T>());
-    for a in exponents {
+    for a in exponents.clone() {
         let m = Material::new(ra, rd, rs, a).expect("valid");
         let alpha = m.exponent;
-        for n in vectors {
-            for l in vectors {
+        for n in vectors.clone() {
+            for l in vectors.clone() {
                 let d = lambert(n, l);
                 k.holds(
                     ty,
@@ -375,7 +183,7 @@ fn invariants<T: Float>(k: &mut Kit, ty: &str) {
                     "two-sided Lambert in [0, 1] for every input",
                     (T::ZERO..=T::ONE).contains(&d2),
                 );
-                for v in vectors {
+                for v in vectors.clone() {
                     let p = phong_lobe(n, l, v, alpha);
                     let b = blinn_phong_lobe(n, halfway(l, v), alpha);
                     k.holds(
@@ -449,7 +257,7 @@ fn invariants<T: Float>(k: &mut Kit, ty: &str) {
         // Along the edge exponents (ascending), the lobes do not increase; two evaluations each
         // within pow's 1 ulp may be 2 ulps out of order.
         let mut prev: Option<(T, T)> = None;
-        for a in exponents {
+        for a in exponents.clone() {
             let p = phong_lobe(n, l, v, Exponent::new(a).expect("valid"));
             let b = blinn_phong_lobe(n, halfway(l, v), Exponent::new(a).expect("valid"));
             if let Some((pp, pb)) = prev {

@@ -4,7 +4,7 @@
 #![forbid(unsafe_code)]
 
 use core::hint::black_box;
-use phong::{Diffuse, Directional, Light, Material, Rgb, Shader, Specular, Vec3};
+use phong::{Diffuse, DirectionalLight, Light, Material, Rgb, Shader, Specular, Vec3};
 
 /// Builds a material and one sun from opaque values, shades 16 opaque normals with
 /// `Shader<D, S>` (the geometry prepared once, as a renderer would) and hands every result to
@@ -21,7 +21,7 @@ pub fn run<D: Diffuse, S: Specular>() {
         black_box([1.0; 3]),
         black_box([1.0; 3]),
     )
-    .and_then(|light| Directional::new(light, black_box([0.0f32, 0.6, 0.8])));
+    .and_then(|light| DirectionalLight::new(light, black_box([0.0f32, 0.6, 0.8])));
     let (Ok(m), Ok(sun)) = (m, sun) else { return };
     let inc = Shader::<D, S>::prepare(sun.l(), black_box(Vec3::Z));
     for _ in 0..16 {

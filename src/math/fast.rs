@@ -22,6 +22,11 @@ pub(crate) const FLUSH_Y_F32: f32 = 32.0;
 /// `2^y` is flushed to `+0` for `y < −FLUSH_Y_F64` (results below `2^−1022`, the smallest
 /// normal `f64`).
 pub(crate) const FLUSH_Y_F64: f64 = 1022.0;
+/// The `f32` flush threshold as a result, `2^−FLUSH_Y_F32`: the one definition behind
+/// `Float::FAST_FLUSH_BELOW` and `Fast::FLUSH_BELOW_F32` (a test ties them).
+pub(crate) const FLUSH_BELOW_F32: f32 = 1.0 / 4_294_967_296.0;
+/// The `f64` flush threshold as a result, `2^−FLUSH_Y_F64`.
+pub(crate) const FLUSH_BELOW_F64: f64 = f64::MIN_POSITIVE;
 
 const SQRT_HALF_BITS: u32 = 0x3f35_04f3;
 /// `1.5·2^23`: adding and subtracting it rounds an `f32` of magnitude `< 2^22` to an integer.
@@ -31,29 +36,29 @@ const MAGIC32: f32 = 12_582_912.0;
 /// relative.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const L32: [f32; 4] = [
-    2.885390043258667,
-    0.9617988467216492,
-    0.5767142176628113,
-    0.43173983693122864,
+    2.885390043258667,   // 0x4038aa3b
+    0.9617988467216492,  // 0x3f763873
+    0.5767142176628113,  // 0x3f13a38b
+    0.43173983693122864, // 0x3edd0d01
 ];
 /// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 1.1e−7 relative. Used by the
 /// near-mirror form `(1 − x)^α`, which is chosen for accuracy at the peak.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const Q32_HI: [f32; 5] = [
-    0.6931470036506653,
-    0.24022242426872253,
-    0.05550733953714371,
-    0.009671534411609173,
-    0.0013264692388474941,
+    0.6931470036506653,    // 0x3f317215
+    0.24022242426872253,   // 0x3e75fcde
+    0.05550733953714371,   // 0x3d635baa
+    0.009671534411609173,  // 0x3c1e755b
+    0.0013264692388474941, // 0x3aaddcec
 ];
 /// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 2.8e−6 relative (one degree less
 /// than [`Q32_HI`]: about 10 % faster, within `Fast`'s bound).
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const Q32: [f32; 4] = [
-    0.6931241750717163,
-    0.24024099111557007,
-    0.05590658262372017,
-    0.009582838043570518,
+    0.6931241750717163,   // 0x3f317096
+    0.24024099111557007,  // 0x3e7601bc
+    0.05590658262372017,  // 0x3d64fe4d
+    0.009582838043570518, // 0x3c1d0156
 ];
 
 /// `log2 x` for `x ∈ (0, 1]`, normal or subnormal.
@@ -185,29 +190,29 @@ const SQRT_HALF_BITS64: u64 = 0x3fe6_a09e_667f_3bcd;
 /// `log2(1 + t) = s·(A0 + z·R(z))`, `s = t/(2 + t)`, `z = s² ≤ (3 − 2√2)²`; approximation error
 /// 1.9e−16 relative.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
-const A0: f64 = 2.8853900817779268;
+const A0: f64 = 2.8853900817779268; // 0x40071547652b82fe
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const R64: [f64; 6] = [
-    0.9617966939248779,
-    0.5770780170951987,
-    0.41219841982578803,
-    0.3206153772281144,
-    0.26147176593052374,
-    0.24262844737042372,
+    0.9617966939248779,  // 0x3feec709dc39dd5e
+    0.5770780170951987,  // 0x3fe2776c515542d3
+    0.41219841982578803, // 0x3fda61757b275639
+    0.3206153772281144,  // 0x3fd484f65bf2866c
+    0.26147176593052374, // 0x3fd0bbf412dfef11
+    0.24262844737042372, // 0x3fcf0e72ef448252
 ];
 /// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 2.3e−16 relative.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const Q64: [f64; 10] = [
-    0.6931471805599492,
-    0.24022650695909098,
-    0.055504108664481175,
-    0.009618129107983743,
-    0.0013333558225909461,
-    0.000154035299937721,
-    1.5252659361134735e-05,
-    1.3215653710088098e-06,
-    1.0208336301602484e-07,
-    7.038177680277152e-09,
+    0.6931471805599492,     // 0x3fe62e42fefa3a12
+    0.24022650695909098,    // 0x3fcebfbdff82c430
+    0.055504108664481175,   // 0x3fac6b08d703e11e
+    0.009618129107983743,   // 0x3f83b2ab6fbd6e74
+    0.0013333558225909461,  // 0x3f55d87fe9b9b377
+    0.000154035299937721,   // 0x3f24309126bd2d88
+    1.5252659361134735e-05, // 0x3eeffcb58a4e6e56
+    1.3215653710088098e-06, // 0x3eb62c147e06bc87
+    1.0208336301602484e-07, // 0x3e7b671d83a3c327
+    7.038177680277152e-09,  // 0x3e3e3a8ee60d5e0d
 ];
 /// `1.5·2^52`: adding and subtracting it rounds an `f64` of magnitude `< 2^51` to an integer.
 const MAGIC64: f64 = 6_755_399_441_055_744.0;
@@ -311,5 +316,29 @@ pub(crate) fn pow_one_minus_f64(x: f64, alpha: f64) -> f64 {
         1.0
     } else {
         0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The flush threshold is defined once: the result threshold is `2^−FLUSH_Y` exactly, and
+    /// the kernels flush on the right side of it.
+    #[test]
+    fn flush_threshold_is_one_definition() {
+        assert_eq!(FLUSH_BELOW_F32, libm::exp2f(-FLUSH_Y_F32));
+        assert_eq!(FLUSH_BELOW_F64, libm::exp2(-FLUSH_Y_F64));
+        assert_eq!(
+            crate::precision::Fast::FLUSH_BELOW_F32,
+            f64::from(FLUSH_BELOW_F32)
+        );
+        assert_eq!(crate::precision::Fast::FLUSH_BELOW_F64, FLUSH_BELOW_F64);
+        // 2^(−32 + δ) is kept, 2^(−32 − δ) flushed (δ well above the polynomial's error).
+        let keep = exp2_nonpos_f32(-FLUSH_Y_F32 + 0.01);
+        assert!(keep > FLUSH_BELOW_F32, "{keep:e}");
+        assert_eq!(exp2_nonpos_f32(-FLUSH_Y_F32 - 0.01), 0.0);
+        assert!(exp2_nonpos_f64(-FLUSH_Y_F64 + 0.01) >= f64::MIN_POSITIVE);
+        assert_eq!(exp2_nonpos_f64(-FLUSH_Y_F64 - 0.01), 0.0);
     }
 }

@@ -8,6 +8,7 @@
 //! Bit patterns keep every value exact, NaN and `-0.0` included.
 
 use phong::{edge, Vec3};
+use phong_support::Rng;
 use phong_wasm as w;
 use std::fmt::Write as _;
 
@@ -18,34 +19,9 @@ struct Case {
     i: Option<u32>,
 }
 
-/// A deterministic xorshift64* generator, so the table is the same on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    /// Uniform in `[lo, hi)`, rounded to `f32`.
-    fn uniform(&mut self, lo: f64, hi: f64) -> f32 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        (lo + (hi - lo) * u) as f32
-    }
-    /// A unit vector in `f32` (normalised by `phong` itself).
-    fn unit(&mut self) -> Vec3<f32> {
-        loop {
-            let v = Vec3::new(
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            );
-            if let Ok(u) = v.try_normalize() {
-                return u;
-            }
-        }
-    }
+/// Uniform in `[lo, hi)`, rounded to `f32`.
+fn uniform(rng: &mut Rng, lo: f64, hi: f64) -> f32 {
+    rng.range(lo, hi) as f32
 }
 
 fn a3(v: Vec3<f32>) -> [f32; 3] {
@@ -80,14 +56,14 @@ fn eval(c: &Case) -> f32 {
 }
 
 fn cases() -> Vec<Case> {
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15);
     let mut out = Vec::new();
     let mut push = |name, args, i| out.push(Case { name, args, i });
 
     // Directions: the edge vectors (extreme magnitudes, ±0, subnormal, ∞, NaN) and random units.
-    let mut dirs: Vec<Vec3<f32>> = edge::vectors::<f32>().to_vec();
-    dirs.extend((0..24).map(|_| rng.unit()));
-    let exponents = edge::exponents::<f32>();
+    let mut dirs: Vec<Vec3<f32>> = edge::vectors::<f32>().collect();
+    dirs.extend((0..24).map(|_| rng.unit_vector::<f32>()));
+    let exponents: Vec<f32> = edge::exponents::<f32>().collect();
 
     for &n in &dirs {
         for &l in &dirs {
@@ -113,7 +89,7 @@ fn cases() -> Vec<Case> {
 
     // Lobes: every edge vector triple at three exponents, the unit configurations at every
     // edge exponent, random unit triples at random exponents, and two invalid exponents.
-    let edge_dirs = edge::vectors::<f32>();
+    let edge_dirs: Vec<Vec3<f32>> = edge::vectors::<f32>().collect();
     let mut lobe = |n: Vec3<f32>, l: Vec3<f32>, v: Vec3<f32>, a: f32| {
         push("phong_lobe", cat(&[&a3(n), &a3(l), &a3(v), &[a]]), None);
         let h = phong::halfway(l, v);
@@ -129,13 +105,17 @@ fn cases() -> Vec<Case> {
         }
     }
     for c in edge::configs::<f32>() {
-        for a in exponents {
+        for &a in &exponents {
             lobe(c.n, c.l, c.v, a);
         }
     }
     for _ in 0..2000 {
-        let (n, l, v) = (rng.unit(), rng.unit(), rng.unit());
-        let a = rng.uniform(0.0, 2000.0);
+        let (n, l, v) = (
+            rng.unit_vector::<f32>(),
+            rng.unit_vector::<f32>(),
+            rng.unit_vector::<f32>(),
+        );
+        let a = uniform(&mut rng, 0.0, 2000.0);
         lobe(n, l, v, a);
     }
     lobe(Vec3::Z, Vec3::Z, Vec3::Z, -1.0);
@@ -149,20 +129,24 @@ fn cases() -> Vec<Case> {
         push("blinn_phong", args, None);
     };
     for c in edge::configs::<f32>() {
-        for a in exponents {
+        for &a in &exponents {
             model(c.n, c.l, c.v, [0.1, 0.6, 0.3, a, 0.2, 1.0, 1.5]);
         }
     }
     for _ in 0..2000 {
-        let (n, l, v) = (rng.unit(), rng.unit(), rng.unit());
+        let (n, l, v) = (
+            rng.unit_vector::<f32>(),
+            rng.unit_vector::<f32>(),
+            rng.unit_vector::<f32>(),
+        );
         let mat = [
-            rng.uniform(0.0, 1.0),
-            rng.uniform(0.0, 1.0),
-            rng.uniform(0.0, 1.0),
-            rng.uniform(0.0, 2000.0),
-            rng.uniform(0.0, 2.0),
-            rng.uniform(0.0, 2.0),
-            rng.uniform(0.0, 2.0),
+            uniform(&mut rng, 0.0, 1.0),
+            uniform(&mut rng, 0.0, 1.0),
+            uniform(&mut rng, 0.0, 1.0),
+            uniform(&mut rng, 0.0, 2000.0),
+            uniform(&mut rng, 0.0, 2.0),
+            uniform(&mut rng, 0.0, 2.0),
+            uniform(&mut rng, 0.0, 2.0),
         ];
         model(n, l, v, mat);
     }

@@ -1,0 +1,180 @@
+//! The choice of specular lobe, by type, and the per-light geometry it needs.
+
+use crate::math::Float;
+use crate::{halfway, Exponent, Finish, Vec3};
+use core::fmt::Debug;
+use core::marker::PhantomData;
+
+/// Which geometry an [`Incidence`] carries, by type: [`WithHalfway`] (`l`, `v` and `h`) or
+/// [`WithoutHalfway`] (`l` and `v`). Each lobe names the one it reads
+/// ([`Specular::Geometry`]), so an incidence prepared for one lobe cannot reach a lobe that
+/// needs more: a Phong-prepared incidence passed to a Blinn-Phong shade does not compile.
+pub trait Geometry:
+    Copy + Default + Debug + PartialEq + Eq + Send + Sync + 'static + sealed::Sealed
+{
+    /// Whether the halfway vector is computed.
+    const HALFWAY: bool;
+}
+
+mod sealed {
+    pub trait Sealed {}
+    impl Sealed for super::WithHalfway {}
+    impl Sealed for super::WithoutHalfway {}
+}
+
+/// An [`Incidence`] with the halfway vector `h` (for Blinn-Phong lobes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct WithHalfway;
+
+/// An [`Incidence`] without the halfway vector (for Phong lobes and no specular): no square
+/// root.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct WithoutHalfway;
+
+impl Geometry for WithHalfway {
+    const HALFWAY: bool = true;
+}
+
+impl Geometry for WithoutHalfway {
+    const HALFWAY: bool = false;
+}
+
+/// The geometry of one light seen from one viewpoint: `l` towards the light, `v` towards the
+/// viewer, and, for `G =` [`WithHalfway`], the halfway vector `h`.
+///
+/// None of it depends on the normal `n`. For a directional light and a fixed viewer build it
+/// once per light with [`Shader::prepare`](crate::Shader::prepare) and reuse it for every pixel;
+/// for a point light it is built per surface point. The type parameter says what was computed,
+/// and [`Shader::shade`](crate::Shader::shade) takes only the kind its lobe reads:
+///
+/// ```compile_fail
+/// use phong::{BlinnPhong, Clamped, Light, Material, Phong, Shader, Vec3};
+/// let m = Material::<f32>::new([0.0; 3], [0.5; 3], [0.5; 3], 10.0).unwrap();
+/// let inc = Shader::<Clamped, Phong>::prepare(Vec3::Z, Vec3::Z); // no `h`
+/// let _ = Shader::<Clamped, BlinnPhong>::shade(&m, &Light::white(1.0).unwrap(), &inc, Vec3::Z);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Incidence<T, G = WithHalfway> {
+    l: Vec3<T>,
+    v: Vec3<T>,
+    h: Vec3<T>,
+    geometry: PhantomData<G>,
+}
+
+impl<T: Float> Incidence<T, WithHalfway> {
+    /// The geometry for unit `l` and `v`, with `h = halfway(l, v)` (the zero vector where
+    /// `l = −v`, see [`halfway`]).
+    #[inline]
+    #[must_use]
+    pub fn new(l: Vec3<T>, v: Vec3<T>) -> Self {
+        Self {
+            l,
+            v,
+            h: halfway(l, v),
+            geometry: PhantomData,
+        }
+    }
+
+    /// `h`, the halfway vector (the zero vector where `l = −v`).
+    #[inline]
+    #[must_use]
+    pub fn h(&self) -> Vec3<T> {
+        self.h
+    }
+}
+
+impl<T: Float> Incidence<T, WithoutHalfway> {
+    /// The geometry for unit `l` and `v` without the halfway vector, for lobes that do not read
+    /// it: no square root.
+    #[inline]
+    #[must_use]
+    pub fn without_halfway(l: Vec3<T>, v: Vec3<T>) -> Self {
+        Self {
+            l,
+            v,
+            h: Vec3::ZERO,
+            geometry: PhantomData,
+        }
+    }
+}
+
+impl<T: Float, G: Geometry> Incidence<T, G> {
+    /// The geometry a lobe `S` needs: [`Incidence::new`] if `S` reads `h`, else
+    /// [`Incidence::without_halfway`].
+    #[inline]
+    #[must_use]
+    pub fn for_lobe<S: Specular<Geometry = G>>(l: Vec3<T>, v: Vec3<T>) -> Self {
+        Self {
+            l,
+            v,
+            h: if G::HALFWAY {
+                halfway(l, v)
+            } else {
+                Vec3::ZERO
+            },
+            geometry: PhantomData,
+        }
+    }
+
+    /// `l`, towards the light.
+    #[inline]
+    #[must_use]
+    pub fn l(&self) -> Vec3<T> {
+        self.l
+    }
+
+    /// `v`, towards the viewer.
+    #[inline]
+    #[must_use]
+    pub fn v(&self) -> Vec3<T> {
+        self.v
+    }
+}
+
+/// A choice of specular lobe, made by type: [`Phong`](crate::Phong),
+/// [`BlinnPhong`](crate::BlinnPhong) (each at a precision tier) or [`NoSpecular`].
+pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
+    /// Whether the term is present; a scene with `PRESENT = false` evaluates and links no
+    /// `pow` and no halfway vector.
+    const PRESENT: bool;
+    /// The geometry [`Specular::lobe_at`] reads: [`WithHalfway`] or [`WithoutHalfway`].
+    type Geometry: Geometry;
+    /// Whether [`Specular::lobe_at`] reads [`Incidence::h`] (from [`Specular::Geometry`]).
+    const NEEDS_HALFWAY: bool = <Self::Geometry as Geometry>::HALFWAY;
+
+    /// The scalar lobe (`max(0, v·r)^α` or `max(0, n·h)^α`), in `[0, 1]` for every input.
+    /// This is the bare lobe: it does not check which side of the surface the light is on.
+    fn lobe_at<T: Float>(inc: &Incidence<T, Self::Geometry>, n: Vec3<T>, alpha: Exponent<T>) -> T;
+
+    /// The factor `N(α)` that makes the lobe an energy-normalised BRDF `N·lobe` (directional
+    /// albedo 1 at normal incidence, below 1 elsewhere): see [`normalized`](crate::normalized).
+    /// [`NoSpecular`]: 0.
+    fn normalization<T: Float>(alpha: Exponent<T>) -> T;
+
+    /// The exponent of a [`Finish`] preset for this lobe: the lobe chooses, so the same finish
+    /// gives about the same highlight under Phong and Blinn-Phong. The default (Phong's, and
+    /// [`NoSpecular`]'s, where it is unused) is [`Finish::exponent`]; Blinn-Phong's is
+    /// [`Finish::blinn_phong_exponent`], four times it.
+    #[inline]
+    #[must_use]
+    fn finish_exponent<T: Float>(finish: Finish) -> Exponent<T> {
+        finish.exponent()
+    }
+}
+
+/// No specular term (a matte scene): no `pow`, no halfway vector.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct NoSpecular;
+
+impl Specular for NoSpecular {
+    const PRESENT: bool = false;
+    type Geometry = WithoutHalfway;
+    #[inline]
+    fn lobe_at<T: Float>(_: &Incidence<T, WithoutHalfway>, _: Vec3<T>, _: Exponent<T>) -> T {
+        T::ZERO
+    }
+    #[inline]
+    fn normalization<T: Float>(_: Exponent<T>) -> T {
+        T::ZERO
+    }
+}

@@ -1,0 +1,192 @@
+//! The faithful `f32` power kernel behind [`Faithful`](crate::precision::Faithful) (private to
+//! the math backend).
+//!
+//! `c^α = 2^(α·log2 c)` for an `f32` cosine `c ∈ (0, 1]` and `α ≥ 0`, evaluated in `f64` and
+//! rounded once to `f32`: the `f64` value is within 5·10⁻¹⁰ relative of the exact `c^α`
+//! (0.009 `f32` ulps, see the budget below), so the one final rounding gives a result within
+//! `0.5 + 0.009` ulps: the correctly rounded result except where the exact value lies within
+//! 0.009 ulps of a rounding boundary.
+//!
+//! Method: `c` widened to `f64` (exact; every `f32`, subnormals included, is a normal `f64`),
+//! split by bit operations into `c = 2^e·(1 + t)` with `1 + t ∈ [√½, √2)`; `log2(1 + t) =
+//! s·L(s²)` with `s = t/(2 + t)` (one division), `|s| ≤ 3 − 2√2`, `L` of degree 4; `y = α·log2
+//! c`; `y = n + f` with `n` the nearest integer (the `1.5·2^52` rounding trick) and `2^f = 1 +
+//! f·Q(f)` on `f ∈ [−½, ½]`, `Q` of degree 6; `2^n` built from its exponent bits. Polynomials
+//! evaluated by Estrin's scheme (short dependency chains). The exponent `e` is converted to
+//! `f64` by the `2^52` bit trick, not by an integer-to-float instruction (on x86-64 that one
+//! writes only the low lane of its register and so carries a false dependency from one call to
+//! the next, which halved the speed of a scalar loop).
+//!
+//! `L` and `Q` are minimax fits of the relative error by Lawson's algorithm in 50-digit
+//! `mpmath`, rounded to `f64` (`python3 tools/fit.py log64s 4` and `python3 tools/fit.py exp64
+//! 7`). Error budget, relative to `c^α` before the final rounding: `L`'s fit error
+//! (4.2·10⁻¹² relative in `log2 c`) times `|y|·ln 2` (at most 104 for the `|y| ≤ 150` whose
+//! result does not round to 0: 4.4·10⁻¹⁰), `Q`'s fit error (4.7·10⁻¹¹), and the `f64`
+//! roundings (about `(|y| + 10)·2⁻⁵³`): at most 5·10⁻¹⁰ relative, 0.009 `f32` ulps.
+//!
+//! No branches (value selects only), no tables, no FMA: the same bits on every target, and
+//! slice loops vectorise with SSE2 (two `f64` lanes per register).
+
+const SQRT_HALF_BITS64: u64 = 0x3fe6_a09e_667f_3bcd;
+/// `1.5·2^52`: adding and subtracting it rounds an `f64` of magnitude `< 2^51` to an integer.
+const MAGIC64: f64 = 6_755_399_441_055_744.0;
+/// `2^52`.
+const TWO52: f64 = 4_503_599_627_370_496.0;
+/// `y = α·log2 c` is clamped to at least `−Y_MIN`: `2^−160` still rounds to `+0` in `f32`
+/// (below half the smallest subnormal, `2^−150`), and `2^n` stays a normal `f64`.
+const Y_MIN: f64 = 160.0;
+
+/// `log2(1 + t) = s·L(s²)`, `s = t/(2 + t)`, `s² ≤ (3 − 2√2)²`: `L(z) = Σ L64[k]·z^k`.
+/// Fit error 4.2·10⁻¹² relative after rounding to `f64` (`python3 tools/fit.py log64s 4`).
+/// Bit patterns beside.
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const L64: [f64; 5] = [
+    2.8853900817900926,  // 0x40071547652bee01
+    0.9617966733333161,  // 0x3feec709d12bc832
+    0.577083586680733,   // 0x3fe27777ff7b44a5
+    0.41167261065342475, // 0x3fda58d813da95ec
+    0.3407322047192488,  // 0x3fd5ce8e72fda442
+];
+
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`: `Q(f) = Σ Q64[k]·f^k`. Fit error 4.7·10⁻¹¹ relative
+/// after rounding to `f64` (`python3 tools/fit.py exp64 7`). Bit patterns beside.
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const Q64: [f64; 7] = [
+    0.6931471807047677,     // 0x3fe62e42ff0e216b
+    0.24022651067008605,    // 0x3fcebfbe077ae850
+    0.05550410365379155,    // 0x3fac6b08abf941a0
+    0.009618038058986486,   // 0x3f83b29f3751fb65
+    0.0013333935365635893,  // 0x3f55d8a868769809
+    0.00015466781695069843, // 0x3f2445ca6e5c2bf4
+    1.5196132081697076e-05, // 0x3eefde5c7d793524
+];
+
+/// `(e, t)` with `x = 2^e·(1 + t)`, `1 + t ∈ [√½, √2)`, for a positive normal `x`, by integer
+/// operations and the `2^52` trick only (no integer-to-float instruction).
+#[inline(always)]
+fn decompose(x: f64) -> (f64, f64) {
+    let ix = x
+        .to_bits()
+        .wrapping_add(0x3FF0_0000_0000_0000 - SQRT_HALF_BITS64);
+    let e = f64::from_bits((ix >> 52) | 0x4330_0000_0000_0000) - (TWO52 + 1023.0);
+    let t = f64::from_bits((ix & 0x000F_FFFF_FFFF_FFFF) + SQRT_HALF_BITS64) - 1.0; // exact
+    (e, t)
+}
+
+/// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]` (Estrin in `z = s²`).
+#[inline(always)]
+fn log2_parts(e: f64, t: f64) -> f64 {
+    let s = t / (2.0 + t);
+    let z = s * s;
+    let z2 = z * z;
+    let l = (L64[0] + L64[1] * z) + z2 * ((L64[2] + L64[3] * z) + z2 * L64[4]);
+    e + s * l
+}
+
+/// `2^y` for `y ≤ 0`, rounded once to `f32` (so subnormal results are rounded correctly from the
+/// `f64` value, and anything below `2^−150` gives `+0`); at most 1.
+#[inline(always)]
+fn exp2_to_f32(y: f64) -> f32 {
+    let yc = if y > -Y_MIN { y } else { -Y_MIN }; // also catches −∞
+    let yc = if yc < 0.0 { yc } else { 0.0 };
+    let z = yc + MAGIC64;
+    let n = z - MAGIC64;
+    let f = yc - n; // exact
+    let f2 = f * f;
+    let f4 = f2 * f2;
+    let q = (Q64[0] + Q64[1] * f)
+        + f2 * (Q64[2] + Q64[3] * f)
+        + f4 * ((Q64[4] + Q64[5] * f) + f2 * Q64[6]);
+    let p = 1.0 + f * q;
+    let scale = f64::from_bits(z.to_bits().wrapping_add(1023) << 52);
+    let r = (p * scale) as f32;
+    if r < 1.0 {
+        r
+    } else {
+        1.0
+    }
+}
+
+/// `c^α` for the clamped cosine: `c` is clamped to `[0, 1]` first (NaN gives 0); `c = 0` gives
+/// 0 for every `α` (including 0), `c = 1` gives 1, `α = 0` gives 1 for `c > 0`. `α` finite and
+/// non-negative (an [`Exponent`](crate::Exponent)); every finite `α` up to `f32::MAX` gives a
+/// finite result in `[0, 1]`.
+#[inline(always)]
+pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
+    let lo = if c > 0.0 { c } else { 0.0 }; // NaN > 0 is false: NaN gives 0
+    let b = if lo < 1.0 { lo } else { 1.0 };
+    let pos = b > 0.0;
+    // b = +0 needs no special input: its split gives finite garbage, masked below.
+    let (e, t) = decompose(f64::from(b));
+    let r = exp2_to_f32(f64::from(alpha) * log2_parts(e, t));
+    if pos {
+        r
+    } else {
+        0.0
+    }
+}
+
+/// `(1 − x)^α` for `x = 1 − c` given directly, without rounding `1 − x`: `log2(1 − x)` from an
+/// exact reduction (`t = −x` for `x ≤ 1 − √½`, `e = −1, t = 1 − 2x` up to `x = ½`, the exact
+/// `1 − x` above), all in `f64`. Same bound as [`pow01_f32`] against the exact `(1 − x)^α`.
+/// `x ≤ 0` gives 1, `x ≥ 1` and NaN give 0, for every `α`.
+#[inline(always)]
+pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
+    let x = f64::from(x);
+    let small = x <= 0.292_893_218_813_452_5; // 1 − √½, rounded up
+    let mid = x <= 0.5;
+    let b = 1.0 - x; // exact for x ∈ [½, 1] (and for every f32 x above 2^−29)
+    let bc = if b > 0.0 { b } else { 1.0 };
+    let (ec, tc) = decompose(bc);
+    let e = if small {
+        0.0
+    } else if mid {
+        -1.0
+    } else {
+        ec
+    };
+    let t = if small {
+        -x
+    } else if mid {
+        1.0 - 2.0 * x // exact
+    } else {
+        tc
+    };
+    let r = exp2_to_f32(f64::from(alpha) * log2_parts(e, t));
+    let r = if x < 1.0 { r } else { 0.0 }; // NaN < 1 is false: NaN gives 0
+    if x > 0.0 {
+        r
+    } else if x <= 0.0 {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// The `f64` form of the faithful tier: `libm`'s `pow` (see
+/// [`Faithful`](crate::precision::Faithful) for why), with the tier's special values.
+#[inline(always)]
+pub(crate) fn pow01_f64(c: f64, alpha: f64) -> f64 {
+    if c > 0.0 {
+        libm::pow(if c < 1.0 { c } else { 1.0 }, alpha)
+    } else {
+        0.0
+    }
+}
+
+/// `(1 − x)^α` as `exp(α·ln_1p(−x))` (`libm`), `f64`.
+#[inline(always)]
+pub(crate) fn pow_one_minus_f64(x: f64, alpha: f64) -> f64 {
+    if x <= 0.0 {
+        1.0
+    } else if x < 1.0 {
+        let r = libm::exp(alpha * libm::log1p(-x));
+        if r < 1.0 {
+            r
+        } else {
+            1.0
+        }
+    } else {
+        0.0 // x ≥ 1 or NaN
+    }
+}

@@ -1,0 +1,110 @@
+//! The faithful tier: `c^α` within [`Faithful::MAX_ULPS_F32`] ulps in `f32`, the crate's default.
+
+use crate::math::Float;
+use crate::precision::{Bound, Facts, MirrorLimit, Monotone, Pow, Reversal};
+use crate::Exponent;
+
+/// The faithful tier, the default of [`Phong`](crate::Phong) and
+/// [`BlinnPhong`](crate::BlinnPhong): `f32` `c^α` within [`Faithful::MAX_ULPS_F32`] ulps of the
+/// exact value (faithfully rounded: never more than one rounding step away, and the correctly
+/// rounded result except where the exact value lies within 0.01 ulps of a rounding boundary),
+/// branch-free, and in slice loops about as fast as `f32::powf` (fewer instructions; figures in
+/// `doc/precision.md`).
+///
+/// Method (`f32`): `c^α = 2^(α·log2 c)` evaluated in `f64` and rounded once to `f32`. `c` is
+/// widened (exactly) and split by bit operations into `2^e·(1 + t)`, `1 + t ∈ [√½, √2)`;
+/// `log2(1 + t) = s·L(s²)` with `s = t/(2 + t)` (one division) and `L` of degree 4; `2^f` for
+/// `f ∈ [−½, ½]` as `1 + f·Q(f)`, `Q` of degree 6; Estrin evaluation; `2^n` from its exponent
+/// bits. The polynomials are minimax fits of the relative error (Lawson's algorithm in 50-digit
+/// `mpmath`, `tools/fit.py`), so the `f64` value is within about `10⁻¹⁰` relative of `c^α`
+/// wherever the result does not round to 0. No branches, no tables, no FMA: the same bits on
+/// every target (checked bit for bit against wasm32 by the `wasm/` harness), and slice loops
+/// vectorise with SSE2. On targets without a double-precision FPU (Cortex-M4F) `f64` is
+/// software and this tier is slow: pick [`Fast`](crate::precision::Fast) there. The design and the measurements are in `doc/precision.md`.
+///
+/// Measure of the bound: `|result − c^α| / ulp(c^α)`, the error of the `f32` result against
+/// the real value, in units of the spacing of `f32` at the real value (`2^(k−23)` for
+/// `c^α ∈ [2^k, 2^(k+1))`, `2^−149` below `2^−126`). It holds for every `f32` `c ∈ [0, 1]` and
+/// every `α ∈ [0, 10⁶]`: checked exhaustively over every `f32` `c ∈ (0, 1]` for 14 exponents from 1 to 10⁶ (and `α = 0.3`)
+/// (`examples/faithful_sweep.rs`, run in CI) against glibc's `f64` `pow` (within 1 `f64` ulp,
+/// i.e. within `2⁻²⁹` `f32` ulps), on a sample by `tests/faithful.rs`, and the worst points
+/// confirmed at 50 digits by `tools/faithful_check.py`. Above `α = 10⁶` the result stays finite
+/// and in `[0, 1]` (up to `α = f32::MAX`) and the bound degrades slowly (`L`'s error times
+/// `|α·log2 c| ≤ 150`, so it does not in fact grow for results that do not round to 0).
+///
+/// Subnormal results: computed like the others (the `f64` value is normal) and rounded once into
+/// the subnormal range, so they are within the same bound in units of `2⁻¹⁴⁹`; exact results
+/// below `2⁻¹⁵⁰` give `+0`. Monotonicity: a faithful result need not be monotone, and this one
+/// may not be everywhere: what holds is that a step of one `f32` in `c` (or in `α`) never
+/// reverses the result by more than one ulp (checked by `tests/faithful.rs` and the sweep); the
+/// sweep found no reversal at all (`doc/precision.md`).
+///
+/// Special values: `c = 0` gives 0 for every `α` (including 0), NaN gives 0, `c = 1` gives 1,
+/// `α = 0` gives 1 for `c > 0`, every result is in `[0, 1]`; huge `α` (up to `f32::MAX`) gives 0
+/// for `c < 1` and 1 for `c = 1`, never NaN.
+///
+/// `f64`: `libm`'s `pow` (as [`Exact`](crate::precision::Exact)), measured within 1 ulp by the
+/// crate's tests. A faithful `f64` evaluation by the same method would need double-`f64`
+/// arithmetic for `log2` and `y = α·log2 c` (an `f64` `y` rounded once already costs
+/// `|y|·2⁻⁵³·ln 2` relative, a tenth of an `f64` ulp at `|y| = 150`), several times this
+/// kernel's cost; `f64` users are offline renderers to whom `libm` is fast enough.
+///
+/// ```
+/// use phong::precision::{Faithful, Pow};
+/// use phong::Exponent;
+/// let alpha = Exponent::new(100.0).unwrap();
+/// let c = 0.99f32;
+/// let exact = f64::from(c).powf(100.0);
+/// let got = Faithful::pow(c, alpha);
+/// let ulp = f64::from(f32::EPSILON) * 0.25; // spacing of f32 in [0.25, 0.5)
+/// assert!(exact > 0.25 && exact < 0.5);
+/// assert!((f64::from(got) - exact).abs() <= Faithful::MAX_ULPS_F32 * ulp);
+/// assert_eq!(Faithful::pow(0.0f32, Exponent::new(0.0).unwrap()), 0.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct Faithful;
+
+impl Faithful {
+    /// Maximum error of the `f32` result, in ulps of `f32` at the real value `c^α` (see the
+    /// type's docs for the measure), for `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`, both for [`Pow::pow`] and
+    /// for [`Pow::pow_one_minus`] (against the exact `(1 − x)^α`). Measured 0.5059 by the
+    /// exhaustive sweep (`examples/faithful_sweep.rs`, 2.5·10⁹ points against the reference;
+    /// see `doc/precision.md`); the error budget of the method is 0.509.
+    pub const MAX_ULPS_F32: f64 = 0.55;
+}
+
+impl Pow for Faithful {
+    const NAME: &'static str = "faithful (f64 exp2/log2, one rounding)";
+    const FACTS: Facts = Facts {
+        // 0.55 ulp of the result is at most 0.55·2⁻²³ of it; in the subnormal range 0.55 of
+        // 2⁻¹⁴⁹. f64 is libm's pow, as `Exact`.
+        bound_f32: Bound::new(
+            Faithful::MAX_ULPS_F32 / 8_388_608.0,
+            Faithful::MAX_ULPS_F32 * 1.401_298_464_324_817e-45,
+        ),
+        bound_f64: Bound::new(1.0 / 4_503_599_627_370_496.0, 5e-324),
+        flush_below_f32: 0.0,
+        flush_below_f64: 0.0,
+        subnormal_results: true,
+        subnormal_cosines_are_zero: false,
+        monotone: Monotone {
+            anywhere: Reversal::floats(1),
+            near_one: Reversal::NONE,
+        },
+        mirror_limit: MirrorLimit::Reached,
+        uses_exponent: true,
+    };
+
+    #[inline]
+    fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T {
+        c.faithful_pow01(alpha.get())
+    }
+
+    /// `(1 − x)^α` with `log2(1 − x)` from an exact reduction of `x` in `f64`, then as
+    /// [`Faithful::pow`]: within [`Faithful::MAX_ULPS_F32`] ulps of the exact `(1 − x)^α` for
+    /// the given `x` (`f32`); `f64`: `exp(α·ln_1p(−x))` (`libm`).
+    #[inline]
+    fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
+        x.faithful_pow_one_minus(alpha.get())
+    }
+}

@@ -1,0 +1,620 @@
+//! Precision tiers for the specular power `c^α`, chosen by type.
+//!
+//! A tier is a zero-sized marker implementing [`Pow`]; the specular terms take it as a type
+//! parameter (`Phong<Exact>`, `BlinnPhong<Fast>`), so the choice costs nothing at run time and
+//! only the chosen tier's code is linked.
+//!
+//! | tier | method | error bound (the `const` the tier's test checks) |
+//! |---|---|---|
+//! | [`Faithful`] (default) | `f32`: branch-free `exp2`/`log2` in `f64`, one rounding; `f64`: `libm` | [`Faithful::MAX_ULPS_F32`] ulps of the `f32` result |
+//! | [`Exact`] | `libm` `pow` | 1 ulp (libm) |
+//! | [`Fast`] | branch-free `exp2`/`log2` polynomials | [`Fast::MAX_REL_ERROR_F32`], [`Fast::MAX_REL_ERROR_F64`] relative, flush below [`Fast::FLUSH_BELOW_F32`] |
+//! | [`Integer<N>`] | repeated squaring, exponent `N` fixed by type | [`Integer::MAX_REL_ERROR_F32`] `= (N − 1)·2⁻²⁴` (first order) |
+//! | [`SphericalGaussian`] | `exp(−α(1 − c))` | [`SphericalGaussian::max_abs_error`]`(α)` absolute |
+//! | [`SchlickPow`] | `c/(α(1 − c) + c)` | [`SchlickPow::MAX_ABS_ERROR`] absolute, for `α ≥ 1` |
+//! | [`NearMirror<P>`] | tier `P` on `1 − cos` computed without cancellation (`f32`: in `f64` from the given vectors) | `P`'s bound plus `α·x·u/2` relative (at most `u/2` absolute), against the exact cosine of the given directions |
+//!
+//! ## Large exponents and the cosine
+//! Near the peak the lobe is `c^α = e^(α·ln c) ≈ e^(−α(1 − c))`: an absolute error `δ` in the
+//! cosine becomes a relative error of about `α·δ` in the lobe. A cosine computed as a dot product
+//! of unit `f32` vectors carries `δ` of a few `ε/2 ≈ 6e−8`, so at `α = 10⁴` the lobe is only good
+//! to about `3e−4` relative whatever tier raises it. [`NearMirror<P>`] makes the lobes compute
+//! `1 − c` directly (`1 − n·h = |n − h|²/2` for unit vectors, whose rounding is relative to the
+//! small result) and raise `(1 − x)^α` without forming `1 − x`.
+//!
+//! ## Monotonicity
+//! `c^α` is non-decreasing in `c` and non-increasing in `α`; no tier is exactly so everywhere,
+//! because each result carries its own rounding. Each tier is monotone up to its error: a
+//! result can exceed one it should not exceed by [`Exact`]: one ulp; [`Fast`],
+//! [`SphericalGaussian`] and `NearMirror<Fast>`: twice the fast kernels' relative bound
+//! ([`Fast::MAX_REL_ERROR_F32`], [`Fast::MAX_REL_ERROR_F64`]) plus one ulp; [`SchlickPow`]: `4ε`
+//! relative; [`Integer`]: exactly monotone in `c` (a chain of correctly rounded products).
+//! Measured by `tests/campaign.rs` on adjacent inputs (one ulp apart in `c` or in `α`): at most
+//! one ulp for every tier but Schlick's (two ulps), also next to `c = 1`.
+//!
+//! ## Denormals
+//! The fast tiers ([`Fast`], [`SphericalGaussian`], [`SchlickPow`], [`Integer`] and their
+//! [`NearMirror`] forms) never return a subnormal and never compute with one after the input:
+//! results below their flush threshold are `+0`. [`Exact`] is `libm` and does not flush.
+//! [`Faithful`] does not flush either: in `f32` a subnormal result is rounded once from its
+//! normal `f64` value (within the same ulps bound, in units of `2⁻¹⁴⁹`), with no subnormal
+//! arithmetic.
+
+mod facts;
+
+pub use facts::{Bound, Facts, MirrorLimit, Monotone, Reversal};
+
+use crate::math::Float;
+use crate::Exponent;
+
+mod faithful;
+use core::fmt::Debug;
+use core::marker::PhantomData;
+pub use faithful::Faithful;
+
+/// A way of evaluating the specular power `c^α` for a clamped cosine `c ∈ [0, 1]` and a
+/// validated exponent `α ≥ 0`.
+///
+/// Every implementation returns a value in `[0, 1]` for `c ∈ [0, 1]`, returns exactly 0 for
+/// `c = 0` whatever `α` (including `α = 0`: no `pow(0, 0) = 1` artefact), and returns 0 for a
+/// NaN `c`. Callers clamp the cosine first (see [`Float::clamp01`]).
+pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
+    /// The method's name, as printed in tables.
+    const NAME: &'static str;
+
+    /// Whether the lobes ([`Phong`](crate::Phong), [`BlinnPhong`](crate::BlinnPhong)) evaluate
+    /// this tier in the near-mirror form: `1 − cos` from the vectors' difference, then
+    /// [`Pow::pow_one_minus`]. `true` only for [`NearMirror`].
+    const NEAR_MIRROR: bool = false;
+
+    /// What the tier guarantees (bound, flush rule, monotonicity, limits): the one place the
+    /// docs, the tests, the fuzz targets and the harnesses read it from.
+    const FACTS: Facts;
+
+    /// The error bound for type `T` at exponent `alpha`: [`Pow::FACTS`]'s bound for `T`, or
+    /// (for tiers whose bound depends on `α`) a tighter one at that `α`.
+    #[must_use]
+    fn bound<T: Float>(alpha: f64) -> Bound {
+        let _ = alpha;
+        if T::BITS == 32 {
+            Self::FACTS.bound_f32
+        } else {
+            Self::FACTS.bound_f64
+        }
+    }
+
+    /// `c^α` for `c ∈ [0, 1]`.
+    fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T;
+
+    /// `(1 − x)^α` for `x = 1 − c` given directly, `x ∈ [0, 1]`: `x ≤ 0` gives 1 (as `c = 1`),
+    /// `x ≥ 1` and NaN give 0 (as `c = 0`). The default forms `c = 1 − x` (one rounding, so no
+    /// gain over [`Pow::pow`]); the crate's tiers override it with a form that keeps the relative
+    /// accuracy of a small `x`.
+    #[inline]
+    #[must_use]
+    fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
+        Self::pow((T::ONE - x).clamp01(), alpha)
+    }
+}
+
+/// The exact tier: `libm`'s `pow`, within 1 ulp of the correctly rounded `c^α` (measured in the
+/// crate's reference tests against an `f64` evaluation for `f32`).
+///
+/// `c = 0` or NaN gives 0; `α = 0` gives 1 for `c > 0`. Results below the smallest subnormal
+/// round to 0; results in the subnormal range are returned as such (this tier does not flush).
+/// Not exactly monotone: two results each within 1 ulp can reverse by one ulp between adjacent
+/// inputs (`f32`: `c = 0x0da24260 → 0x0da24261` at `α = 0x3cc821d7` steps the result down
+/// from `0x3e3d67f8` to `0x3e3d67f7`), so it is monotone up to one ulp.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct Exact;
+
+impl Pow for Exact {
+    const NAME: &'static str = "exact (libm pow)";
+    const FACTS: Facts = Facts {
+        // 1 ulp of the result is at most 2⁻²³ (2⁻⁵²) of it; below the smallest normal, one
+        // subnormal step.
+        bound_f32: Bound::new(1.0 / 8_388_608.0, 1.401_298_464_324_817e-45),
+        bound_f64: Bound::new(1.0 / 4_503_599_627_370_496.0, 5e-324),
+        flush_below_f32: 0.0,
+        flush_below_f64: 0.0,
+        subnormal_results: true,
+        subnormal_cosines_are_zero: false,
+        monotone: Monotone {
+            anywhere: Reversal::floats(1),
+            near_one: Reversal::NONE,
+        },
+        mirror_limit: MirrorLimit::Reached,
+        uses_exponent: true,
+    };
+
+    #[inline]
+    fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T {
+        if c > T::ZERO {
+            c.powf(alpha.get())
+        } else {
+            T::ZERO
+        }
+    }
+
+    /// `exp(α·ln_1p(−x))` (libm): no cancellation in `1 − x`; the product `α·ln_1p(−x)` is
+    /// rounded once, so the relative error is about `(3 + |α·ln(1 − x)|)·ε` (a few ulps where the
+    /// lobe is not small).
+    #[inline]
+    fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
+        if x <= T::ZERO {
+            T::ONE
+        } else if x < T::ONE {
+            (alpha.get() * (-x).ln_1p()).exp()
+        } else {
+            T::ZERO // x ≥ 1 or NaN
+        }
+    }
+}
+
+/// The fast tier: `c^α = 2^(α·log2 c)` by the crate's own branch-free, vectorisable `log2` and
+/// `exp2` polynomials.
+///
+/// Method: `c = 2^e·(1 + t)` with `1 + t ∈ [√½, √2)` split off by bit operations (subnormal `c`
+/// scaled by `2^23` first, exactly); `log2(1 + t) = s·L(s²)` with `s = t/(2 + t)` and `L` of
+/// degree 3; `y = α·log2 c`; `y = n + f` with `n` the nearest integer; `2^f = 1 + f·Q(f)` with
+/// `Q` of degree 3; `2^n` built from its exponent bits (about 60 SSE2 instructions per 4 lanes). This is Cody and
+/// Waite's argument reduction (W. J. Cody, W. Waite, *Software Manual for the Elementary
+/// Functions*, 1980) with minimax polynomials for the *relative* error, fitted by Lawson's
+/// algorithm in 50-digit arithmetic and rounded to the type (`f64`: `log2` in `s = t/(2 + t)`,
+/// degree 6 in `s²`, `exp2` degree 10). No branches, no tables, no FMA: the same result on every
+/// target, and slice loops vectorise with SSE2.
+///
+/// Bound: for `c ∈ [0, 1]` and `α ∈ [0, 10⁶]`, relative error at most
+/// [`Fast::MAX_REL_ERROR_F32`] (`f32`) or [`Fast::MAX_REL_ERROR_F64`] (`f64`) wherever the exact
+/// `c^α` is at least the flush threshold [`Fast::FLUSH_BELOW_F32`] (`2⁻³²`) or
+/// [`Fast::FLUSH_BELOW_F64`] (`2⁻¹⁰²²`) by a relative margin of the bound, `FLUSH·(1 + MAX_REL)`;
+/// where it is below `FLUSH·(1 − MAX_REL)` the result is exactly `+0`; in between, where the
+/// computed `α·log2 c` decides, it is either. So the absolute error is below the threshold
+/// where the result is flushed, and no subnormal is ever produced. The error grows with
+/// `|α·log2 c|` (each rounding of `y = α·log2 c` costs `|y|·2⁻²⁴·ln 2` relative); the `f32`
+/// threshold `2⁻³²` (invisible in any 8-, 10- or 16-bit output) is what keeps a
+/// single-precision evaluation within 1e−5 without double-word arithmetic (the error grows
+/// about in proportion to `|y|`, so flushing only below `2⁻¹²⁶` would roughly quadruple it).
+///
+/// Special values: `c = 0` gives 0 for every `α` (including 0), `c = 1` gives 1, `α = 0` gives 1
+/// for `c > 0`, NaN `c` gives 0 (the clamp). Larger `α` than `10⁶` give finite results in
+/// `[0, 1]` with a bound that grows in proportion. Monotone up to twice the relative bound
+/// (each result is within it of the monotone `c^α`); one-ulp reversals between adjacent
+/// exponents occur, also next to `c = 1` (`c = 0x3f7fdeff`, `α = 0x43fcc000 → 0x43fcc001`).
+///
+/// ```
+/// use phong::precision::{Fast, Pow};
+/// use phong::Exponent;
+/// let c = 0.99f32;
+/// let alpha = Exponent::new(100.0).unwrap();
+/// let exact = 0.99f64.powf(100.0);
+/// let fast = f64::from(Fast::pow(c, alpha));
+/// assert!((fast - exact).abs() <= Fast::MAX_REL_ERROR_F32 * exact);
+/// assert_eq!(Fast::pow(0.0f32, Exponent::new(0.0).unwrap()), 0.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct Fast;
+
+impl Fast {
+    /// Maximum relative error of the `f32` evaluation where `c^α ≥ FLUSH_BELOW_F32`, for
+    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`: measured 7.19e−6 over every `f32` in `(0, 1)` with
+    /// exponents aimed at the whole range of `α·log2 c` (`examples/fast_sweep.rs --full`, 1.9e9
+    /// points), rounded up; checked against an `f64` reference by `tests/precision.rs` and by
+    /// the sweep in CI.
+    pub const MAX_REL_ERROR_F32: f64 = 8.0e-6;
+    /// Maximum relative error of the `f64` evaluation where `c^α ≥ FLUSH_BELOW_F64`, for
+    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]` (measured 2.3e−13 by `tests/precision.rs`; the error grows
+    /// with `|α·log2 c|` up to 1022).
+    pub const MAX_REL_ERROR_F64: f64 = 5.0e-13;
+    /// `f32` results whose exact value is below `2⁻³²` are returned as `+0`.
+    pub const FLUSH_BELOW_F32: f64 = crate::math::FLUSH_BELOW_F32 as f64;
+    /// `f64` results whose exact value is below `2⁻¹⁰²²` (the smallest normal) are `+0`.
+    pub const FLUSH_BELOW_F64: f64 = crate::math::FLUSH_BELOW_F64;
+}
+
+impl Pow for Fast {
+    const NAME: &'static str = "fast (exp2/log2 polynomial)";
+    const FACTS: Facts = Facts {
+        bound_f32: Bound::new(Fast::MAX_REL_ERROR_F32, Fast::FLUSH_BELOW_F32),
+        bound_f64: Bound::new(Fast::MAX_REL_ERROR_F64, Fast::FLUSH_BELOW_F64),
+        flush_below_f32: Fast::FLUSH_BELOW_F32,
+        flush_below_f64: Fast::FLUSH_BELOW_F64,
+        subnormal_results: false,
+        subnormal_cosines_are_zero: false,
+        monotone: Monotone {
+            anywhere: Reversal {
+                floats: 1,
+                relative_f32: 2.0 * Fast::MAX_REL_ERROR_F32,
+                relative_f64: 2.0 * Fast::MAX_REL_ERROR_F64,
+            },
+            near_one: Reversal::floats(1),
+        },
+        mirror_limit: MirrorLimit::Reached,
+        uses_exponent: true,
+    };
+
+    #[inline]
+    fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T {
+        c.fast_pow01(alpha.get())
+    }
+
+    /// `log2(1 − x)` from an exact reduction of `x` (never forming a rounded `1 − x`), then as
+    /// [`Fast::pow`] with a one-degree-higher `exp2` polynomial (1.1e−7 instead of 2.8e−6: this
+    /// form is chosen for accuracy at the peak). Within the same bound everywhere (measured
+    /// 4.8e−6 by `examples/fast_sweep.rs`), and within 1e−6 near the peak (tested at `α = 10⁴`
+    /// on near-mirror configurations).
+    #[inline]
+    fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
+        x.fast_pow_one_minus(alpha.get())
+    }
+}
+
+/// `γₖ = k·u/(1 − k·u)` for `k = N − 1` (0 for `N ≤ 1`), as a constant expression (float
+/// arithmetic in a `const fn` needs Rust 1.82; the crate's MSRV is 1.81).
+macro_rules! gamma {
+    ($n:expr, $u:expr) => {{
+        let k = $n.saturating_sub(1) as f64;
+        k * $u / (1.0 - k * $u)
+    }};
+}
+
+/// Small integer exponents by repeated squaring: `c^N`, with `N` fixed by the type (the
+/// material's `α` is **ignored**; build it with [`Integer::exponent`] to keep the two equal).
+///
+/// Method: binary powering, at most `2·log2 N` multiplications, no transcendental function.
+/// Bound: each product of `c^a` and `c^b` adds one rounding to the errors of its factors, so the
+/// relative error of `c^N` is at most `(N − 1)·u/(1 − (N − 1)·u)` with `u = 2⁻²⁴` (`f32`) or
+/// `2⁻⁵³` (`f64`): [`Integer::MAX_REL_ERROR_F32`], [`Integer::MAX_REL_ERROR_F64`] (Higham,
+/// *Accuracy and Stability of Numerical Algorithms*, §3.1), for results at least the smallest
+/// normal. A subnormal `c` and every intermediate below the smallest normal are flushed to `+0`,
+/// so no subnormal is computed or returned; `c = 0` and NaN give 0, `N = 0` gives 1 for `c > 0`.
+///
+/// ```
+/// use phong::precision::{Integer, Pow};
+/// type P = Integer<8>;
+/// assert_eq!(P::pow(0.5f32, P::exponent()), 1.0 / 256.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct Integer<const N: u32>;
+
+impl<const N: u32> Integer<N> {
+    /// `(N − 1)·u/(1 − (N − 1)·u)`, `u = 2⁻²⁴`: the relative error bound in `f32` for results
+    /// at least `f32::MIN_POSITIVE`.
+    pub const MAX_REL_ERROR_F32: f64 = gamma!(N, 1.0 / 16_777_216.0);
+    /// As [`Integer::MAX_REL_ERROR_F32`] with `u = 2⁻⁵³`, for `f64`.
+    pub const MAX_REL_ERROR_F64: f64 = gamma!(N, 1.0 / 9_007_199_254_740_992.0);
+
+    /// `N·u/(1 − N·u)`, `u = 2⁻²⁴`: the relative error bound of [`Pow::pow_one_minus`] in `f32`
+    /// against the exact `(1 − x)^N` for results at least `f32::MIN_POSITIVE` (one rounding more
+    /// than [`Integer::MAX_REL_ERROR_F32`]: `(1 − x)` itself is generally not representable, so
+    /// even `N = 1` is only correctly rounded).
+    pub const MAX_REL_ERROR_ONE_MINUS_F32: f64 = gamma!(N + 1, 1.0 / 16_777_216.0);
+    /// As [`Integer::MAX_REL_ERROR_ONE_MINUS_F32`] with `u = 2⁻⁵³`, for `f64`.
+    pub const MAX_REL_ERROR_ONE_MINUS_F64: f64 = gamma!(N + 1, 1.0 / 9_007_199_254_740_992.0);
+
+    /// The exponent `N` as a validated [`Exponent`], for the material.
+    #[must_use]
+    pub fn exponent<T: Float>() -> Exponent<T> {
+        Exponent::new(T::from_f64(f64::from(N))).unwrap_or_default()
+    }
+}
+
+impl<const N: u32> Pow for Integer<N> {
+    const NAME: &'static str = "integer (repeated squaring)";
+    const FACTS: Facts = Facts {
+        bound_f32: Bound::new(Self::MAX_REL_ERROR_F32, MIN_POSITIVE_F32),
+        bound_f64: Bound::new(Self::MAX_REL_ERROR_F64, f64::MIN_POSITIVE),
+        flush_below_f32: MIN_POSITIVE_F32,
+        flush_below_f64: f64::MIN_POSITIVE,
+        subnormal_results: false,
+        subnormal_cosines_are_zero: true,
+        // Each product and each flush is monotone in its operands.
+        monotone: Monotone {
+            anywhere: Reversal::NONE,
+            near_one: Reversal::NONE,
+        },
+        mirror_limit: MirrorLimit::Reached,
+        uses_exponent: false,
+    };
+
+    #[inline]
+    fn pow<T: Float>(c: T, _alpha: Exponent<T>) -> T {
+        let flush = |x: T| if x >= T::MIN_POSITIVE { x } else { T::ZERO };
+        let c = c.clamp01();
+        let mut result = T::ONE;
+        let mut base = flush(c);
+        let mut n = N;
+        while n > 0 {
+            if n & 1 == 1 {
+                result = flush(result * base);
+            }
+            n >>= 1;
+            if n > 0 {
+                base = flush(base * base);
+            }
+        }
+        if c > T::ZERO {
+            result
+        } else {
+            T::ZERO
+        }
+    }
+
+    /// `(1 − x)^N` with `1 − x` as the exact sum `hi + lo` (`hi = 1 − x` rounded, `lo =
+    /// (1 − hi) − x` exact by Fast2Sum), `hi^N` by repeated squaring and the first-order
+    /// correction `N·lo·hi^(N−1)` added last: within [`Integer::MAX_REL_ERROR_ONE_MINUS_F32`]
+    /// (`f32`) or [`Integer::MAX_REL_ERROR_ONE_MINUS_F64`] (`f64`) of the exact `(1 − x)^N` for
+    /// results at least the smallest normal (`N = 1` gives the correctly rounded `1 − x`; the
+    /// dropped second-order term is below `(N·u)²`). `x ≤ 0` gives 1, `x ≥ 1` and NaN give 0;
+    /// results below the smallest normal give `+0`.
+    #[inline]
+    fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
+        let xc = if x > T::ZERO { x } else { T::ZERO }; // NaN gives 0 here, masked below
+        let xc = if xc < T::ONE { xc } else { T::ONE };
+        let hi = T::ONE - xc;
+        let lo = (T::ONE - hi) - xc; // exact (Fast2Sum, |1| ≥ |x|)
+        let p = Self::pow(hi, alpha);
+        let n = T::from_f64(f64::from(N));
+        let hi_safe = if hi > T::ZERO { hi } else { T::ONE };
+        let corr = n * lo * (p / hi_safe);
+        let r = p + corr;
+        let r = if r >= T::MIN_POSITIVE { r } else { T::ZERO };
+        let r = if r < T::ONE { r } else { T::ONE };
+        if x <= T::ZERO {
+            T::ONE
+        } else if x < T::ONE {
+            r
+        } else {
+            T::ZERO // x ≥ 1 or NaN
+        }
+    }
+}
+
+/// The spherical-Gaussian tier: `c^α ≈ exp(−α(1 − c))`, evaluated as `2^(α·(c − 1)·log2 e)`
+/// with [`Fast`]'s `exp2` polynomial (no logarithm).
+///
+/// Method: the usual spherical-Gaussian fit of a power-cosine lobe (`ln c ≈ c − 1` near the
+/// peak; e.g. Wang et al., "All-Frequency Rendering of Dynamic, Spatially-Varying Reflectance",
+/// SIGGRAPH Asia 2009). It always overestimates: `e^(c − 1) ≥ c` (up to the `exp2` polynomial's
+/// 2.8e−6 relative). Bound:
+/// [`SphericalGaussian::max_abs_error`]. `c = 0` and NaN give 0 (not `e^−α`), `c = 1` gives 1;
+/// results below `2⁻³²` (`f32`) are `+0`. Monotone up to twice [`Fast`]'s relative bound (its
+/// `exp2` is [`Fast`]'s): one-ulp reversals occur between adjacent exponents.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct SphericalGaussian;
+
+impl SphericalGaussian {
+    /// Allowance for the `f32` evaluation (argument rounding, the `exp2` polynomial's 2.8e−6
+    /// relative, the `2⁻³²` flush) added to the method's error in [`Self::max_abs_error`].
+    pub const EVAL_ABS_ERROR: f64 = 4.0e-6;
+
+    /// The maximum absolute error against `c^α` over `c ∈ [0, 1]`, for `α ≥ 0`:
+    /// `e^(−α)` for `α ≤ 1` (the supremum is approached as `c → 0⁺`) and `e^(−1)/α` for `α ≥ 1`
+    /// (`α·sup` falls from `e^−1` at `α = 1` towards `2e^−2 ≈ 0.271` as `α → ∞`, the maximum
+    /// of `e^(−s)·s²/2` at `s = α(1 − c) = 2`), plus [`Self::EVAL_ABS_ERROR`].
+    ///
+    /// ```
+    /// use phong::precision::SphericalGaussian;
+    /// assert!(SphericalGaussian::max_abs_error(1000.0) < 4e-4);
+    /// ```
+    #[must_use]
+    pub fn max_abs_error(alpha: f64) -> f64 {
+        let method = if alpha <= 1.0 {
+            (-alpha).exp()
+        } else {
+            (-1.0f64).exp() / alpha
+        };
+        method + Self::EVAL_ABS_ERROR
+    }
+}
+
+impl Pow for SphericalGaussian {
+    const NAME: &'static str = "spherical Gaussian exp(-a(1-c))";
+    const FACTS: Facts = Facts {
+        // The largest of `max_abs_error` (at α = 1); `bound` gives the one at each α.
+        bound_f32: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
+        bound_f64: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
+        flush_below_f32: Fast::FLUSH_BELOW_F32,
+        flush_below_f64: Fast::FLUSH_BELOW_F64,
+        subnormal_results: false,
+        subnormal_cosines_are_zero: false,
+        monotone: Monotone {
+            anywhere: Reversal {
+                floats: 1,
+                relative_f32: 2.0 * Fast::MAX_REL_ERROR_F32,
+                relative_f64: 2.0 * Fast::MAX_REL_ERROR_F64,
+            },
+            near_one: Reversal::floats(1),
+        },
+        mirror_limit: MirrorLimit::Reached,
+        uses_exponent: true,
+    };
+
+    fn bound<T: Float>(alpha: f64) -> Bound {
+        Bound::new(0.0, Self::max_abs_error(alpha))
+    }
+
+    #[inline]
+    fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T {
+        let c = c.clamp01();
+        let r = (alpha.get() * (c - T::ONE) * T::LOG2_E).fast_exp2_nonpos();
+        if c > T::ZERO {
+            r
+        } else {
+            T::ZERO
+        }
+    }
+
+    /// `exp(−α·x)` directly: no cancellation at all.
+    #[inline]
+    fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
+        let r = (-(alpha.get() * x) * T::LOG2_E).fast_exp2_nonpos();
+        let r = if x < T::ONE { r } else { T::ZERO }; // NaN gives 0
+        if x > T::ZERO {
+            r
+        } else if x <= T::ZERO {
+            T::ONE
+        } else {
+            T::ZERO
+        }
+    }
+}
+
+/// Schlick's rational tier: `c^α ≈ c/(α − αc + c)`, evaluated as `c/(α(1 − c) + c)`.
+///
+/// Method: C. Schlick, "A Fast Alternative to Phong's Specular Model", *Graphics Gems IV*
+/// (1994), pp. 385–387. One division, no transcendental function. Bound for `α ≥ 1`:
+/// [`SchlickPow::MAX_ABS_ERROR`] absolute (exact at `α = 1`); below `α = 1` the rational is a poor
+/// model (the error tends to 1 as `α → 0`). Cosines and results below the smallest normal are
+/// flushed to `+0`; `c = 0` and NaN give 0, `c = 1` and `α = 0` give 1. Non-decreasing in `c`
+/// and non-increasing in `α` up to `4ε` relative (each result carries four roundings of the
+/// rational): two-ulp reversals occur, e.g. `f32` `c = 0x3d93d393 → 0x3d93d394` at
+/// `α = 0x3c264a2c` steps the result down from `0x3f6274b9` to `0x3f6274b7`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct SchlickPow;
+
+impl SchlickPow {
+    /// The maximum absolute error against `c^α` over `c ∈ [0, 1]`, `α ≥ 1`: the error grows with
+    /// `α` towards `sup_x (1/(1 + x) − e^(−x)) = 0.203632…` (at `x = 2.51286…`, the root of
+    /// `eˣ = (1 + x)²`), rounded up with the `f32` evaluation's rounding.
+    pub const MAX_ABS_ERROR: f64 = 0.2037;
+}
+
+impl Pow for SchlickPow {
+    const NAME: &'static str = "Schlick c/(a(1-c)+c)";
+    const FACTS: Facts = Facts {
+        bound_f32: Bound::new(0.0, Self::MAX_ABS_ERROR),
+        bound_f64: Bound::new(0.0, Self::MAX_ABS_ERROR),
+        flush_below_f32: MIN_POSITIVE_F32,
+        flush_below_f64: f64::MIN_POSITIVE,
+        subnormal_results: false,
+        subnormal_cosines_are_zero: true,
+        monotone: Monotone {
+            anywhere: Reversal {
+                floats: 0,
+                relative_f32: 4.0 * f32::EPSILON as f64,
+                relative_f64: 4.0 * f64::EPSILON,
+            },
+            near_one: Reversal::NONE,
+        },
+        mirror_limit: MirrorLimit::RationalTail,
+        uses_exponent: true,
+    };
+
+    /// [`SchlickPow::MAX_ABS_ERROR`] for `α ≥ 1`; below, the rational is a poor model and only
+    /// the trivial bound 1 holds.
+    fn bound<T: Float>(alpha: f64) -> Bound {
+        Bound::new(
+            0.0,
+            if alpha >= 1.0 {
+                Self::MAX_ABS_ERROR
+            } else {
+                1.0
+            },
+        )
+    }
+
+    #[inline]
+    fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T {
+        let c = c.clamp01();
+        let c = if c >= T::MIN_POSITIVE { c } else { T::ZERO };
+        let d = alpha.get() * (T::ONE - c) + c;
+        let r = c / if c > T::ZERO { d } else { T::ONE };
+        if r >= T::MIN_POSITIVE {
+            r
+        } else {
+            T::ZERO
+        }
+    }
+
+    /// `(1 − x)/(α·x + 1 − x)`: `α·x` keeps the accuracy of a small `x`.
+    #[inline]
+    fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
+        let x = if x < T::ZERO { T::ZERO } else { x }; // NaN stays NaN
+        let c = T::ONE - x;
+        let c = if c >= T::MIN_POSITIVE { c } else { T::ZERO }; // also NaN
+        let d = alpha.get() * x + c;
+        let r = c / if c > T::ZERO { d } else { T::ONE };
+        if r >= T::MIN_POSITIVE {
+            r
+        } else {
+            T::ZERO
+        }
+    }
+}
+
+/// Tier `P` in the near-mirror form: the lobes compute `x = 1 − cos` without cancellation
+/// (`1 − n·h = |n − h|²/2`, `1 − v·r = |v − r|²/2`, exact identities for unit vectors) and
+/// evaluate `(1 − x)^α` with [`Pow::pow_one_minus`] (for [`Exact`]: `exp(α·ln_1p(−x))`; for
+/// [`Fast`]: `log2(1 − x)` by an exact reduction), e.g. `BlinnPhong<NearMirror<Fast>>`.
+///
+/// Why: a rounded cosine near 1 is off by up to a few `ε/2` in absolute terms, which `α`
+/// amplifies (`3e−4` relative at `α = 10⁴` in `f32`). For `f32` vectors the lobes compute
+/// `x = 1 − cos` in `f64` from the vectors the caller gives (the exact mirror direction of `l`
+/// about `n` for Phong, the exact bisector of `l` and `v` for Blinn-Phong in a
+/// [`Shader`](crate::Shader), the cosine normalised by the lengths), so neither the rounding of
+/// `reflect` / `halfway` nor the vectors' deviation from unit length is amplified; `x` is then
+/// rounded once to `f32`. For `f64` vectors `x = |v − r|²/2` or `|n − h|²/2`.
+///
+/// Bound, against the exact `cos^α` of the angle between the given directions (with
+/// `u = 2⁻²⁴`, `f32`): `P`'s own bound for `(1 − x)^α` (relative; absolute below its flush
+/// threshold), plus the rounding of `x`, which changes the lobe by at most
+/// `α·x·cos^(α−1)·u/2`: relative `α·x·u/(2(1 − x))`, which near the peak (`α·x ≤ 16`) is
+/// below `5e−7`; absolute at most `u/2` for `α ≥ 1` (since `α·x·cos^(α−1) ≤ 1`), which is what
+/// holds where the lobe is small (where `cos` is near 0 no formula keeps a relative bound: the
+/// cosine's own rounding is relative to 1, not to `cos`). Tested end to end at `α = 10⁴` from
+/// `f32` unit vectors against mpmath lobes (`tests/near_mirror.rs`): within `1e−6` relative for
+/// `NearMirror<Faithful>` and `NearMirror<Fast>`, `2e−6` for `NearMirror<Exact>` (three `libm`
+/// roundings). Costs a few more operations than the dot product (in `f32`: about 30 `f64`
+/// operations, no square root or division); where `cos ≤ 0` (including the zero `h` of `l = −v`) the lobe is 0 as
+/// for the other tiers.
+///
+/// Huge exponents: the other tiers see a rounded cosine, which is 1 or at most `1 − ε/2`, so at
+/// `α = 1e30` or `MAX` their lobes are the mirror limit 0 or 1. This form gives `(1 − x)^α` for
+/// its `x`, which is within about `10⁻¹⁶` absolute of the exact `1 − cos` (`f32`, computed in
+/// `f64`) or `ε·x` relative (`f64`): where `α·10⁻¹⁶` is large the result is `(1 − x)^α` of that
+/// `x`, in `[0, 1]` and never NaN, but no longer the exact lobe (`f32`, `α = MAX`, `n = v = z`,
+/// `l = (0, 1e-19, 1)`: `x` rounds to 0 and the lobe is 1, the mirror limit; the exact value is
+/// `e^(−1.7) ≈ 0.18`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct NearMirror<P = Exact>(PhantomData<P>);
+
+impl<P: Pow> Pow for NearMirror<P> {
+    const NAME: &'static str = "near-mirror";
+    const NEAR_MIRROR: bool = true;
+    const FACTS: Facts = P::FACTS;
+
+    fn bound<T: Float>(alpha: f64) -> Bound {
+        P::bound::<T>(alpha)
+    }
+
+    #[inline]
+    fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T {
+        P::pow(c, alpha)
+    }
+
+    #[inline]
+    fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
+        P::pow_one_minus(x, alpha)
+    }
+}
+
+/// `f32::MIN_POSITIVE` as `f64`.
+const MIN_POSITIVE_F32: f64 = 1.175_494_350_822_287_5e-38;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_edge_values() {
+        let a = |x: f32| Exponent::new(x).unwrap();
+        assert_eq!(Exact::pow(0.0f32, a(0.0)), 0.0);
+        assert_eq!(Exact::pow(0.0f32, a(10.0)), 0.0);
+        assert_eq!(Exact::pow(f32::NAN, a(1.0)), 0.0);
+        assert_eq!(Exact::pow(1e-30f32, a(0.0)), 1.0);
+        assert_eq!(Exact::pow(1.0f32, a(f32::MAX)), 1.0);
+        assert_eq!(Exact::pow(0.5f32, a(2.0)), 0.25);
+        assert_eq!(Exact::pow(0.5f32, a(10000.0)), 0.0);
+    }
+}

@@ -1,0 +1,372 @@
+//! Validated light values: intensities, a light's three colours, and where the light is.
+
+use crate::math::Float;
+use crate::scene::attenuation::{Attenuation, NoFalloff};
+#[allow(unused_imports)] // for the docs
+use crate::scene::attenuation::{Gl, InverseSquare};
+use crate::{Error, ErrorValue, Rgb, Vec3};
+
+const AMBIENT: [&str; 3] = [
+    "ambient intensity (r)",
+    "ambient intensity (g)",
+    "ambient intensity (b)",
+];
+const DIFFUSE: [&str; 3] = [
+    "diffuse intensity (r)",
+    "diffuse intensity (g)",
+    "diffuse intensity (b)",
+];
+const SPECULAR: [&str; 3] = [
+    "specular intensity (r)",
+    "specular intensity (g)",
+    "specular intensity (b)",
+];
+const INTENSITY: [&str; 3] = ["intensity (r)", "intensity (g)", "intensity (b)"];
+
+/// A light intensity: an [`Rgb`] with every channel finite and `≥ 0` (it may exceed 1),
+/// checked at construction.
+///
+/// ```
+/// use phong::Intensity;
+/// assert!(Intensity::new([2.0f32, 1.0, 0.0]).is_ok());
+/// assert!(Intensity::new([f32::INFINITY, 1.0, 0.0]).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Intensity<T>(Rgb<T>);
+
+impl<T: Float> Intensity<T> {
+    /// No light.
+    pub const ZERO: Self = Self(Rgb::BLACK);
+
+    /// Checks that every channel is finite and `≥ 0`. `-0.0` is stored as `+0.0`.
+    ///
+    /// # Errors
+    /// [`Error::NonFiniteIntensity`] or [`Error::NegativeIntensity`] naming the first bad channel.
+    #[inline]
+    pub fn new(rgb: impl Into<Rgb<T>>) -> Result<Self, Error> {
+        Self::named(rgb.into(), &INTENSITY)
+    }
+
+    fn named(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Self, Error> {
+        for (value, field) in rgb.to_array().into_iter().zip(fields) {
+            if !value.is_finite() {
+                return Err(Error::NonFiniteIntensity {
+                    field,
+                    value: ErrorValue::of(value),
+                });
+            }
+            if value < T::ZERO {
+                return Err(Error::NegativeIntensity {
+                    field,
+                    value: ErrorValue::of(value),
+                });
+            }
+        }
+        Ok(Self(rgb.map(|c| c + T::ZERO)))
+    }
+
+    /// The channels.
+    #[inline]
+    #[must_use]
+    pub fn rgb(self) -> Rgb<T> {
+        self.0
+    }
+
+    /// For [`intensity!`](crate::intensity!), which has checked the channels at compile time.
+    /// Not part of the API.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    pub const fn __checked_at_compile_time(rgb: Rgb<T>) -> Self {
+        Self(rgb)
+    }
+}
+
+impl<T: Float> From<Intensity<T>> for Rgb<T> {
+    #[inline]
+    fn from(i: Intensity<T>) -> Self {
+        i.0
+    }
+}
+
+/// A light's three colours: ambient `La`, diffuse `Ld` and specular `Ls` intensities.
+///
+/// Where it is comes separately: [`DirectionalLight`] or [`PointLight`], or an explicit `l` given to
+/// the evaluation functions.
+///
+/// ```
+/// use phong::Light;
+/// let sun = Light::<f32>::new([0.1; 3], [1.0, 0.95, 0.9], [1.0; 3]).unwrap();
+/// let white = Light::<f32>::white(1.0).unwrap();
+/// assert_eq!(white.ambient.rgb().r, 0.0);
+/// # let _ = sun;
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Light<T> {
+    /// `La`.
+    pub ambient: Intensity<T>,
+    /// `Ld`.
+    pub diffuse: Intensity<T>,
+    /// `Ls`.
+    pub specular: Intensity<T>,
+}
+
+impl<T: Float> Light<T> {
+    /// Checks and builds a light from `La`, `Ld` and `Ls`.
+    ///
+    /// # Errors
+    /// [`Error::NonFiniteIntensity`] or [`Error::NegativeIntensity`] naming the field and channel.
+    pub fn new(
+        ambient: impl Into<Rgb<T>>,
+        diffuse: impl Into<Rgb<T>>,
+        specular: impl Into<Rgb<T>>,
+    ) -> Result<Self, Error> {
+        Ok(Self {
+            ambient: Intensity::named(ambient.into(), &AMBIENT)?,
+            diffuse: Intensity::named(diffuse.into(), &DIFFUSE)?,
+            specular: Intensity::named(specular.into(), &SPECULAR)?,
+        })
+    }
+
+    /// A white light of diffuse and specular intensity `i` and no ambient part.
+    ///
+    /// # Errors
+    /// [`Error::NonFiniteIntensity`] or [`Error::NegativeIntensity`] for the field
+    /// `"white light intensity"`.
+    pub fn white(i: T) -> Result<Self, Error> {
+        let i = Intensity::named(Rgb::splat(i), &["white light intensity"; 3])?;
+        Ok(Self {
+            ambient: Intensity::ZERO,
+            diffuse: i,
+            specular: i,
+        })
+    }
+}
+
+/// A directional light: its colours and the unit direction `l` towards it, the same at every
+/// surface point.
+///
+/// With a fixed viewer, everything that depends only on `l` and `v` (the halfway vector `h`) is
+/// computed once per light, not per pixel: see [`Shader::prepare`](crate::Shader::prepare).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DirectionalLight<T> {
+    /// The light's colours.
+    pub light: Light<T>,
+    l: Vec3<T>,
+}
+
+impl<T: Float> DirectionalLight<T> {
+    /// A directional light shining from `towards_light` (any finite non-zero vector; it is
+    /// normalised with [`Vec3::try_normalize`]).
+    ///
+    /// # Errors
+    /// [`Error::ZeroVector`] or [`Error::NonFiniteVector`] for a direction that has none, with
+    /// the field `"direction towards the directional light"` and the vector.
+    pub fn new(light: Light<T>, towards_light: impl Into<Vec3<T>>) -> Result<Self, Error> {
+        let l = towards_light.into().try_normalize();
+        Ok(Self {
+            light,
+            l: l.map_err(|e| e.for_field("direction towards the directional light"))?,
+        })
+    }
+
+    /// The unit direction `l` from any surface point towards the light.
+    #[inline]
+    #[must_use]
+    pub fn l(&self) -> Vec3<T> {
+        self.l
+    }
+}
+
+/// A point light: its colours, its position and its distance falloff `A` (an
+/// [`Attenuation`]: [`NoFalloff`] by default, [`InverseSquare`] or [`Gl`]'s
+/// constant/linear/quadratic). The direction `l` is computed per surface point,
+/// `l = normalize(position − p)`.
+///
+/// The falloff is a type choice: with [`NoFalloff`] no distance is computed and nothing is
+/// multiplied, so a scene without attenuation pays nothing for it.
+///
+/// ```
+/// use phong::{InverseSquare, Light, PointLight, Vec3};
+/// let lamp = PointLight::new(Light::<f32>::white(4.0)?, [0.0, 0.0, 2.0])?.with_attenuation(InverseSquare);
+/// let (l, d) = lamp.incident_at(Vec3::ZERO);
+/// assert_eq!((l, d), (Vec3::Z, 2.0));
+/// assert_eq!(lamp.attenuation_at(d), 0.25); // 1/d²
+/// # Ok::<(), phong::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PointLight<T, A = NoFalloff> {
+    /// The light's colours.
+    pub light: Light<T>,
+    position: Vec3<T>,
+    attenuation: A,
+}
+
+impl<T: Float> PointLight<T> {
+    /// A point light at `position` (finite), with no falloff; see [`PointLight::with_attenuation`].
+    ///
+    /// # Errors
+    /// [`Error::NonFiniteVector`] for a position with an infinite or NaN component, with the
+    /// field `"position of the point light"` and the vector.
+    pub fn new(light: Light<T>, position: impl Into<Vec3<T>>) -> Result<Self, Error> {
+        let position = position.into();
+        if position.is_finite() {
+            Ok(Self {
+                light,
+                position,
+                attenuation: NoFalloff,
+            })
+        } else {
+            Err(Error::NonFiniteVector {
+                field: "position of the point light",
+                vector: ErrorValue::of3(position),
+            })
+        }
+    }
+}
+
+impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
+    /// The same light with falloff `attenuation` instead.
+    #[inline]
+    #[must_use]
+    pub fn with_attenuation<B: Attenuation<T>>(self, attenuation: B) -> PointLight<T, B> {
+        PointLight {
+            light: self.light,
+            position: self.position,
+            attenuation,
+        }
+    }
+
+    /// The light's falloff.
+    #[inline]
+    #[must_use]
+    pub fn attenuation(&self) -> A {
+        self.attenuation
+    }
+
+    /// The falloff factor at distance `d` ([`Attenuation::factor`]).
+    #[inline]
+    #[must_use]
+    pub fn attenuation_at(&self, d: T) -> T {
+        self.attenuation.factor(d)
+    }
+
+    /// The light's position.
+    #[inline]
+    #[must_use]
+    pub fn position(&self) -> Vec3<T> {
+        self.position
+    }
+
+    /// `position − p`, or, where that overflows (both near `±T::MAX`), the difference of the
+    /// halved points, with `true` for "halved".
+    #[inline]
+    fn offset(&self, p: Vec3<T>) -> (Vec3<T>, bool) {
+        let d = self.position - p;
+        if d.is_finite() {
+            (d, false)
+        } else {
+            // Halving is exact for the huge components that overflowed.
+            (self.position * T::HALF - p * T::HALF, true)
+        }
+    }
+
+    /// The unit direction from surface point `p` towards the light, robustly normalised.
+    /// At the light's own position (or for a non-finite `p`) there is no direction: the result
+    /// is the zero vector, which makes every cosine, and so every diffuse and specular term, 0.
+    /// For any other finite `p` the result is unit length, also where `position − p` overflows
+    /// (both near `±T::MAX`): the difference is then taken of the halved points.
+    #[inline]
+    #[must_use]
+    pub fn l_at(&self, p: impl Into<Vec3<T>>) -> Vec3<T> {
+        self.offset(p.into()).0.normalize_or(Vec3::ZERO)
+    }
+
+    /// What a shadow ray and a falloff need at surface point `p`: `(l, d)`, the unit direction
+    /// towards the light (bit-equal to [`PointLight::l_at`]) and the distance `d = |position − p|`.
+    ///
+    /// `d` is [`Vec3::length`] of the offset (within 2 ulps, no overflow or underflow of the
+    /// squares); where the offset itself overflows the true distance exceeds `T::MAX` and `d`
+    /// is `+∞` (so [`InverseSquare`] and [`Gl`] give 0 there). At the light's own position `(0, 0)`: the zero `l` shades as
+    /// no light. A non-finite `p` gives the zero `l` and a NaN or infinite `d`.
+    #[inline]
+    #[must_use]
+    pub fn incident_at(&self, p: impl Into<Vec3<T>>) -> (Vec3<T>, T) {
+        let (d, halved) = self.offset(p.into());
+        let len = d.length();
+        (
+            d.normalize_or(Vec3::ZERO),
+            if halved { len * T::TWO } else { len },
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn intensity_validation() {
+        assert_eq!(
+            Light::<f32>::new([0.0; 3], [1.0, -1.0, 0.0], [0.0; 3]),
+            Err(Error::NegativeIntensity {
+                field: "diffuse intensity (g)",
+                value: ErrorValue::F32(-1.0)
+            })
+        );
+        let e = Light::<f64>::new([0.0; 3], [0.0; 3], [0.0, 0.0, f64::NAN]).unwrap_err();
+        assert!(matches!(
+            e,
+            Error::NonFiniteIntensity {
+                field: "specular intensity (b)",
+                ..
+            }
+        ));
+        assert!(Intensity::new([f32::MAX, 0.0, 1e-45]).is_ok());
+        assert!(Intensity::new([-0.0f32, 0.0, 0.0])
+            .unwrap()
+            .rgb()
+            .r
+            .is_sign_positive());
+    }
+
+    #[test]
+    fn directional_normalises_and_rejects_zero() {
+        let d = DirectionalLight::new(Light::<f32>::default(), [0.0, 0.0, 5.0]).unwrap();
+        assert_eq!(d.l(), Vec3::Z);
+        assert!(matches!(
+            DirectionalLight::new(Light::<f32>::default(), [0.0; 3]),
+            Err(Error::ZeroVector { .. })
+        ));
+    }
+
+    #[test]
+    fn point_light_direction() {
+        let p = PointLight::new(Light::<f64>::default(), [0.0, 0.0, 10.0]).unwrap();
+        assert_eq!(p.l_at(Vec3::ZERO), Vec3::Z);
+        assert_eq!(p.l_at(Vec3::new(0.0, 0.0, 10.0)), Vec3::ZERO);
+        assert!(PointLight::new(Light::<f64>::default(), [f64::NAN, 0.0, 0.0]).is_err());
+    }
+
+    #[test]
+    fn incident_at_gives_l_and_distance() {
+        let p = PointLight::new(Light::<f64>::default(), [1.0, 2.0, 2.0]).unwrap();
+        let (l, d) = p.incident_at(Vec3::ZERO);
+        assert_eq!(l, p.l_at(Vec3::ZERO));
+        assert_eq!(d, 3.0); // 1-2-2-3 is exact
+        assert_eq!(p.incident_at([1.0, 2.0, 2.0]), (Vec3::ZERO, 0.0));
+        // Overflowing offset: the light at +MAX, the point at −MAX: d = 2·MAX = ∞ in f32.
+        let far = PointLight::new(Light::<f32>::default(), [f32::MAX, 0.0, 0.0]).unwrap();
+        let (l, d) = far.incident_at([-f32::MAX, 0.0, 0.0]);
+        assert_eq!((l, d), (Vec3::X, f32::INFINITY));
+        // Huge but finite: the squares would overflow, the length does not.
+        let big = PointLight::new(Light::<f32>::default(), [f32::MAX / 2.0, 0.0, 0.0]).unwrap();
+        let (l, d) = big.incident_at([0.0, -f32::MAX / 4.0, 0.0]);
+        let r = libm::hypot(f64::from(f32::MAX) / 2.0, f64::from(f32::MAX) / 4.0);
+        assert!(
+            (f64::from(d) / r - 1.0).abs() < 2.0 * f64::from(f32::EPSILON),
+            "{d}"
+        );
+        assert!((l.length() - 1.0).abs() < 4.0 * f32::EPSILON);
+    }
+}

@@ -1,0 +1,13 @@
+//! What a scene is made of, validated when built: materials and their values
+//! ([`Material`](crate::Material), [`Reflectance`](crate::Reflectance),
+//! [`Exponent`](crate::Exponent), [`Finish`](crate::Finish)), lights
+//! ([`Light`](crate::Light), [`Intensity`](crate::Intensity) and the light kinds), and the one
+//! [`Error`](crate::Error) their constructors return; the point lights' falloff
+//! ([`Attenuation`](crate::Attenuation)); the
+//! compile-time checked constants ([`constants`](crate::constants)).
+
+pub(crate) mod attenuation;
+pub mod constants;
+pub(crate) mod error;
+pub(crate) mod light;
+pub(crate) mod material;

@@ -1,0 +1,508 @@
+//! Batch entry points: a [`Shader`] over slices of normals (and positions, for point lights),
+//! in array-of-structs and struct-of-arrays forms.
+//!
+//! Each entry point evaluates exactly what [`Shader::shade_directional`] or
+//! [`Shader::shade_point`] evaluates for every element, in the same order, so the results are
+//! bit-equal to the scalar loop. The loops are written for the compiler's auto-vectoriser: for
+//! directional lights the lights are the outer loop (each light's
+//! [`Incidence`](crate::Incidence) is prepared once per call, outside the per-pixel loop; the
+//! first light writes the output, the others add to it), for point lights the pixels are (their
+//! `l` and `h` are per pixel anyway); the per-pixel body is straight-line code
+//! with selects instead of branches, and no loop exits early. On the default x86-64 target
+//! (SSE2) the ambient-only and Lambert-only struct-of-arrays loops compile to packed
+//! `mulps`/`addps`/`maxps`; the exact tier's `pow` is a scalar `libm` call, so loops with a
+//! specular term at that tier stay scalar in it.
+//!
+//! **Totality.** Slices of different lengths are not an error: every entry point processes the
+//! first `len` elements, `len` the shortest of its input and output slices, leaves the rest of
+//! the output untouched, and returns `len`. No entry point panics. With no lights the output is
+//! black (a scene's ambient light is part of its lights, see [`Shader`]).
+
+use crate::lobes::specular::Specular;
+use crate::math::Float;
+use crate::scene::attenuation::Attenuation;
+use crate::shading::model::{saturate, saturate_channel};
+use crate::terms::lambert::Diffuse;
+use crate::{DirectionalLight, Material, PointLight, Rgb, Shader, Vec3};
+
+/// Struct-of-arrays input: one slice per component (normals, or surface positions).
+///
+/// The element `i` is `Vec3::new(x[i], y[i], z[i])`; slices of different lengths are used up to
+/// the shortest.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Components<'a, T> {
+    /// The x components.
+    pub x: &'a [T],
+    /// The y components.
+    pub y: &'a [T],
+    /// The z components.
+    pub z: &'a [T],
+}
+
+impl<'a, T> Components<'a, T> {
+    /// The three component slices.
+    #[inline]
+    #[must_use]
+    pub const fn new(x: &'a [T], y: &'a [T], z: &'a [T]) -> Self {
+        Self { x, y, z }
+    }
+
+    /// The shortest of the three lengths.
+    #[inline]
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.x.len().min(self.y.len()).min(self.z.len())
+    }
+
+    /// Whether [`Components::len`] is 0.
+    #[inline]
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// Struct-of-arrays output: one slice per colour channel.
+///
+/// The element `i` is `Rgb::new(r[i], g[i], b[i])`; slices of different lengths are written up
+/// to the shortest.
+#[derive(Debug, PartialEq)]
+pub struct Channels<'a, T> {
+    /// The red channel.
+    pub r: &'a mut [T],
+    /// The green channel.
+    pub g: &'a mut [T],
+    /// The blue channel.
+    pub b: &'a mut [T],
+}
+
+impl<'a, T> Channels<'a, T> {
+    /// The three channel slices.
+    #[inline]
+    #[must_use]
+    pub fn new(r: &'a mut [T], g: &'a mut [T], b: &'a mut [T]) -> Self {
+        Self { r, g, b }
+    }
+
+    /// The shortest of the three lengths.
+    #[inline]
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.r.len().min(self.g.len()).min(self.b.len())
+    }
+
+    /// Whether [`Channels::len`] is 0.
+    #[inline]
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl<D: Diffuse, S: Specular> Shader<D, S> {
+    /// [`Shader::shade_directional`] for every normal: `out[i]` is the sum over `lights` seen
+    /// from the fixed unit viewer `v`, at unit normal `normals[i]`.
+    ///
+    /// Each light's geometry (its halfway vector, if `S` reads it) is prepared once per call,
+    /// so the per-pixel loop has no square root. Processes `len = min(normals.len(),
+    /// out.len())` elements, leaves the rest of `out` untouched, and returns `len`; never
+    /// panics. Bit-equal to calling [`Shader::shade_directional`] per normal.
+    ///
+    /// ```
+    /// use phong::{Clamped, DirectionalLight, Light, Material, NoSpecular, Rgb, Shader, Vec3};
+    /// type Matte = Shader<Clamped, NoSpecular>;
+    /// let m = Material::<f32>::new([0.0; 3], [1.0; 3], [0.0; 3], 1.0)?;
+    /// let sun = DirectionalLight::new(Light::white(1.0)?, [0.0, 0.0, 1.0])?;
+    /// let normals = [Vec3::Z, Vec3::X, -Vec3::Z];
+    /// let mut out = [Rgb::BLACK; 2]; // shorter than `normals`: the third is not shaded
+    /// assert_eq!(Matte::shade_directional_slice(&m, &[sun], Vec3::Z, &normals, &mut out), 2);
+    /// assert_eq!(out, [Rgb::WHITE, Rgb::BLACK]);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_directional_slice<T: Float>(
+        m: &Material<T>,
+        lights: &[DirectionalLight<T>],
+        v: Vec3<T>,
+        normals: &[Vec3<T>],
+        out: &mut [Rgb<T>],
+    ) -> usize {
+        let len = normals.len().min(out.len());
+        let (normals, out) = (&normals[..len], &mut out[..len]);
+        // The first light writes, the others add: one pass over `out` per light, and the same
+        // additions as the scalar fold (`BLACK + I₀ + I₁ + …`).
+        let Some((first, rest)) = lights.split_first() else {
+            out.fill(Rgb::BLACK);
+            return len;
+        };
+        let inc = Self::prepare(first.l(), v);
+        for (o, &n) in out.iter_mut().zip(normals) {
+            *o = Rgb::BLACK + Self::shade(m, &first.light, &inc, n);
+        }
+        for d in rest {
+            let inc = Self::prepare(d.l(), v);
+            for (o, &n) in out.iter_mut().zip(normals) {
+                *o = saturate(*o + Self::shade(m, &d.light, &inc, n));
+            }
+        }
+        len
+    }
+
+    /// [`Shader::shade_directional_slice`] in struct-of-arrays form: normal `i` is
+    /// `(normals.x[i], normals.y[i], normals.z[i])`, its colour goes to `(out.r[i], out.g[i],
+    /// out.b[i])`.
+    ///
+    /// Processes `len`, the shortest of the six slices, leaves the rest of `out` untouched and
+    /// returns `len`; never panics. Bit-equal to [`Shader::shade_directional`] per normal.
+    /// This is the form that vectorises best.
+    ///
+    /// ```
+    /// use phong::batch::{Channels, Components};
+    /// use phong::{DirectionalLight, Light, Material, NoDiffuse, NoSpecular, Shader, Vec3};
+    /// type Ambient = Shader<NoDiffuse, NoSpecular>;
+    /// let m = Material::<f32>::new([0.5; 3], [1.0; 3], [0.0; 3], 1.0)?;
+    /// let sky = DirectionalLight::new(Light::new([0.5; 3], [0.0; 3], [0.0; 3])?, [0.0, 0.0, 1.0])?;
+    /// let (x, y, z) = ([0.0f32; 4], [0.0f32; 4], [1.0f32; 4]);
+    /// let (mut r, mut g, mut b) = ([0.0f32; 4], [0.0f32; 4], [0.0f32; 4]);
+    /// let out = Channels::new(&mut r, &mut g, &mut b);
+    /// let len = Ambient::shade_directional_soa(&m, &[sky], Vec3::Z, Components::new(&x, &y, &z), out);
+    /// assert_eq!((len, r), (4, [0.25; 4]));
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_directional_soa<T: Float>(
+        m: &Material<T>,
+        lights: &[DirectionalLight<T>],
+        v: Vec3<T>,
+        normals: Components<'_, T>,
+        out: Channels<'_, T>,
+    ) -> usize {
+        let len = normals.len().min(out.len());
+        // Re-sliced to one length, so the indexing below has no bounds checks left.
+        let (nx, ny, nz) = (&normals.x[..len], &normals.y[..len], &normals.z[..len]);
+        let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
+        let Some((first, rest)) = lights.split_first() else {
+            r.fill(T::ZERO);
+            g.fill(T::ZERO);
+            b.fill(T::ZERO);
+            return len;
+        };
+        let inc = Self::prepare(first.l(), v);
+        for i in 0..len {
+            let c = Self::shade(m, &first.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
+            r[i] = T::ZERO + c.r;
+            g[i] = T::ZERO + c.g;
+            b[i] = T::ZERO + c.b;
+        }
+        for d in rest {
+            let inc = Self::prepare(d.l(), v);
+            for i in 0..len {
+                let c = Self::shade(m, &d.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
+                r[i] = saturate_channel(r[i] + c.r);
+                g[i] = saturate_channel(g[i] + c.g);
+                b[i] = saturate_channel(b[i] + c.b);
+            }
+        }
+        len
+    }
+
+    /// [`Shader::shade_point`] for every surface point: `out[i]` is the sum over the point
+    /// `lights` at position `positions[i]` with unit normal `normals[i]`, seen from the unit
+    /// direction `v` (a distant viewer, the same for every point).
+    ///
+    /// Each light's `l` (and `h`, if `S` reads it) is computed per point, as in
+    /// [`Shader::shade_point`]. Processes `len = min(positions.len(), normals.len(),
+    /// out.len())`, leaves the rest of `out` untouched and returns `len`; never panics.
+    /// Bit-equal to [`Shader::shade_point`] per point.
+    ///
+    /// ```
+    /// use phong::{Clamped, Light, Material, NoSpecular, PointLight, Rgb, Shader, Vec3};
+    /// type Matte = Shader<Clamped, NoSpecular>;
+    /// let m = Material::<f64>::new([0.0; 3], [1.0; 3], [0.0; 3], 1.0)?;
+    /// let bulb = PointLight::new(Light::white(1.0)?, [0.0, 0.0, 2.0])?;
+    /// let p = [Vec3::ZERO, Vec3::new(0.0, 0.0, 2.0)]; // the second is the light's own position
+    /// let mut out = [Rgb::BLACK; 2];
+    /// Matte::shade_point_slice(&m, &[bulb], Vec3::Z, &p, &[Vec3::Z; 2], &mut out);
+    /// assert_eq!(out, [Rgb::WHITE, Rgb::BLACK]);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_point_slice<T: Float, A: Attenuation<T>>(
+        m: &Material<T>,
+        lights: &[PointLight<T, A>],
+        v: Vec3<T>,
+        positions: &[Vec3<T>],
+        normals: &[Vec3<T>],
+        out: &mut [Rgb<T>],
+    ) -> usize {
+        let len = positions.len().min(normals.len()).min(out.len());
+        let (positions, normals, out) = (&positions[..len], &normals[..len], &mut out[..len]);
+        // Pixel-outer: `l` and `h` are per pixel anyway, and `out` is written once.
+        for ((o, &p), &n) in out.iter_mut().zip(positions).zip(normals) {
+            *o = Self::shade_point(m, lights, v, p, n);
+        }
+        len
+    }
+
+    /// [`Shader::shade_point_slice`] in struct-of-arrays form.
+    ///
+    /// Processes `len`, the shortest of the nine slices, leaves the rest of `out` untouched and
+    /// returns `len`; never panics. Bit-equal to [`Shader::shade_point`] per point.
+    pub fn shade_point_soa<T: Float, A: Attenuation<T>>(
+        m: &Material<T>,
+        lights: &[PointLight<T, A>],
+        v: Vec3<T>,
+        positions: Components<'_, T>,
+        normals: Components<'_, T>,
+        out: Channels<'_, T>,
+    ) -> usize {
+        let len = positions.len().min(normals.len()).min(out.len());
+        let (px, py, pz) = (
+            &positions.x[..len],
+            &positions.y[..len],
+            &positions.z[..len],
+        );
+        let (nx, ny, nz) = (&normals.x[..len], &normals.y[..len], &normals.z[..len]);
+        let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
+        for i in 0..len {
+            let p = Vec3::new(px[i], py[i], pz[i]);
+            let c = Self::shade_point(m, lights, v, p, Vec3::new(nx[i], ny[i], nz[i]));
+            r[i] = c.r;
+            g[i] = c.g;
+            b[i] = c.b;
+        }
+        len
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::registry::{for_each_composition, CompositionVisitor};
+    use crate::{edge, invariants, BlinnPhong, Clamped, Light, NoSpecular};
+    use std::vec;
+    use std::vec::Vec;
+
+    /// Normals: a ring of unit vectors over the whole sphere (both hemispheres, so every branch
+    /// of the clamps is taken), then every edge-case vector and every edge configuration's
+    /// `n`, `l` and `v` (the whole lists, whatever their length).
+    fn normals<T: Float>() -> Vec<Vec3<T>> {
+        let ring = (0..40).map(|i| {
+            let (t, p) = (i as f64 * 0.7, i as f64 * 0.31);
+            let u = Vec3::new(t.cos() * p.sin(), t.sin() * p.sin(), p.cos());
+            Vec3::new(T::from_f64(u.x), T::from_f64(u.y), T::from_f64(u.z))
+        });
+        ring.chain(edge::vectors())
+            .chain(edge::configs().flat_map(|c| [c.n, c.l, c.v]))
+            .collect()
+    }
+
+    fn same_bits<T: Float>(a: Vec3<T>, b: Vec3<T>) -> bool {
+        [a.x, a.y, a.z].map(T::to_bits_u64) == [b.x, b.y, b.z].map(T::to_bits_u64)
+    }
+
+    /// The batch inputs hold every edge vector and every configuration's vectors: a list that
+    /// grows cannot overwrite or drop any of them.
+    #[test]
+    fn batch_inputs_hold_every_edge_case() {
+        let ns = normals::<f32>();
+        for e in edge::vectors::<f32>() {
+            assert!(ns.iter().any(|&u| same_bits(u, e)), "{e:?}");
+        }
+        for c in edge::configs::<f32>() {
+            for e in [c.n, c.l, c.v] {
+                assert!(ns.iter().any(|&u| same_bits(u, e)), "{}", c.name);
+            }
+        }
+        assert!(ns
+            .iter()
+            .any(|u| u.x.is_nan() || u.y.is_nan() || u.z.is_nan()));
+        assert!(ns.iter().any(|u| u.x.is_infinite()));
+    }
+
+    fn scene<T: Float>() -> (Material<T>, [DirectionalLight<T>; 3], [PointLight<T>; 3]) {
+        let f = T::from_f64;
+        let m = Material::new([f(0.1); 3], [0.7, 0.4, 0.2].map(f), [f(0.5); 3], f(40.0)).unwrap();
+        let light = |a: f64, d: f64| Light::new([f(a); 3], [f(d); 3], [f(d); 3]).unwrap();
+        let dir = |li, l: [f64; 3]| DirectionalLight::new(li, l.map(f)).unwrap();
+        let pt = |li, p: [f64; 3]| PointLight::new(li, p.map(f)).unwrap();
+        (
+            m,
+            [
+                dir(light(0.2, 1.0), [0.0, 0.3, 1.0]),
+                dir(light(0.0, 0.5), [-1.0, 0.2, -0.1]),
+                dir(light(0.1, 2.0), [0.6, -0.6, 0.5]),
+            ],
+            [
+                pt(light(0.2, 1.0), [0.0, 0.0, 3.0]),
+                pt(light(0.0, 0.5), [-2.0, 1.0, 0.5]),
+                // On one of the positions below: that point gets only the ambient part.
+                pt(light(0.1, 2.0), [0.0, 0.0, 0.0]),
+            ],
+        )
+    }
+
+    /// Regression: the batch sums over lights did not saturate as the scalar sums do, so three
+    /// lights of intensity `MAX` gave `+∞` instead of `MAX`.
+    #[test]
+    fn bright_lights_saturate_like_the_scalar_sum() {
+        type M = Shader<Clamped, NoSpecular>;
+        let m = Material::<f32>::new([1.0; 3], [1.0; 3], [1.0; 3], 1.0).unwrap();
+        let light = Light::new([f32::MAX; 3], [f32::MAX; 3], [0.0; 3]).unwrap();
+        let dirs = [DirectionalLight::new(light, [0.0, 0.0, 1.0]).unwrap(); 3];
+        let points = [PointLight::new(light, [0.0, 0.0, 1.0]).unwrap(); 3];
+        let want = Rgb::splat(f32::MAX);
+        assert_eq!(M::shade_directional(&m, &dirs, Vec3::Z, Vec3::Z), want);
+        let (normals, positions) = ([Vec3::Z; 4], [Vec3::ZERO; 4]);
+        let mut out = [Rgb::BLACK; 4];
+        M::shade_directional_slice(&m, &dirs, Vec3::Z, &normals, &mut out);
+        assert_eq!(out, [want; 4]);
+        M::shade_point_slice(&m, &points, Vec3::Z, &positions, &normals, &mut out);
+        assert_eq!(out, [want; 4]);
+        let (x, y, z) = ([0.0f32; 4], [0.0f32; 4], [1.0f32; 4]);
+        let (mut r, mut g, mut b) = ([0.0f32; 4], [0.0f32; 4], [0.0f32; 4]);
+        let n = Components::new(&x, &y, &z);
+        M::shade_directional_soa(&m, &dirs, Vec3::Z, n, Channels::new(&mut r, &mut g, &mut b));
+        assert_eq!((r, g, b), ([f32::MAX; 4], [f32::MAX; 4], [f32::MAX; 4]));
+        let p = Components::new(&[0.0f32; 4], &[0.0f32; 4], &[0.0f32; 4]);
+        let out = Channels::new(&mut r, &mut g, &mut b);
+        M::shade_point_soa(&m, &points, Vec3::Z, p, n, out);
+        assert_eq!((r, g, b), ([f32::MAX; 4], [f32::MAX; 4], [f32::MAX; 4]));
+    }
+
+    fn bits<T: Float>(c: Rgb<T>) -> [u64; 3] {
+        c.to_array().map(Float::to_bits_u64)
+    }
+
+    /// Every batch form equals the scalar `shade_directional` / `shade_point` bit for bit, for
+    /// 0, 1 and 3 lights, and the outputs are valid energies.
+    fn batch_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
+        let (m, dirs, points) = scene::<T>();
+        let ns = normals::<T>();
+        let len = ns.len();
+        let v = Vec3::new(T::ZERO, T::from_f64(0.6), T::from_f64(0.8));
+        // Positions: points on a plane, one of them at the third light, then the edge vectors.
+        let ps: Vec<Vec3<T>> = (0..64)
+            .map(|i| {
+                let f = |x: usize| T::from_f64(x as f64 * 0.25 - 1.0);
+                Vec3::new(f(i % 8), f(i / 8), T::ZERO)
+            })
+            .chain(edge::vectors().cycle())
+            .take(len)
+            .collect();
+        type Xyz<T> = (Vec<T>, Vec<T>, Vec<T>);
+        let split = |a: &[Vec3<T>]| -> Xyz<T> {
+            (
+                a.iter().map(|u| u.x).collect(),
+                a.iter().map(|u| u.y).collect(),
+                a.iter().map(|u| u.z).collect(),
+            )
+        };
+        let (nx, ny, nz) = split(&ns);
+        let (px, py, pz) = split(&ps);
+        for k in [0, 1, 3] {
+            let mut aos = vec![Rgb::splat(T::NAN); len];
+            let (mut r, mut g, mut b) = (vec![T::NAN; len], vec![T::NAN; len], vec![T::NAN; len]);
+            let n = Shader::<D, S>::shade_directional_slice(&m, &dirs[..k], v, &ns, &mut aos);
+            let n2 = Shader::<D, S>::shade_directional_soa(
+                &m,
+                &dirs[..k],
+                v,
+                Components::new(&nx, &ny, &nz),
+                Channels::new(&mut r, &mut g, &mut b),
+            );
+            assert_eq!((n, n2), (len, len));
+            for i in 0..len {
+                let want = Shader::<D, S>::shade_directional(&m, &dirs[..k], v, ns[i]);
+                assert_eq!(bits(aos[i]), bits(want), "AoS directional, {k} lights, {i}");
+                assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
+                invariants::energy_is_valid(want).unwrap();
+            }
+            let n = Shader::<D, S>::shade_point_slice(&m, &points[..k], v, &ps, &ns, &mut aos);
+            let n2 = Shader::<D, S>::shade_point_soa(
+                &m,
+                &points[..k],
+                v,
+                Components::new(&px, &py, &pz),
+                Components::new(&nx, &ny, &nz),
+                Channels::new(&mut r, &mut g, &mut b),
+            );
+            assert_eq!((n, n2), (len, len));
+            for i in 0..len {
+                let want = Shader::<D, S>::shade_point(&m, &points[..k], v, ps[i], ns[i]);
+                assert_eq!(bits(aos[i]), bits(want), "AoS point, {k} lights, {i}");
+                assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
+                invariants::energy_is_valid(want).unwrap();
+            }
+        }
+    }
+
+    /// Every registered composition (each diffuse term × each lobe at each tier).
+    struct BatchEqualsScalar<T>(core::marker::PhantomData<T>);
+    impl<T: Float> CompositionVisitor for BatchEqualsScalar<T> {
+        fn visit<D: Diffuse, S: Specular>(&mut self) {
+            batch_equals_scalar::<D, S, T>();
+        }
+    }
+
+    #[test]
+    #[cfg_attr(
+        miri,
+        ignore = "a sweep: interpreted it takes minutes; the native run covers it"
+    )]
+    fn batch_is_bit_equal_to_scalar_f32() {
+        for_each_composition(&mut BatchEqualsScalar::<f32>(core::marker::PhantomData));
+    }
+
+    #[test]
+    #[cfg_attr(
+        miri,
+        ignore = "a sweep: interpreted it takes minutes; the native run covers it"
+    )]
+    fn batch_is_bit_equal_to_scalar_f64() {
+        for_each_composition(&mut BatchEqualsScalar::<f64>(core::marker::PhantomData));
+    }
+
+    /// Mismatched lengths: the shortest common length is processed, the rest of the output is
+    /// left as it was, and nothing panics.
+    #[test]
+    fn mismatched_lengths_use_the_shortest() {
+        type M = Shader<Clamped, BlinnPhong>;
+        let (m, dirs, points) = scene::<f32>();
+        let ns = normals::<f32>();
+        let sentinel = Rgb::splat(-1.0f32);
+        let mut out = [sentinel; 10];
+        assert_eq!(
+            M::shade_directional_slice(&m, &dirs, Vec3::Z, &ns[..7], &mut out),
+            7
+        );
+        assert!(out[..7].iter().all(|c| c.min_channel() >= 0.0));
+        assert!(out[7..].iter().all(|&c| c == sentinel));
+        assert_eq!(
+            M::shade_point_slice(&m, &points, Vec3::Z, &ns[..3], &ns, &mut out),
+            3
+        );
+        assert_eq!(
+            M::shade_directional_slice(&m, &dirs, Vec3::Z, &ns, &mut []),
+            0
+        );
+
+        let (x, y, z) = ([0.0f32; 5], [0.0f32; 4], [1.0f32; 6]);
+        let (mut r, mut g, mut b) = ([-1.0f32; 6], [-1.0f32; 6], [-1.0f32; 3]);
+        let n = M::shade_directional_soa(
+            &m,
+            &dirs,
+            Vec3::Z,
+            Components::new(&x, &y, &z),
+            Channels::new(&mut r, &mut g, &mut b),
+        );
+        assert_eq!(n, 3);
+        assert!(r[..3].iter().all(|&c| c >= 0.0) && r[3..] == [-1.0; 3]);
+        let n = M::shade_point_soa(
+            &m,
+            &points,
+            Vec3::Z,
+            Components::new(&x, &y, &[]),
+            Components::new(&x, &y, &z),
+            Channels::new(&mut r, &mut g, &mut b),
+        );
+        assert_eq!(n, 0);
+    }
+}

@@ -1,0 +1,154 @@
+//! The physically based composition of a [`Shader`]: normalised BRDF × irradiance × `n·l`.
+//! The rules (what a light's value means, where π goes, `Rd + Rs ≤ 1`) and a worked light loop
+//! are in [`normalized`](crate::normalized).
+
+use crate::lobes::specular::{Incidence, Specular};
+use crate::math::Float;
+use crate::normalized::lambert_normalization;
+use crate::shading::model::saturate;
+use crate::terms::lambert::Diffuse;
+use crate::{Intensity, Material, Rgb, Shader, Vec3};
+
+impl<D: Diffuse, S: Specular> Shader<D, S> {
+    /// The normalised BRDF `f(l, v) = Rd/π + Rs·N(α)·S(n, l, v)^α` per channel, with the lobe's
+    /// own factor `N` ([`Specular::normalization`]); the diffuse part is present unless
+    /// `D` is [`NoDiffuse`](crate::NoDiffuse). No cosine and no cut: the BRDF itself,
+    /// reciprocal in `l` and `v`.
+    ///
+    /// Finite and `≥ 0` for every input, at most `Rd/π + Rs·N(α)`. Preconditions: unit `n`
+    /// and unit directions in `inc`.
+    #[inline]
+    #[must_use]
+    pub fn brdf<T: Float>(m: &Material<T>, inc: &Incidence<T, S::Geometry>, n: Vec3<T>) -> Rgb<T> {
+        let fd = if D::PRESENT {
+            m.diffuse.rgb() * lambert_normalization::<T>()
+        } else {
+            Rgb::BLACK
+        };
+        if S::PRESENT {
+            let fs = S::normalization(m.exponent) * S::lobe_at(inc, n, m.exponent);
+            saturate(fd + m.specular.rgb() * fs)
+        } else {
+            fd
+        }
+    }
+
+    /// The radiance reflected towards `v` from one light of irradiance `e` (see
+    /// [`normalized`](crate::normalized) for what `e` means and where π goes):
+    /// `L_o = Rd/π·E·D(n·l) + Rs·N(α)·S(n, l, v)^α·E·max(0, n·l)`, that is `f · E · max(0, n·l)`
+    /// for [`Clamped`](crate::Clamped) diffuse, with no light at all where `n·l ≤ 0` or NaN
+    /// (two-sided diffuse keeps its `|n·l|` there, as in [`Shader::shade`]).
+    ///
+    /// Scale it by the light's visibility (and falloff, for a point light whose `e` is its
+    /// intensity at distance 1) and sum over lights. Total: finite and `≥ 0`, saturating at
+    /// `T::MAX`; at most `(Rd/π + Rs·N(α))·E` per channel.
+    #[inline]
+    #[must_use]
+    pub fn radiance<T: Float>(
+        m: &Material<T>,
+        e: Intensity<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+    ) -> Rgb<T> {
+        let n_dot_l = n.dot(inc.l());
+        let e = e.rgb();
+        let kd = if D::PRESENT {
+            m.diffuse.rgb() * (lambert_normalization::<T>() * D::cosine(n_dot_l))
+        } else {
+            Rgb::BLACK
+        };
+        saturate(if S::PRESENT {
+            let cos = n_dot_l.clamp01();
+            let lobe = S::lobe_at(inc, n, m.exponent);
+            let fs = S::normalization(m.exponent) * lobe * cos;
+            let fs = if n_dot_l > T::ZERO { fs } else { T::ZERO };
+            (kd + m.specular.rgb() * fs) * e
+        } else {
+            kd * e
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::albedo::{directional_albedo, Frame, GaussLegendre};
+    use crate::{BlinnPhong, Clamped, Error, Intensity, Material, Phong, Shader, Specular, Vec3};
+
+    /// The white furnace on the composed shader: with `Rd + Rs = 1` and `E = 1`, the reflected
+    /// energy `∫ L_o(v) (n·v) dω_v / (n·l)` (the directional albedo) is at most 1, and exactly 1
+    /// at normal incidence; computed by the crate's quadrature, which does not share the
+    /// shader's code.
+    #[test]
+    #[cfg_attr(
+        miri,
+        ignore = "a quadrature sweep: interpreted it takes minutes; the native run covers it"
+    )]
+    fn furnace_at_most_one_with_rd_plus_rs_one() {
+        fn each<S: Specular>(frame: fn(f64) -> Frame) {
+            let gl = GaussLegendre::<48>::new();
+            let n = Vec3::Z;
+            for alpha in [1.0, 10.0, 100.0, 1000.0] {
+                let m = Material::new([0.0; 3], [0.3; 3], [0.7; 3], alpha).unwrap();
+                let m = m.energy_conserving().unwrap();
+                let e = Intensity::new([1.0; 3]).unwrap();
+                for theta in [0.0f64, 0.5, 1.0, 1.4] {
+                    let l = Vec3::new(theta.sin(), 0.0, theta.cos());
+                    // Diffuse and specular separately, each in its own frame.
+                    let rho_d =
+                        directional_albedo(&gl, n, l, Frame::Mirror { exponent: 0.0 }, |v| {
+                            let inc = Shader::<Clamped, crate::NoSpecular>::prepare(l, v);
+                            Shader::<Clamped, crate::NoSpecular>::radiance(&m, e, &inc, n).r / l.z
+                        });
+                    let rho_s = directional_albedo(&gl, n, l, frame(alpha), |v| {
+                        let inc = Shader::<crate::NoDiffuse, S>::prepare(l, v);
+                        Shader::<crate::NoDiffuse, S>::radiance(&m, e, &inc, n).r / l.z
+                    });
+                    let rho = rho_d + rho_s;
+                    assert!(rho <= 1.0 + 1e-9, "α = {alpha}, θ = {theta}: {rho}");
+                    assert!((rho_d - 0.3).abs() < 1e-9, "Lambert albedo is Rd: {rho_d}");
+                    if theta == 0.0 {
+                        assert!((rho - 1.0).abs() < 1e-9, "α = {alpha}: {rho}");
+                    }
+                }
+            }
+        }
+        each::<Phong>(|a| Frame::Mirror { exponent: a });
+        each::<BlinnPhong>(|a| Frame::Halfway { exponent: a });
+    }
+
+    #[test]
+    fn brdf_and_radiance_agree_and_cut() {
+        type M = Shader<Clamped, BlinnPhong>;
+        let m = Material::<f64>::new([0.0; 3], [0.5; 3], [0.5; 3], 20.0).unwrap();
+        let e = Intensity::new([2.0; 3]).unwrap();
+        let n = Vec3::Z;
+        let l = Vec3::new(0.6, 0.0, 0.8);
+        let v = Vec3::new(-0.3, 0.1, 0.9).try_normalize().unwrap();
+        let inc = M::prepare(l, v);
+        let lo = M::radiance(&m, e, &inc, n).r;
+        let want = M::brdf(&m, &inc, n).r * 2.0 * 0.8;
+        assert!(
+            (lo - want).abs() <= 4.0 * f64::EPSILON * want,
+            "{lo} vs {want}"
+        );
+        let below = Vec3::new(0.6, 0.0, -0.8);
+        assert_eq!(
+            M::radiance(&m, e, &M::prepare(below, v), n),
+            crate::Rgb::BLACK
+        );
+    }
+
+    #[test]
+    fn energy_rule_refuses_the_sum_above_one() {
+        let bad = Material::<f64>::new([0.0; 3], [0.35; 3], [0.9; 3], 1.0).unwrap();
+        assert_eq!(
+            bad.energy_conserving(),
+            Err(Error::EnergyNotConserved {
+                field: "diffuse + specular reflectance (r)",
+                value: crate::ErrorValue::F64(0.35 + 0.9)
+            })
+        );
+        let ok = Material::<f32>::new([1.0; 3], [0.25, 0.5, 0.0], [0.75, 0.5, 1.0], 1.0).unwrap();
+        assert!(ok.energy_conserving().is_ok());
+    }
+}
