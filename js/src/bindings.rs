@@ -1,0 +1,319 @@
+//! The JavaScript classes: thin wasm-bindgen wrappers over [`crate::engine`].
+//!
+//! Every refusal becomes a thrown JavaScript `Error` whose message is the crate's `Display`
+//! message (or, for wrong shapes and unknown names, [`Failure::Input`]'s).
+
+use crate::engine::{self, triple, Failure, Lights as LightSet, Model, Setup, Tier};
+use phong::Vec3;
+use wasm_bindgen::prelude::*;
+
+fn js(e: Failure) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+fn rgb(what: &str, xs: &[f32]) -> Result<[f32; 3], JsError> {
+    triple(what, xs).map_err(js)
+}
+
+#[wasm_bindgen(typescript_custom_section)]
+const MODEL_TS: &str = engine::MODEL_TS;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TIER_TS: &str = engine::TIER_TS;
+
+/// A validated material: ambient, diffuse and specular reflectances `Ra`, `Rd`, `Rs` (each
+/// `[r, g, b]` in `[0, 1]`) and the specular exponent `α` (finite, `≥ 0`).
+#[wasm_bindgen]
+#[derive(Clone, Copy)]
+pub struct Material {
+    inner: phong::Material<f32>,
+}
+
+#[wasm_bindgen]
+impl Material {
+    /// Checks and builds a material. Throws an `Error` with the crate's message for a
+    /// reflectance outside `[0, 1]` or NaN, a negative or non-finite exponent, or an array that
+    /// is not three numbers.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] ambient: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] diffuse: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] specular: &[f32],
+        exponent: f32,
+    ) -> Result<Material, JsError> {
+        let inner = phong::Material::new(
+            rgb("ambient reflectance", ambient)?,
+            rgb("diffuse reflectance", diffuse)?,
+            rgb("specular reflectance", specular)?,
+            exponent,
+        )
+        .map_err(|e| js(e.into()))?;
+        Ok(Self { inner })
+    }
+
+    /// The same material with another exponent (throws for a negative or non-finite one).
+    #[wasm_bindgen(js_name = withExponent)]
+    pub fn with_exponent(&self, exponent: f32) -> Result<Material, JsError> {
+        let exponent = phong::Exponent::new(exponent).map_err(|e| js(e.into()))?;
+        Ok(Self {
+            inner: phong::Material {
+                exponent,
+                ..self.inner
+            },
+        })
+    }
+
+    /// `α`.
+    #[wasm_bindgen(getter)]
+    pub fn exponent(&self) -> f32 {
+        self.inner.exponent.get()
+    }
+
+    /// `Ra` as `[r, g, b]`.
+    #[wasm_bindgen(getter)]
+    pub fn ambient(&self) -> Vec<f32> {
+        self.inner.ambient.rgb().to_array().to_vec()
+    }
+
+    /// `Rd` as `[r, g, b]`.
+    #[wasm_bindgen(getter)]
+    pub fn diffuse(&self) -> Vec<f32> {
+        self.inner.diffuse.rgb().to_array().to_vec()
+    }
+
+    /// `Rs` as `[r, g, b]`.
+    #[wasm_bindgen(getter)]
+    pub fn specular(&self) -> Vec<f32> {
+        self.inner.specular.rgb().to_array().to_vec()
+    }
+}
+
+fn light(ambient: &[f32], diffuse: &[f32], specular: &[f32]) -> Result<phong::Light<f32>, JsError> {
+    phong::Light::new(
+        rgb("ambient intensity", ambient)?,
+        rgb("diffuse intensity", diffuse)?,
+        rgb("specular intensity", specular)?,
+    )
+    .map_err(|e| js(e.into()))
+}
+
+/// A directional light: intensities `La`, `Ld`, `Ls` (each `[r, g, b]`, finite, `≥ 0`) and the
+/// direction towards the light, the same at every surface point.
+#[wasm_bindgen]
+#[derive(Clone, Copy)]
+pub struct DirectionalLight {
+    inner: phong::DirectionalLight<f32>,
+}
+
+#[wasm_bindgen]
+impl DirectionalLight {
+    /// Checks and builds the light; `towardsLight` is any finite non-zero vector (normalised
+    /// here). Throws an `Error` with the crate's message otherwise.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] ambient: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] diffuse: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] specular: &[f32],
+        #[wasm_bindgen(js_name = towardsLight, unchecked_param_type = "ArrayLike<number>")]
+        towards_light: &[f32],
+    ) -> Result<DirectionalLight, JsError> {
+        let l = rgb("direction", towards_light)?;
+        let inner = phong::DirectionalLight::new(light(ambient, diffuse, specular)?, l)
+            .map_err(|e| js(e.into()))?;
+        Ok(Self { inner })
+    }
+
+    /// The unit direction towards the light, `[x, y, z]`.
+    #[wasm_bindgen(getter)]
+    pub fn direction(&self) -> Vec<f32> {
+        self.inner.l().to_array().to_vec()
+    }
+}
+
+/// A point light: intensities `La`, `Ld`, `Ls` and its position; the direction to it is
+/// computed at each surface point.
+#[wasm_bindgen]
+#[derive(Clone, Copy)]
+pub struct PointLight {
+    inner: engine::PointLight,
+}
+
+#[wasm_bindgen]
+impl PointLight {
+    /// Checks and builds the light (finite position). Throws an `Error` with the crate's
+    /// message otherwise.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] ambient: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] diffuse: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] specular: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] position: &[f32],
+    ) -> Result<PointLight, JsError> {
+        let inner = engine::PointLight::new(
+            rgb("ambient intensity", ambient)?,
+            rgb("diffuse intensity", diffuse)?,
+            rgb("specular intensity", specular)?,
+            rgb("position", position)?,
+        )
+        .map_err(js)?;
+        Ok(Self { inner })
+    }
+
+    /// The light's position, `[x, y, z]`.
+    #[wasm_bindgen(getter)]
+    pub fn position(&self) -> Vec<f32> {
+        self.inner.point.position().to_array().to_vec()
+    }
+}
+
+/// A set of lights whose intensities add (ambient parts included). Adding a light copies it.
+#[wasm_bindgen]
+#[derive(Default)]
+pub struct Lights {
+    inner: LightSet,
+}
+
+#[wasm_bindgen]
+impl Lights {
+    /// An empty set (shading with it gives black).
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Lights {
+        Self::default()
+    }
+
+    /// Adds a copy of a directional light.
+    #[wasm_bindgen(js_name = addDirectional)]
+    pub fn add_directional(&mut self, light: &DirectionalLight) {
+        self.inner.directional.push(light.inner);
+    }
+
+    /// Adds a copy of a point light.
+    #[wasm_bindgen(js_name = addPoint)]
+    pub fn add_point(&mut self, light: &PointLight) {
+        self.inner.point.push(light.inner);
+    }
+
+    /// The number of lights.
+    #[wasm_bindgen(getter)]
+    pub fn length(&self) -> usize {
+        self.inner.directional.len() + self.inner.point.len()
+    }
+}
+
+/// A shading model: the specular lobe (`"phong"`, `"blinn-phong"`) at a precision tier, with
+/// clamped Lambert diffuse and ambient: `I = Σ (Ra·La + Rd·Ld·max(0, n·l) + Rs·Ls·lobe^α)`.
+#[wasm_bindgen]
+#[derive(Clone, Copy)]
+pub struct Shader {
+    setup: Setup,
+}
+
+#[wasm_bindgen]
+impl Shader {
+    /// Throws an `Error` listing the names for an unknown model or tier.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "Model")] model: &str,
+        #[wasm_bindgen(unchecked_param_type = "Tier")] tier: &str,
+    ) -> Result<Shader, JsError> {
+        Ok(Self {
+            setup: Setup {
+                model: Model::parse(model).map_err(js)?,
+                tier: Tier::parse(tier).map_err(js)?,
+            },
+        })
+    }
+
+    /// Every model name.
+    #[wasm_bindgen(unchecked_return_type = "Model[]")]
+    pub fn models() -> Vec<String> {
+        Model::ALL.iter().map(|m| m.name().into()).collect()
+    }
+
+    /// Every tier name.
+    #[wasm_bindgen(unchecked_return_type = "Tier[]")]
+    pub fn tiers() -> Vec<String> {
+        Tier::ALL.iter().map(|t| t.name().into()).collect()
+    }
+
+    /// The model's name.
+    #[wasm_bindgen(getter, unchecked_return_type = "Model")]
+    pub fn model(&self) -> String {
+        self.setup.model.name().into()
+    }
+
+    /// The tier's name.
+    #[wasm_bindgen(getter, unchecked_return_type = "Tier")]
+    pub fn tier(&self) -> String {
+        self.setup.tier.name().into()
+    }
+
+    /// The colour `[r, g, b]` at one surface point with unit normal `normal`, seen from the
+    /// direction `view` (normalised here; throws for a zero or non-finite one). `position` is
+    /// needed only with point lights (throws without it). The normal is not normalised: pass a
+    /// unit vector.
+    #[wasm_bindgen(js_name = shadePixel)]
+    pub fn shade_pixel(
+        &self,
+        material: &Material,
+        lights: &Lights,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] normal: &[f32],
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] view: &[f32],
+        #[wasm_bindgen(unchecked_optional_param_type = "ArrayLike<number>")] position: Option<
+            Box<[f32]>,
+        >,
+    ) -> Result<Vec<f32>, JsError> {
+        let n = Vec3::from(rgb("normal", normal)?);
+        let v = engine::view(rgb("view", view)?).map_err(js)?;
+        let p = match position {
+            Some(p) => Some(Vec3::from(rgb("position", &p)?)),
+            None => None,
+        };
+        let c = self
+            .setup
+            .shade_pixel(&material.inner, &lights.inner, v, n, p)
+            .map_err(js)?;
+        Ok(c.to_array().to_vec())
+    }
+
+    /// The colours of a whole buffer, as a new `Float32Array` of `r, g, b` per pixel:
+    /// `normals` holds unit normals `x, y, z` per pixel, `positions` (needed only with point
+    /// lights) the surface points in the same layout. Bit-equal to `shadePixel` per pixel.
+    /// Throws for wrong lengths or a bad `view`.
+    pub fn shade(
+        &self,
+        material: &Material,
+        lights: &Lights,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] view: &[f32],
+        normals: &[f32],
+        positions: Option<Box<[f32]>>,
+    ) -> Result<Vec<f32>, JsError> {
+        let mut out = vec![0.0; normals.len()];
+        self.shade_into(material, lights, view, normals, positions, &mut out)?;
+        Ok(out)
+    }
+
+    /// As `shade`, writing into `out` (as long as `normals`) instead of a new array.
+    #[wasm_bindgen(js_name = shadeInto)]
+    pub fn shade_into(
+        &self,
+        material: &Material,
+        lights: &Lights,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] view: &[f32],
+        normals: &[f32],
+        positions: Option<Box<[f32]>>,
+        out: &mut [f32],
+    ) -> Result<(), JsError> {
+        let v = engine::view(rgb("view", view)?).map_err(js)?;
+        self.setup
+            .shade_buffer(
+                &material.inner,
+                &lights.inner,
+                v,
+                normals,
+                positions.as_deref(),
+                out,
+            )
+            .map_err(js)
+    }
+}
