@@ -13,22 +13,27 @@ seed="${FUZZ_SEED:-1}"
 runs="${FUZZ_RUNS:-1000000}"
 start=$(date +%s)
 
-rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal
-command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked
+# The nightly and cargo-fuzz are pinned, so a red run is the code's, not a new toolchain's.
+nightly=$(cat .ci/nightly)
+fuzz_version=0.13.2
+rustup toolchain list | grep -q "^$nightly" || rustup toolchain install "$nightly" --profile minimal
+if [ "$(cargo fuzz --version 2>/dev/null)" != "cargo-fuzz $fuzz_version" ]; then
+  cargo install cargo-fuzz --version "$fuzz_version" --locked
+fi
 cargo fuzz --version
 
 # The seed corpus comes from the one edge-case list, written fresh on every run.
 cargo run --quiet --example fuzz_seeds
 
-nice cargo +nightly fuzz build
+nice cargo "+$nightly" fuzz build
 built=$(date +%s)
 echo "fuzz build: $((built - start)) s"
 
-targets=$(cargo +nightly fuzz list)
+targets=$(cargo "+$nightly" fuzz list)
 for t in $targets; do
   log="target/fuzz-$t.log"
   mkdir -p target
-  if ! nice cargo +nightly fuzz run "$t" "fuzz/corpus/$t" -- -seed="$seed" -runs="$runs" \
+  if ! nice cargo "+$nightly" fuzz run "$t" "fuzz/corpus/$t" -- -seed="$seed" -runs="$runs" \
       -max_total_time="$secs" \
       >"$log" 2>&1; then
     tail -n 60 "$log" >&2

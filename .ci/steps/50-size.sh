@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Code size per composition (issue 5): builds the no_std programs in size/ for
+# Code size per composition: builds the no_std programs in size/ for
 # thumbv7em-none-eabihf (release, LTO, opt-level "s", panic=abort), prints their .text bytes as
 # the README's table, and fails if the Lambert-only program links any pow, exp or log code.
 # Runs from the repository root; about 1 minute on a clean clone.

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The library's Cargo features build in combination (`cargo hack --feature-powerset`): every
+# feature alone and every pair, on the host and for a no_std target (the `proptest` feature
+# needs std and is host only). Pairs, not the whole powerset: the features are independent
+# files under src/features/, and the 2^8 combinations took over 20 minutes on the 2-core VM.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+export CARGO_TERM_COLOR=never
+hack_version=0.6.46
+if [ "$(cargo hack --version 2>/dev/null)" != "cargo-hack $hack_version" ]; then
+  cargo install cargo-hack --version "$hack_version" --locked
+fi
+export CARGO_TARGET_DIR=target/powerset
+cargo hack --feature-powerset --depth 2 --exclude-features default --no-dev-deps check --lib --quiet
+cargo hack --feature-powerset --depth 2 --exclude-features default,proptest --no-dev-deps \
+  check --lib --quiet --target thumbv7em-none-eabihf
+echo "ok: every feature and every pair of features builds (host and thumbv7em-none-eabihf)"
