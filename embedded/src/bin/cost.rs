@@ -59,6 +59,14 @@ const ROUNDS: u32 = 8;
 /// Evaluations per measurement.
 const EVALUATIONS: u32 = ROUNDS * (COSINES * EXPONENTS) as u32;
 
+/// Passes when each `(c, α)` is timed on its own, for the spread over the inputs: the loop has
+/// the same shape as over all inputs (the one `c` repeated [`COSINES`] times, one `α`), so its
+/// overhead is the same, and 2 × 64 = 128 evaluations resolve ±0.7 instructions each.
+const SPREAD_ROUNDS: u32 = 2;
+
+/// Evaluations per measurement of one input.
+const SPREAD_EVALUATIONS: u32 = SPREAD_ROUNDS * COSINES as u32;
+
 /// SysTick's current value (it counts down).
 #[inline(always)]
 fn now() -> u32 {
@@ -138,11 +146,16 @@ impl Inputs {
     }
 }
 
-/// Ticks for [`ROUNDS`] passes of `f` over every exponent and argument (a cosine or `1 − cos`).
+/// Ticks for `rounds` passes of `f` over every exponent and argument (a cosine or `1 − cos`).
 #[inline(never)]
-fn time_pow(f: impl Fn(f32, Exponent<f32>) -> f32, args: &[f32], alpha: &[Exponent<f32>]) -> u32 {
+fn time_pow<F: Fn(f32, Exponent<f32>) -> f32>(
+    f: &F,
+    args: &[f32],
+    alpha: &[Exponent<f32>],
+    rounds: u32,
+) -> u32 {
     let start = now();
-    for _ in 0..ROUNDS {
+    for _ in 0..rounds {
         for &a in alpha {
             for &c in args {
                 black_box(f(black_box(c), black_box(a)));
@@ -170,9 +183,34 @@ fn time_pixels(
     elapsed(start, now())
 }
 
-/// Instructions per evaluation: `ticks` net of the loop's `base` ticks.
+/// Instructions per evaluation: `ticks` net of the loop's `base` ticks, over [`EVALUATIONS`].
 fn per_evaluation(ticks: u32, base: u32) -> f32 {
-    (ticks as f32 - base as f32) * INSTRUCTIONS_PER_TICK as f32 / EVALUATIONS as f32
+    per(ticks, base, EVALUATIONS)
+}
+
+/// Instructions per evaluation: `ticks` net of `base`, over `evaluations`.
+fn per(ticks: u32, base: u32, evaluations: u32) -> f32 {
+    (ticks as f32 - base as f32) * INSTRUCTIONS_PER_TICK as f32 / evaluations as f32
+}
+
+/// The least and the most instructions per evaluation over the inputs, each `(arg, α)` timed
+/// on its own ([`SPREAD_ROUNDS`]), net of the same loop's `base` ticks.
+fn spread<F: Fn(f32, Exponent<f32>) -> f32>(
+    f: &F,
+    args: &[f32],
+    alpha: &[Exponent<f32>],
+    base: u32,
+) -> (f32, f32) {
+    let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
+    for a in alpha.chunks(1) {
+        for &c in args {
+            let ticks = time_pow(f, &[c; COSINES], a, SPREAD_ROUNDS);
+            let n = per(ticks, base, SPREAD_EVALUATIONS);
+            lo = lo.min(n);
+            hi = hi.max(n);
+        }
+    }
+    (lo, hi)
 }
 
 /// A type name with each path shortened to its last segment (`NearMirror<Fast>`), and the
@@ -207,27 +245,38 @@ impl fmt::Display for Short {
 /// Instructions per `c^α` for each registered tier, as table rows.
 struct PowCost<'a> {
     inputs: &'a Inputs,
+    /// The loop's ticks over all inputs, and over one input ([`spread`]).
     base: u32,
+    base_one: u32,
     fast: f32,
+}
+
+impl PowCost<'_> {
+    fn row<F: Fn(f32, Exponent<f32>) -> f32>(&self, name: Short, kernel: &str, f: F, args: &[f32]) {
+        let alpha = &self.inputs.alpha;
+        let n = per_evaluation(time_pow(&f, args, alpha, ROUNDS), self.base);
+        let (lo, hi) = spread(&f, args, alpha, self.base_one);
+        hprintln!(
+            "| `{}` | {} | {:.1} | {:.0} | {:.0} | {:.2} |",
+            name,
+            kernel,
+            n,
+            lo,
+            hi,
+            n / self.fast
+        );
+    }
 }
 
 impl TierVisitor for PowCost<'_> {
     fn visit<P: Pow>(&mut self) {
-        let (kernel, ticks) = if P::NEAR_MIRROR {
-            let t = time_pow(P::pow_one_minus::<f32>, &self.inputs.x, &self.inputs.alpha);
-            ("`pow_one_minus(1 − c, α)`", t)
+        let name = Short(core::any::type_name::<P>());
+        if P::NEAR_MIRROR {
+            let kernel = "`pow_one_minus(1 − c, α)`";
+            self.row(name, kernel, P::pow_one_minus::<f32>, &self.inputs.x);
         } else {
-            let t = time_pow(P::pow::<f32>, &self.inputs.c, &self.inputs.alpha);
-            ("`pow(c, α)`", t)
-        };
-        let n = per_evaluation(ticks, self.base);
-        hprintln!(
-            "| `{}` | {} | {:.1} | {:.2} |",
-            Short(core::any::type_name::<P>()),
-            kernel,
-            n,
-            n / self.fast
-        );
+            self.row(name, "`pow(c, α)`", P::pow::<f32>, &self.inputs.c);
+        }
     }
 }
 
@@ -334,18 +383,25 @@ fn main() -> ! {
     );
 
     // The loop with a kernel that returns its argument: loads, black_box and loop control.
-    let base = time_pow(|c, _| c, &inputs.c, &inputs.alpha);
-    let fast_ticks = time_pow(Fast::pow::<f32>, &inputs.c, &inputs.alpha);
+    let identity = |c, _| c;
+    let (c, alpha) = (&inputs.c, &inputs.alpha);
+    let base = time_pow(&identity, c, alpha, ROUNDS);
+    let base_one = time_pow(&identity, &[c[0]; COSINES], &alpha[..1], SPREAD_ROUNDS);
+    let fast = per_evaluation(time_pow(&Fast::pow::<f32>, c, alpha, ROUNDS), base);
     hprintln!(
-        "\nInstructions per evaluation of c^α (net of the loop, {:.1} per evaluation):\n",
-        base as f32 * INSTRUCTIONS_PER_TICK as f32 / EVALUATIONS as f32
+        "\nInstructions per evaluation of c^α, net of the loop ({:.1} per evaluation); min and \
+         max over the {} inputs, each timed on its own ({} evaluations, ±1):\n",
+        base as f32 * INSTRUCTIONS_PER_TICK as f32 / EVALUATIONS as f32,
+        COSINES * EXPONENTS,
+        SPREAD_EVALUATIONS
     );
-    hprintln!("| tier | kernel | instructions | × `Fast` |");
-    hprintln!("|---|---|---:|---:|");
+    hprintln!("| tier | kernel | instructions | min | max | × `Fast` |");
+    hprintln!("|---|---|---:|---:|---:|---:|");
     for_each_tier(&mut PowCost {
         inputs: &inputs,
         base,
-        fast: per_evaluation(fast_ticks, base),
+        base_one,
+        fast,
     });
 
     let materials = inputs.alpha.map(|a| {
