@@ -208,76 +208,13 @@ pub fn run<T: Float>(k: &mut impl Report) {
         ambient(ra, la) == rgb::<T>(0.1, 0.1, 3.0),
     );
 
-    // A full model by hand. n = z, l = (0, 0.6, 0.8), v = z, α = 2; Ra = (0.1, 0.2, 0),
-    // Rd = (0.5, 0.25, 1), Rs = 0.5; La = Ld = Ls = 1.
-    //   Ia = (0.1, 0.2, 0);  n·l = 0.8, Id = (0.4, 0.2, 0.8).
-    //   Phong: r = 1.6z − l = (0, −0.6, 0.8), v·r = 0.8, lobe 0.64, Is = 0.32:
-    //     I = (0.82, 0.72, 1.12).
-    //   Blinn-Phong: l + v = (0, 0.6, 1.8), n·h = 1.8/√3.6 = √0.9, lobe 0.9, Is = 0.45:
-    //     I = (0.95, 0.85, 1.25).
-    // Each term is within 8u relative (decimal inputs u each, the cosine u–2u, squared 2×,
-    // pow 2u, two products 2u; Blinn-Phong's h within 6.5u); the sum adds 2u: 16u.
-    let m = Material::<T>::new(
-        rgb::<T>(0.1, 0.2, 0.0),
-        rgb::<T>(0.5, 0.25, 1.0),
-        Rgb::splat(T::HALF),
-        T::TWO,
-    )
-    .unwrap_or_default();
-    let white = Light::new(Rgb::WHITE, Rgb::WHITE, Rgb::WHITE).unwrap_or_default();
-    let l = black_box(v3::<T>(0.0, 0.6, 0.8));
-    let tol = Tolerance::rel(16.0 * u);
-    let p = phong(&m, &white, z, l, z);
-    let b = blinn_phong(&m, &white, z, l, z);
-    for (got, want) in p.to_array().into_iter().zip([0.82, 0.72, 1.12]) {
-        k.close("full Phong by hand", got, T::from_f64(want), tol);
+    // The full models by hand: see [`models`].
+    for c in models::<T>() {
+        let got = c.model.eval(&c.material, &c.light, c.n, c.l, c.v);
+        for (got, want) in got.to_array().into_iter().zip(c.want.to_array()) {
+            k.close(c.name, got, want, c.tol);
+        }
     }
-    for (got, want) in b.to_array().into_iter().zip([0.95, 0.85, 1.25]) {
-        k.close("full Blinn-Phong by hand", got, T::from_f64(want), tol);
-    }
-    // The light below the surface: ambient only, whatever the viewer.
-    let below = black_box(v3::<T>(0.0, 0.6, -0.8));
-    k.holds(
-        "full Phong, light below: ambient",
-        phong(&m, &white, z, below, z) == m.ambient.rgb(),
-    );
-    k.holds(
-        "full Blinn-Phong, light below: ambient",
-        blinn_phong(&m, &white, z, below, below) == m.ambient.rgb(),
-    );
-    // Two-sided diffuse lights the back (|n·l| = 0.8 → Rd·0.8) but still no specular there:
-    // red 0.1·1 + 0.5·0.8 = 0.5, rounded twice (1 ulp).
-    type TwoSidedPhong = Shader<TwoSided, Phong>;
-    let i = TwoSidedPhong::shade(&m, &white, &TwoSidedPhong::prepare(below, z), z);
-    k.close(
-        "two-sided Phong, light behind: Ra + Rd·|n·l|",
-        i.r,
-        T::HALF,
-        Tolerance::ulps(1),
-    );
-    // Mirror gives full specular: Ra = Rd = 0, Rs = Ls = 1, tolerance as for the lobe (the
-    // products by 1 and the additions of 0 are exact).
-    let shiny = Material::new(
-        Rgb::splat(zero),
-        Rgb::splat(zero),
-        Rgb::splat(one),
-        T::from_f64(100.0),
-    )
-    .unwrap_or_default();
-    let tol = relu(4.0 * 100.0 + 2.0);
-    k.close(
-        "full Phong at the mirror: Rs·Ls",
-        phong(&shiny, &white, z, l345, mirror).r,
-        one,
-        tol,
-    );
-    k.close(
-        "full Blinn-Phong at the mirror: Rs·Ls",
-        blinn_phong(&shiny, &white, z, l345, mirror).r,
-        one,
-        relu(2.0 * 100.0 + 4.0),
-    );
-
     // Robust normalisation and length on a 3-4-5 vector at the extremes of the range: 3·2^k,
     // 4·2^k scale exactly, so the result is (0.6, 0.8, 0) and 5·2^k up to the documented
     // bounds (within 5 and 7 ulps).
@@ -337,4 +274,214 @@ pub fn run<T: Float>(k: &mut impl Report) {
             .try_normalize()
             .is_err(),
     );
+}
+
+/// Which composition a [`ModelCase`] evaluates, each for one light along `l`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Model {
+    /// [`phong()`]: clamped Lambert, `max(0, v·r)^α`, the default tier.
+    Phong,
+    /// [`blinn_phong()`]: clamped Lambert, `max(0, n·h)^α`, the default tier.
+    BlinnPhong,
+    /// `Shader<TwoSided, Phong>`: `|n·l|` diffuse, still no specular where `n·l ≤ 0`.
+    TwoSidedPhong,
+}
+
+impl Model {
+    /// The colour of material `m` under `light` towards `l`, at normal `n`, seen from `v`.
+    #[must_use]
+    pub fn eval<T: Float>(
+        self,
+        m: &Material<T>,
+        light: &Light<T>,
+        n: Vec3<T>,
+        l: Vec3<T>,
+        v: Vec3<T>,
+    ) -> Rgb<T> {
+        match self {
+            Model::Phong => phong(m, light, n, l, v),
+            Model::BlinnPhong => blinn_phong(m, light, n, l, v),
+            Model::TwoSidedPhong => {
+                type TwoSidedPhong = Shader<TwoSided, Phong>;
+                TwoSidedPhong::shade(m, light, &TwoSidedPhong::prepare(l, v), n)
+            }
+        }
+    }
+}
+
+/// A full-model case derived by hand: the composition, its material and light, the unit
+/// vectors `n`, `l`, `v` (each already unit length as rounded, so normalising them again
+/// changes nothing), and the colour every channel must be within `tol` of.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelCase<T> {
+    /// What the case checks.
+    pub name: &'static str,
+    /// The composition.
+    pub model: Model,
+    /// The material.
+    pub material: Material<T>,
+    /// The light.
+    pub light: Light<T>,
+    /// The normal.
+    pub n: Vec3<T>,
+    /// Towards the light.
+    pub l: Vec3<T>,
+    /// Towards the viewer.
+    pub v: Vec3<T>,
+    /// The expected colour, derived by hand.
+    pub want: Rgb<T>,
+    /// How far each channel may be from `want`.
+    pub tol: Tolerance,
+}
+
+/// The hand-derived full-model cases for `T`, the derivation beside each. [`run`] checks them
+/// through [`Model::eval`]; harnesses that shade by another route (the JavaScript package's
+/// light objects) take them as scenes.
+pub fn models<T: Float>() -> impl Iterator<Item = ModelCase<T>> {
+    let u = unit_roundoff::<T>();
+    let (zero, one) = (T::ZERO, T::ONE);
+    let z = black_box(Vec3::<T>::Z);
+    let relu = |m: f64| Tolerance::abs(m * u);
+    // A full model by hand. n = z, l = (0, 0.6, 0.8), v = z, α = 2; Ra = (0.1, 0.2, 0),
+    // Rd = (0.5, 0.25, 1), Rs = 0.5; La = Ld = Ls = 1.
+    //   Ia = (0.1, 0.2, 0);  n·l = 0.8, Id = (0.4, 0.2, 0.8).
+    //   Phong: r = 1.6z − l = (0, −0.6, 0.8), v·r = 0.8, lobe 0.64, Is = 0.32:
+    //     I = (0.82, 0.72, 1.12).
+    //   Blinn-Phong: l + v = (0, 0.6, 1.8), n·h = 1.8/√3.6 = √0.9, lobe 0.9, Is = 0.45:
+    //     I = (0.95, 0.85, 1.25).
+    // Each term is within 8u relative (decimal inputs u each, the cosine u–2u, squared 2×,
+    // pow 2u, two products 2u; Blinn-Phong's h within 6.5u); the sum adds 2u: 16u.
+    let m = Material::<T>::new(
+        rgb::<T>(0.1, 0.2, 0.0),
+        rgb::<T>(0.5, 0.25, 1.0),
+        Rgb::splat(T::HALF),
+        T::TWO,
+    )
+    .unwrap_or_default();
+    let white = Light::new(Rgb::WHITE, Rgb::WHITE, Rgb::WHITE).unwrap_or_default();
+    let l = black_box(v3::<T>(0.0, 0.6, 0.8));
+    let tol = Tolerance::rel(16.0 * u);
+    // The light below the surface: ambient only, whatever the viewer.
+    let below = black_box(v3::<T>(0.0, 0.6, -0.8));
+    // Mirror gives full specular: Ra = Rd = 0, Rs = Ls = 1, tolerance as for the lobe (the
+    // products by 1 and the additions of 0 are exact). The 3-4-5 mirror pair as for
+    // `reflect` in [`run`].
+    let shiny = Material::new(
+        Rgb::splat(zero),
+        Rgb::splat(zero),
+        Rgb::splat(one),
+        T::from_f64(100.0),
+    )
+    .unwrap_or_default();
+    let l345 = black_box(v3::<T>(0.6, 0.0, 0.8));
+    let mirror = black_box(v3::<T>(-0.6, 0.0, 0.8));
+    let case = |name, model, material, n, l, v, want, tol| ModelCase {
+        name,
+        model,
+        material,
+        light: white,
+        n,
+        l,
+        v,
+        want,
+        tol,
+    };
+    [
+        case(
+            "full Phong by hand",
+            Model::Phong,
+            m,
+            z,
+            l,
+            z,
+            rgb::<T>(0.82, 0.72, 1.12),
+            tol,
+        ),
+        case(
+            "full Blinn-Phong by hand",
+            Model::BlinnPhong,
+            m,
+            z,
+            l,
+            z,
+            rgb::<T>(0.95, 0.85, 1.25),
+            tol,
+        ),
+        case(
+            "full Phong, light below: ambient",
+            Model::Phong,
+            m,
+            z,
+            below,
+            z,
+            m.ambient.rgb(),
+            Tolerance::EXACT,
+        ),
+        case(
+            "full Blinn-Phong, light below: ambient",
+            Model::BlinnPhong,
+            m,
+            z,
+            below,
+            below,
+            m.ambient.rgb(),
+            Tolerance::EXACT,
+        ),
+        // Two-sided diffuse lights the back (|n·l| = 0.8 → Rd·0.8) but still no specular
+        // there: red 0.1·1 + 0.5·0.8 = 0.5, rounded twice (1 ulp); green 0.2 + 0.25·0.8 and
+        // blue 0 + 1·0.8 are exact (0.25·fl(0.8) = fl(0.2), and fl(0.2) + fl(0.2) = fl(0.4)).
+        case(
+            "two-sided Phong, light behind: Ra + Rd·|n·l|",
+            Model::TwoSidedPhong,
+            m,
+            z,
+            below,
+            z,
+            rgb::<T>(0.5, 0.4, 0.8),
+            Tolerance::ulps(1),
+        ),
+        case(
+            "full Phong at the mirror: Rs·Ls",
+            Model::Phong,
+            shiny,
+            z,
+            l345,
+            mirror,
+            Rgb::splat(one),
+            relu(4.0 * 100.0 + 2.0),
+        ),
+        case(
+            "full Blinn-Phong at the mirror: Rs·Ls",
+            Model::BlinnPhong,
+            shiny,
+            z,
+            l345,
+            mirror,
+            Rgb::splat(one),
+            relu(2.0 * 100.0 + 4.0),
+        ),
+    ]
+    .into_iter()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit_as_rounded<T: Float>() {
+        let mut count = 0;
+        for c in models::<T>() {
+            for u in [c.n, c.l, c.v] {
+                assert_eq!(u.try_normalize(), Ok(u), "{}: {u:?}", c.name);
+                count += 1;
+            }
+        }
+        assert!(count >= 21);
+    }
+
+    #[test]
+    fn model_case_vectors_are_unit_as_rounded() {
+        unit_as_rounded::<f32>();
+        unit_as_rounded::<f64>();
+    }
 }

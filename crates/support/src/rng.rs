@@ -36,6 +36,12 @@ impl Rng {
         lo + (hi - lo) * self.unit()
     }
 
+    /// Uniform in `[lo, hi)` as [`Rng::range`], rounded to `T` (to nearest, so `hi` itself
+    /// can occur).
+    pub fn uniform<T: Float>(&mut self, lo: f64, hi: f64) -> T {
+        T::from_f64(self.range(lo, hi))
+    }
+
     /// Uniform in `0..n` (`n > 0`; the modulo bias is below `n/2⁶⁴`).
     pub fn below(&mut self, n: usize) -> usize {
         (self.next_u64() % n as u64) as usize
@@ -85,6 +91,16 @@ mod tests {
         let mut r = Rng::new(0);
         assert_eq!(r.next_u64(), 0xe220_a839_7b1d_cdaf);
         assert_eq!(r.next_u64(), 0x6e78_9e6a_a1b9_65f4);
+    }
+
+    #[test]
+    fn uniform_is_range_rounded() {
+        let (mut a, mut b) = (Rng::new(3), Rng::new(3));
+        for _ in 0..100 {
+            let x: f32 = a.uniform(-2.0, 5.0);
+            assert_eq!(x, b.range(-2.0, 5.0) as f32);
+            assert!((-2.0..=5.0).contains(&x));
+        }
     }
 
     #[test]
