@@ -1,16 +1,20 @@
 //! A thin C-ABI wrapper around `phong`'s `f32` functions, built as a `cdylib` for
 //! `wasm32-unknown-unknown` and loaded by `check.mjs` under node.
 //!
-//! Every export takes and returns plain `f32` (a vector result is returned one component at a
-//! time, selected by `i` = 0, 1, 2 for x, y, z; any other `i` gives NaN). Where `phong` would
-//! return an error (an invalid exponent, reflectance or intensity; a vector that cannot be
-//! normalised) the export returns NaN, which no evaluation function of `phong` ever returns.
+//! Every shading export takes and returns plain `f32` (a vector result is returned one
+//! component at a time, selected by `i` = 0, 1, 2 for x, y, z; any other `i` gives NaN). Where
+//! `phong` would return an error (an invalid exponent, reflectance or intensity; a vector that
+//! cannot be normalised) the export returns NaN, which no evaluation function of `phong` ever
+//! returns. [`hand_passed`] and [`hand_failed`] run the hand-derived cases of `phong-support`
+//! inside the module and return how many held and how many did not.
 //!
 //! This crate is separate from `phong` because `#[no_mangle]` is not allowed under `phong`'s
 //! `#![forbid(unsafe_code)]`; it uses `std` (available on `wasm32-unknown-unknown`), so it needs
 //! no panic handler of its own.
 
-use phong::{Exponent, Light, Material, Rgb, Vec3};
+use phong::tolerance::{check, Tolerance};
+use phong::{Exponent, Float, Light, Material, Rgb, Vec3};
+use phong_support::hand::{self, Report};
 
 fn component(v: Vec3<f32>, i: u32) -> f32 {
     match i {
@@ -193,4 +197,43 @@ pub extern "C" fn blinn_phong(
         }
         None => f32::NAN,
     }
+}
+
+/// Counts the outcomes of the hand-derived cases.
+#[derive(Default)]
+struct Count {
+    passed: u32,
+    failed: u32,
+}
+
+impl Report for Count {
+    fn close<T: Float>(&mut self, _: &str, got: T, want: T, tol: Tolerance) {
+        self.holds("", check(got, want, tol).is_ok());
+    }
+    fn holds(&mut self, _: &str, ok: bool) {
+        if ok {
+            self.passed += 1;
+        } else {
+            self.failed += 1;
+        }
+    }
+}
+
+fn hand_cases() -> Count {
+    let mut k = Count::default();
+    hand::run::<f32>(&mut k);
+    hand::run::<f64>(&mut k);
+    k
+}
+
+/// How many of `phong_support::hand::run`'s cases (for `f32` and `f64`) hold when run here.
+#[no_mangle]
+pub extern "C" fn hand_passed() -> u32 {
+    hand_cases().passed
+}
+
+/// How many of `phong_support::hand::run`'s cases (for `f32` and `f64`) fail when run here.
+#[no_mangle]
+pub extern "C" fn hand_failed() -> u32 {
+    hand_cases().failed
 }

@@ -1,7 +1,9 @@
 //! Native half of the wasm harness: builds the case table (phong's edge-case lists, the unit
-//! configurations at every edge exponent, and deterministic pseudo-random inputs), evaluates
-//! every case natively through the same wrapper functions the wasm module exports, and prints
-//! the table as JSON for `check.mjs`:
+//! configurations at every edge exponent, and pseudo-random inputs from `phong-support`'s
+//! `Rng`), evaluates every case natively through the same wrapper functions the wasm module
+//! exports, and prints the table as JSON for `check.mjs`. Two entries run `phong-support`'s
+//! hand-derived cases inside the module (`hand_passed`, `hand_failed`: the native counts,
+//! the failures 0, as `f32`):
 //!
 //! `{"fn": name, "args": [f32 bits…], "i": component (vector results only), "expected": f32 bits}`
 //!
@@ -17,11 +19,6 @@ struct Case {
     name: &'static str,
     args: Vec<f32>,
     i: Option<u32>,
-}
-
-/// Uniform in `[lo, hi)`, rounded to `f32`.
-fn uniform(rng: &mut Rng, lo: f64, hi: f64) -> f32 {
-    rng.range(lo, hi) as f32
 }
 
 fn a3(v: Vec3<f32>) -> [f32; 3] {
@@ -51,6 +48,9 @@ fn eval(c: &Case) -> f32 {
             a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], a[9], a[10], a[11], a[12], a[13],
             a[14], a[15],
         ),
+        // Counts, exact as `f32`.
+        "hand_passed" => w::hand_passed() as f32,
+        "hand_failed" => w::hand_failed() as f32,
         other => panic!("no export named {other}"),
     }
 }
@@ -59,6 +59,11 @@ fn cases() -> Vec<Case> {
     let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15);
     let mut out = Vec::new();
     let mut push = |name, args, i| out.push(Case { name, args, i });
+
+    // The hand-derived cases, run inside the module: as many hold as natively, none fails.
+    assert_eq!(w::hand_failed(), 0, "hand-derived cases fail natively");
+    push("hand_passed", Vec::new(), None);
+    push("hand_failed", Vec::new(), None);
 
     // Directions: the edge vectors (extreme magnitudes, ±0, subnormal, ∞, NaN) and random units.
     let mut dirs: Vec<Vec3<f32>> = edge::vectors::<f32>().collect();
@@ -115,7 +120,7 @@ fn cases() -> Vec<Case> {
             rng.unit_vector::<f32>(),
             rng.unit_vector::<f32>(),
         );
-        let a = uniform(&mut rng, 0.0, 2000.0);
+        let a = rng.uniform(0.0, 2000.0);
         lobe(n, l, v, a);
     }
     lobe(Vec3::Z, Vec3::Z, Vec3::Z, -1.0);
@@ -140,13 +145,13 @@ fn cases() -> Vec<Case> {
             rng.unit_vector::<f32>(),
         );
         let mat = [
-            uniform(&mut rng, 0.0, 1.0),
-            uniform(&mut rng, 0.0, 1.0),
-            uniform(&mut rng, 0.0, 1.0),
-            uniform(&mut rng, 0.0, 2000.0),
-            uniform(&mut rng, 0.0, 2.0),
-            uniform(&mut rng, 0.0, 2.0),
-            uniform(&mut rng, 0.0, 2.0),
+            rng.uniform(0.0, 1.0),
+            rng.uniform(0.0, 1.0),
+            rng.uniform(0.0, 1.0),
+            rng.uniform(0.0, 2000.0),
+            rng.uniform(0.0, 2.0),
+            rng.uniform(0.0, 2.0),
+            rng.uniform(0.0, 2.0),
         ];
         model(n, l, v, mat);
     }
