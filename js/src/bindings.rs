@@ -21,6 +21,9 @@ const MODEL_TS: &str = engine::MODEL_TS;
 #[wasm_bindgen(typescript_custom_section)]
 const TIER_TS: &str = engine::TIER_TS;
 
+#[wasm_bindgen(typescript_custom_section)]
+const FALLOFF_TS: &str = engine::FALLOFF_TS;
+
 /// A validated material: ambient, diffuse and specular reflectances `Ra`, `Rd`, `Rs` (each
 /// `[r, g, b]` in `[0, 1]`) and the specular exponent `α` (finite, `≥ 0`).
 #[wasm_bindgen]
@@ -130,8 +133,42 @@ impl DirectionalLight {
     }
 }
 
-/// A point light: intensities `La`, `Ld`, `Ls` and its position; the direction to it is
-/// computed at each surface point.
+#[wasm_bindgen]
+extern "C" {
+    /// A point light's falloff as JavaScript passes it: `"none"`, `"inverse-square"` or
+    /// `{ constant, linear, quadratic }` (the TypeScript type `Falloff`).
+    #[wasm_bindgen(typescript_type = "Falloff")]
+    pub type FalloffArg;
+
+    #[wasm_bindgen(method, getter, structural)]
+    fn constant(this: &FalloffArg) -> JsValue;
+    #[wasm_bindgen(method, getter, structural)]
+    fn linear(this: &FalloffArg) -> JsValue;
+    #[wasm_bindgen(method, getter, structural)]
+    fn quadratic(this: &FalloffArg) -> JsValue;
+}
+
+/// The engine's falloff of a JavaScript value: absent (`undefined`, `null`) is none.
+fn read_falloff(f: Option<FalloffArg>) -> Result<engine::Falloff, JsError> {
+    let Some(f) = f else {
+        return Ok(engine::Falloff::None);
+    };
+    if let Some(name) = f.as_string() {
+        return engine::Falloff::parse(&name).map_err(js);
+    }
+    let number = |v: JsValue| v.as_f64().map(|x| x as f32);
+    match (
+        number(f.constant()),
+        number(f.linear()),
+        number(f.quadratic()),
+    ) {
+        (Some(c), Some(l), Some(q)) => engine::Falloff::gl(c, l, q).map_err(js),
+        _ => Err(js(Failure::Input(engine::FALLOFF_SHAPE.into()))),
+    }
+}
+
+/// A point light: intensities `La`, `Ld`, `Ls`, its position and its falloff; the direction to
+/// it (and the distance, with a falloff) is computed at each surface point.
 #[wasm_bindgen]
 #[derive(Clone, Copy)]
 pub struct PointLight {
@@ -140,20 +177,24 @@ pub struct PointLight {
 
 #[wasm_bindgen]
 impl PointLight {
-    /// Checks and builds the light (finite position). Throws an `Error` with the crate's
-    /// message otherwise.
+    /// Checks and builds the light (finite position). `falloff` is optional, none by default:
+    /// `"inverse-square"` for `1/d²`, or `{ constant, linear, quadratic }` for OpenGL's
+    /// `1/(constant + linear·d + quadratic·d²)` (each finite and `≥ 0`). Throws an `Error`
+    /// with the crate's message for an invalid value, and for a falloff of another shape.
     #[wasm_bindgen(constructor)]
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] ambient: &[f32],
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] diffuse: &[f32],
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] specular: &[f32],
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] position: &[f32],
+        falloff: Option<FalloffArg>,
     ) -> Result<PointLight, JsError> {
         let inner = engine::PointLight::new(
             rgb("ambient intensity", ambient)?,
             rgb("diffuse intensity", diffuse)?,
             rgb("specular intensity", specular)?,
             rgb("position", position)?,
+            read_falloff(falloff)?,
         )
         .map_err(js)?;
         Ok(Self { inner })
@@ -163,6 +204,28 @@ impl PointLight {
     #[wasm_bindgen(getter)]
     pub fn position(&self) -> Vec<f32> {
         self.inner.point.position().to_array().to_vec()
+    }
+
+    /// The kind of the light's falloff: `"none"`, `"inverse-square"` or `"gl"`.
+    #[wasm_bindgen(getter, unchecked_return_type = "FalloffKind")]
+    pub fn falloff(&self) -> String {
+        self.inner.falloff.name().into()
+    }
+
+    /// `[constant, linear, quadratic]` of a `gl` falloff (as stored, `f32`); `undefined` for
+    /// the other kinds.
+    #[wasm_bindgen(getter, js_name = falloffCoefficients)]
+    pub fn falloff_coefficients(&self) -> Option<Vec<f32>> {
+        self.inner.falloff.coefficients().map(|c| c.to_vec())
+    }
+
+    /// The falloff's factor at distance `distance` from the light (rounded to `f32`): 1
+    /// without falloff; otherwise in `[0, 3.4028235e38]`, NaN giving 0 and a zero denominator
+    /// (the light's own position) the largest `f32`. Diffuse and specular light are multiplied
+    /// by it.
+    #[wasm_bindgen(js_name = falloffAt)]
+    pub fn falloff_at(&self, distance: f32) -> f32 {
+        self.inner.falloff.factor(distance)
     }
 }
 
@@ -246,6 +309,13 @@ impl Shader {
     #[wasm_bindgen(getter, unchecked_return_type = "Tier")]
     pub fn tier(&self) -> String {
         self.setup.tier.name().into()
+    }
+
+    /// Whether the tier reads the material's exponent: `false` for the `integer-N` tiers,
+    /// which raise the cosine to the power `N` whatever the material's exponent is.
+    #[wasm_bindgen(getter, js_name = usesExponent)]
+    pub fn uses_exponent(&self) -> bool {
+        self.setup.tier.uses_exponent()
     }
 
     /// The colour `[r, g, b]` at one surface point with unit normal `normal`, seen from the

@@ -7,11 +7,16 @@
 //! The precision tiers are listed once, in the [`tiers!`] invocation below: it defines
 //! [`Tier`], its names, its TypeScript type and the one `match` that turns a run-time tier into
 //! the crate's type parameter. Adding a tier of the crate is one line there.
+//!
+//! A point light's falloff ([`Falloff`]) is chosen at run time too; each light is shaded by the
+//! crate's point-light entry points with its own attenuation type, and the lights' colours are
+//! added in the order they were added, as the crate adds them.
 
 use core::fmt;
-use phong::precision::{Exact, Faithful, Fast, NearMirror, SchlickPow, SphericalGaussian};
+use phong::precision::{Exact, Faithful, Fast, Integer, NearMirror, SchlickPow, SphericalGaussian};
 use phong::{
-    BlinnPhong, Clamped, DirectionalLight, Light, Material, Phong, Pow, Rgb, Shader, Specular, Vec3,
+    Attenuation, BlinnPhong, Clamped, DirectionalLight, Gl, InverseSquare, Light, Material, Phong,
+    Pow, Rgb, Shader, Specular, Vec3,
 };
 
 /// Why a call was refused: the crate's own [`phong::Error`] (its `Display` message is the
@@ -144,6 +149,25 @@ macro_rules! tiers {
                 }
             }
 
+            /// The crate's type of the tier (`core::any::type_name`), e.g.
+            /// `phong::precision::Integer<8>`.
+            #[must_use]
+            pub fn type_name(self) -> &'static str {
+                match self {
+                    $(Tier::$variant => core::any::type_name::<$ty>(),)*
+                }
+            }
+
+            /// Whether the tier reads the material's exponent `α` (the crate's
+            /// [`phong::precision::Facts::uses_exponent`]): `false` for the `integer-N` tiers,
+            /// which raise to the power `N` whatever `α` is.
+            #[must_use]
+            pub const fn uses_exponent(self) -> bool {
+                match self {
+                    $(Tier::$variant => <$ty as Pow>::FACTS.uses_exponent,)*
+                }
+            }
+
             /// The one `match` from a run-time tier to the crate's type.
             fn visit<V: Visit>(self, model: Model, v: V) -> V::Out {
                 match self {
@@ -168,10 +192,22 @@ tiers! {
     NearMirror = "near-mirror" => NearMirror<Exact>,
     /// `1 − cos` without cancellation, then the polynomials: [`phong::NearMirror`]`<Fast>`.
     NearMirrorFast = "near-mirror-fast" => NearMirror<Fast>,
+    /// `1 − cos` without cancellation, then the default tier's `pow`:
+    /// [`phong::NearMirror`]`<Faithful>`.
+    NearMirrorFaithful = "near-mirror-faithful" => NearMirror<Faithful>,
     /// `exp(−α(1 − c))`: [`phong::SphericalGaussian`].
     SphericalGaussian = "spherical-gaussian" => SphericalGaussian,
     /// `c/(α(1 − c) + c)`: [`phong::SchlickPow`].
     Schlick = "schlick" => SchlickPow,
+    /// `c⁸` by repeated squaring, the material's `α` ignored: [`phong::precision::Integer`]`<8>`
+    /// (the exponent of the crate's registered integer tier, `phong::registry::INTEGER_N`).
+    Integer8 = "integer-8" => Integer<8>,
+    /// `c¹⁶` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<16>`.
+    Integer16 = "integer-16" => Integer<16>,
+    /// `c⁶⁴` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<64>`.
+    Integer64 = "integer-64" => Integer<64>,
+    /// `c¹²⁸` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<128>`.
+    Integer128 = "integer-128" => Integer<128>,
 }
 
 impl Tier {
@@ -188,16 +224,108 @@ impl Tier {
     }
 }
 
-/// A point light: [`phong::PointLight`]. Its own type, so that the light's falloff can join it
-/// without changing the JavaScript constructor's first four arguments.
+/// A point light's falloff with the distance `d` to it: one of the crate's [`Attenuation`]
+/// types, chosen at run time. It scales the light's diffuse and specular parts, not its
+/// ambient part.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Falloff {
+    /// No falloff (the default): [`phong::NoFalloff`]; no distance is computed.
+    #[default]
+    None,
+    /// `1/d²`: [`phong::InverseSquare`].
+    InverseSquare,
+    /// OpenGL's `1/(k_c + k_l·d + k_q·d²)`: [`phong::Gl`].
+    Gl(Gl<f32>),
+}
+
+impl Falloff {
+    /// Every kind's name, in the order the TypeScript type lists them.
+    pub const NAMES: &'static [&'static str] = &["none", "inverse-square", "gl"];
+
+    /// The falloff of a name: `"none"` or `"inverse-square"` (a `"gl"` falloff needs its
+    /// coefficients: [`Falloff::gl`]).
+    ///
+    /// # Errors
+    /// [`Failure::Input`] for any other name.
+    pub fn parse(s: &str) -> Result<Self, Failure> {
+        match s {
+            "none" => Ok(Falloff::None),
+            "inverse-square" => Ok(Falloff::InverseSquare),
+            "gl" => Err(Failure::Input(FALLOFF_SHAPE.into())),
+            _ => Err(unknown(
+                "falloff",
+                s,
+                ["none", "inverse-square"].into_iter(),
+            )),
+        }
+    }
+
+    /// The falloff `1/(k_c + k_l·d + k_q·d²)`.
+    ///
+    /// # Errors
+    /// The crate's [`phong::Error::InvalidAttenuation`] for a negative, infinite or NaN
+    /// coefficient.
+    pub fn gl(constant: f32, linear: f32, quadratic: f32) -> Result<Self, Failure> {
+        Ok(Self::Gl(Gl::new(constant, linear, quadratic)?))
+    }
+
+    /// The kind's name: `"none"`, `"inverse-square"` or `"gl"`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Falloff::None => "none",
+            Falloff::InverseSquare => "inverse-square",
+            Falloff::Gl(_) => "gl",
+        }
+    }
+
+    /// The coefficients `(k_c, k_l, k_q)` of a [`Falloff::Gl`], `None` for the other kinds.
+    #[must_use]
+    pub fn coefficients(self) -> Option<[f32; 3]> {
+        match self {
+            Falloff::Gl(g) => {
+                let (c, l, q) = g.coefficients();
+                Some([c, l, q])
+            }
+            _ => None,
+        }
+    }
+
+    /// The factor at distance `d`: the crate's [`Attenuation::factor`] (1 for
+    /// [`Falloff::None`]; in `[0, f32::MAX]` for every `d`, NaN giving 0 otherwise).
+    #[must_use]
+    pub fn factor(self, d: f32) -> f32 {
+        match self {
+            Falloff::None => Attenuation::<f32>::factor(&phong::NoFalloff, d),
+            Falloff::InverseSquare => Attenuation::<f32>::factor(&InverseSquare, d),
+            Falloff::Gl(g) => g.factor(d),
+        }
+    }
+}
+
+/// The TypeScript types of a falloff: `FalloffKind`, the names, and `Falloff`, what a point
+/// light's constructor takes.
+pub const FALLOFF_TS: &str = "export type FalloffKind = \"none\" | \"inverse-square\" | \"gl\";
+/** OpenGL's falloff 1/(constant + linear·d + quadratic·d²); each coefficient finite and ≥ 0. */
+export interface GlFalloff { constant: number; linear: number; quadratic: number; }
+/** A point light's falloff with distance d: none, 1/d², or OpenGL's. */
+export type Falloff = \"none\" | \"inverse-square\" | GlFalloff;";
+
+/// What a falloff that is neither a name nor three coefficients is refused with.
+pub const FALLOFF_SHAPE: &str =
+    "a falloff is \"none\", \"inverse-square\" or { constant, linear, quadratic } (three numbers)";
+
+/// A point light: [`phong::PointLight`] with a run-time [`Falloff`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointLight {
-    /// The crate's light.
+    /// The crate's light, without falloff.
     pub point: phong::PointLight<f32>,
+    /// Its falloff.
+    pub falloff: Falloff,
 }
 
 impl PointLight {
-    /// A point light of colours `La`, `Ld`, `Ls` at `position`.
+    /// A point light of colours `La`, `Ld`, `Ls` at `position`, with `falloff`.
     ///
     /// # Errors
     /// The crate's errors for an invalid intensity or a non-finite position.
@@ -206,11 +334,85 @@ impl PointLight {
         diffuse: [f32; 3],
         specular: [f32; 3],
         position: [f32; 3],
+        falloff: Falloff,
     ) -> Result<Self, Failure> {
         let light = Light::new(ambient, diffuse, specular)?;
         Ok(Self {
             point: phong::PointLight::new(light, position)?,
+            falloff,
         })
+    }
+
+    /// This light alone over a chunk of surface points: [`Shader::shade_point_slice`] over a
+    /// one-light slice of the crate's `PointLight<f32, A>`, `A` the falloff's type. An
+    /// inverse-square light is shaded as [`Gl`]`(0, 0, 1)`, whose factor `1/(0 + d·(0 + 1·d))`
+    /// is `1/(d·d)` with the same roundings (each added 0 and each product by 1 is exact for
+    /// a distance `d ≥ 0`, and NaN stays NaN), so the bits are [`InverseSquare`]'s with one
+    /// falloff type less in the module; the tests compare it with the crate's
+    /// `PointLight<f32, InverseSquare>`.
+    fn shade_slice<S: Specular>(
+        &self,
+        m: &Material<f32>,
+        v: Vec3<f32>,
+        positions: &[Vec3<f32>],
+        normals: &[Vec3<f32>],
+        out: &mut [Rgb<f32>],
+    ) {
+        type M<S> = Shader<Clamped, S>;
+        match self.falloff {
+            Falloff::None => {
+                M::<S>::shade_point_slice(m, &[self.point], v, positions, normals, out);
+            }
+            Falloff::InverseSquare | Falloff::Gl(_) => {
+                let g = match self.falloff {
+                    Falloff::Gl(g) => g,
+                    _ => Gl::new(0.0, 0.0, 1.0).unwrap_or_default(),
+                };
+                let l = [self.point.with_attenuation(g)];
+                M::<S>::shade_point_slice(m, &l, v, positions, normals, out);
+            }
+        }
+    }
+}
+
+/// The colours of a chunk of surface points (positions `p`, unit normals `n`) into `c`:
+/// [`Shader::shade_directional_slice`] over the directional lights, plus the point lights'
+/// sum, each light by [`PointLight::shade_slice`], added in order, per channel, saturating at
+/// `f32::MAX` (bit-equal to the crate's own sum over lights of one falloff type, which adds
+/// them the same way). `cp` and `one` are scratch space as long as `c`. One copy per lobe
+/// and tier, shared by [`Setup::shade_pixel`] (a chunk of one) and [`Setup::shade_buffer`].
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn chunk<S: Specular>(
+    m: &Material<f32>,
+    dir: &[DirectionalLight<f32>],
+    points: &[PointLight],
+    v: Vec3<f32>,
+    p: &[Vec3<f32>],
+    n: &[Vec3<f32>],
+    c: &mut [Rgb<f32>],
+    cp: &mut [Rgb<f32>],
+    one: &mut [Rgb<f32>],
+) {
+    type M<S> = Shader<Clamped, S>;
+    if !dir.is_empty() || points.is_empty() {
+        M::<S>::shade_directional_slice(m, dir, v, n, c);
+    }
+    if !points.is_empty() {
+        cp.fill(Rgb::BLACK);
+        for pl in points {
+            pl.shade_slice::<S>(m, v, p, n, one);
+            for (cp, &one) in cp.iter_mut().zip(one.iter()) {
+                *cp = add(*cp, one);
+            }
+        }
+        if dir.is_empty() {
+            c.copy_from_slice(cp);
+        } else {
+            for (c, &cp) in c.iter_mut().zip(cp.iter()) {
+                *c = add(*c, cp);
+            }
+        }
     }
 }
 
@@ -221,12 +423,6 @@ pub struct Lights {
     pub directional: Vec<DirectionalLight<f32>>,
     /// The point lights.
     pub point: Vec<PointLight>,
-}
-
-impl Lights {
-    fn points(&self) -> Vec<phong::PointLight<f32>> {
-        self.point.iter().map(|p| p.point).collect()
-    }
 }
 
 /// A viewer direction from three numbers, robustly normalised.
@@ -254,9 +450,12 @@ pub struct Setup {
 }
 
 impl Setup {
-    /// The colour at one surface point: [`Shader::shade_directional`] over the directional
-    /// lights, plus [`Shader::shade_point`] at `p` over the point lights (added per channel,
-    /// saturating). `n` and `v` unit (not checked, as in the crate). No light gives black.
+    /// The colour at one surface point: the directional lights' sum (the crate's
+    /// [`Shader::shade_directional`]) plus the point lights' sum at `p` (each light by
+    /// [`Shader::shade_point`] with its falloff, added in order, per channel, saturating).
+    /// Computed as [`Setup::shade_buffer`] computes a buffer of this one pixel, by the crate's
+    /// slice entry points, which are bit-equal to those per-pixel functions. `n` and `v` unit
+    /// (not checked, as in the crate). No light gives black.
     ///
     /// # Errors
     /// [`Failure::Input`] if there are point lights and no position.
@@ -268,7 +467,7 @@ impl Setup {
         n: Vec3<f32>,
         p: Option<Vec3<f32>>,
     ) -> Result<Rgb<f32>, Failure> {
-        let points = lights.points();
+        let points = &lights.point[..];
         let p = match (points.is_empty(), p) {
             (true, _) => Vec3::ZERO,
             (false, Some(p)) => p,
@@ -281,7 +480,7 @@ impl Setup {
         struct Pixel<'a> {
             m: &'a Material<f32>,
             dir: &'a [DirectionalLight<f32>],
-            points: &'a [phong::PointLight<f32>],
+            points: &'a [PointLight],
             v: Vec3<f32>,
             n: Vec3<f32>,
             p: Vec3<f32>,
@@ -289,17 +488,19 @@ impl Setup {
         impl Visit for Pixel<'_> {
             type Out = Rgb<f32>;
             fn visit<S: Specular>(self) -> Rgb<f32> {
-                type M<S> = Shader<Clamped, S>;
-                match (self.dir.is_empty(), self.points.is_empty()) {
-                    (_, true) => M::<S>::shade_directional(self.m, self.dir, self.v, self.n),
-                    (true, false) => {
-                        M::<S>::shade_point(self.m, self.points, self.v, self.p, self.n)
-                    }
-                    (false, false) => add(
-                        M::<S>::shade_directional(self.m, self.dir, self.v, self.n),
-                        M::<S>::shade_point(self.m, self.points, self.v, self.p, self.n),
-                    ),
-                }
+                let (mut c, mut cp, mut one) = ([Rgb::BLACK], [Rgb::BLACK], [Rgb::BLACK]);
+                chunk::<S>(
+                    self.m,
+                    self.dir,
+                    self.points,
+                    self.v,
+                    &[self.p],
+                    &[self.n],
+                    &mut c,
+                    &mut cp,
+                    &mut one,
+                );
+                c[0]
             }
         }
         Ok(self.tier.visit(
@@ -307,7 +508,7 @@ impl Setup {
             Pixel {
                 m,
                 dir: &lights.directional,
-                points: &points,
+                points,
                 v,
                 n,
                 p,
@@ -318,8 +519,9 @@ impl Setup {
     /// The colours of a whole buffer: `normals` holds `x, y, z` per pixel (unit, not
     /// checked), `positions` the same layout (needed only with point lights), `out` receives
     /// `r, g, b` per pixel. Bit-equal to [`Setup::shade_pixel`] per pixel: the crate's slice
-    /// entry points ([`Shader::shade_directional_slice`], [`Shader::shade_point_slice`]) run
-    /// over chunks of the buffer.
+    /// entry points ([`Shader::shade_directional_slice`] over the directional lights,
+    /// [`Shader::shade_point_slice`] per point light) run over chunks of 256 pixels of the
+    /// buffer by the same code as for one pixel.
     ///
     /// # Errors
     /// [`Failure::Input`] if `normals` is not a whole number of triples, `out` (or, with point
@@ -346,7 +548,7 @@ impl Setup {
                 out.len()
             )));
         }
-        let points = lights.points();
+        let points = &lights.point[..];
         let positions = match (points.is_empty(), positions) {
             (true, _) => None,
             (false, Some(p)) if p.len() == normals.len() => Some(p),
@@ -366,7 +568,7 @@ impl Setup {
         struct Buffer<'a> {
             m: &'a Material<f32>,
             dir: &'a [DirectionalLight<f32>],
-            points: &'a [phong::PointLight<f32>],
+            points: &'a [PointLight],
             v: Vec3<f32>,
             normals: &'a [f32],
             positions: Option<&'a [f32]>,
@@ -375,12 +577,12 @@ impl Setup {
         impl Visit for Buffer<'_> {
             type Out = ();
             fn visit<S: Specular>(self) {
-                type M<S> = Shader<Clamped, S>;
                 const CHUNK: usize = 256;
                 let mut n = [Vec3::ZERO; CHUNK];
                 let mut p = [Vec3::ZERO; CHUNK];
                 let mut c = [Rgb::BLACK; CHUNK];
                 let mut cp = [Rgb::BLACK; CHUNK];
+                let mut one = [Rgb::BLACK; CHUNK];
                 for (k, (ns, os)) in self
                     .normals
                     .chunks(3 * CHUNK)
@@ -388,8 +590,13 @@ impl Setup {
                     .enumerate()
                 {
                     let len = ns.len() / 3;
-                    let (n, p, c, cp) =
-                        (&mut n[..len], &mut p[..len], &mut c[..len], &mut cp[..len]);
+                    let (n, p, c, cp, one) = (
+                        &mut n[..len],
+                        &mut p[..len],
+                        &mut c[..len],
+                        &mut cp[..len],
+                        &mut one[..len],
+                    );
                     for (n, xyz) in n.iter_mut().zip(ns.chunks_exact(3)) {
                         *n = Vec3::new(xyz[0], xyz[1], xyz[2]);
                     }
@@ -399,19 +606,7 @@ impl Setup {
                             *p = Vec3::new(xyz[0], xyz[1], xyz[2]);
                         }
                     }
-                    if !self.dir.is_empty() || self.points.is_empty() {
-                        M::<S>::shade_directional_slice(self.m, self.dir, self.v, n, c);
-                    }
-                    if !self.points.is_empty() {
-                        M::<S>::shade_point_slice(self.m, self.points, self.v, p, n, cp);
-                        if self.dir.is_empty() {
-                            c.copy_from_slice(cp);
-                        } else {
-                            for (c, &cp) in c.iter_mut().zip(cp.iter()) {
-                                *c = add(*c, cp);
-                            }
-                        }
-                    }
+                    chunk::<S>(self.m, self.dir, self.points, self.v, p, n, c, cp, one);
                     for (o, c) in os.chunks_exact_mut(3).zip(c.iter()) {
                         o.copy_from_slice(&c.to_array());
                     }
@@ -423,7 +618,7 @@ impl Setup {
             Buffer {
                 m,
                 dir: &lights.directional,
-                points: &points,
+                points,
                 v,
                 normals,
                 positions,
@@ -460,12 +655,75 @@ mod tests {
     fn the_tier_list_has_every_tier_once_and_in_the_typescript_type() {
         // The TypeScript union has exactly one entry per tier, none repeated.
         assert_eq!(TIER_TS.matches(" | \"").count(), Tier::ALL.len());
-        let mut methods: Vec<&str> = Tier::ALL.iter().map(|t| t.method()).collect();
-        methods.sort_unstable();
-        // NearMirror's two forms share the crate's name "near-mirror"; every other is distinct.
-        methods.dedup();
-        assert_eq!(methods.len(), Tier::ALL.len() - 1);
+        let mut names: Vec<&str> = Tier::ALL.iter().map(|t| t.name()).collect();
+        let mut types: Vec<&str> = Tier::ALL.iter().map(|t| t.type_name()).collect();
+        names.sort_unstable();
+        names.dedup();
+        types.sort_unstable();
+        types.dedup();
+        assert_eq!(names.len(), Tier::ALL.len());
+        assert_eq!(types.len(), Tier::ALL.len());
         assert_eq!(MODEL_TS.matches('"').count(), 2 * Model::ALL.len());
+    }
+
+    #[test]
+    fn every_tier_of_the_crates_registry_is_offered() {
+        // A tier added to `phong::registry` and not here fails this test.
+        for t in phong::registry::TIERS {
+            let ty = (t.type_name)();
+            assert!(
+                Tier::ALL.iter().any(|j| j.type_name() == ty),
+                "{ty} is not offered"
+            );
+        }
+        // Each tier here is the crate's: its name and facts are those of a registered kind.
+        for &j in Tier::ALL {
+            assert!(
+                phong::registry::TIERS.iter().any(|t| t.name == j.method()),
+                "{}",
+                j.name()
+            );
+        }
+        let n = phong::registry::INTEGER_N;
+        let integer = Tier::parse(&format!("integer-{n}")).expect("the registered integer tier");
+        assert!(!integer.uses_exponent());
+        assert_eq!(
+            Tier::ALL.iter().filter(|t| !t.uses_exponent()).count(),
+            Tier::ALL
+                .iter()
+                .filter(|t| t.name().starts_with("integer-"))
+                .count()
+        );
+    }
+
+    #[test]
+    fn integer_tiers_raise_to_their_own_power_whatever_the_exponent() {
+        // Phong with n = l = z: r = z exactly; v at 60° from z has v·r = v.z = 1/2, so the lobe
+        // is 2^−N exactly, or 0 where that is below the smallest normal (the tier flushes).
+        let v = view([0.75f32.sqrt(), 0.0, 0.5]).unwrap();
+        assert_eq!(v.z, 0.5);
+        let sun = DirectionalLight::new(Light::new([0.0; 3], [0.0; 3], [1.0; 3]).unwrap(), Vec3::Z)
+            .unwrap();
+        let lights = Lights {
+            directional: vec![sun],
+            point: vec![],
+        };
+        let mut seen = 0;
+        for &tier in Tier::ALL.iter().filter(|t| !t.uses_exponent()) {
+            let n: i32 = tier.name()["integer-".len()..].parse().unwrap();
+            for alpha in [0.0, 3.0, 1000.0] {
+                let m = Material::new([0.0; 3], [0.0; 3], [1.0; 3], alpha).unwrap();
+                let s = Setup {
+                    model: Model::Phong,
+                    tier,
+                };
+                let c = s.shade_pixel(&m, &lights, v, Vec3::Z, None).unwrap();
+                let want = if n <= 126 { 0.5f64.powi(n) as f32 } else { 0.0 };
+                assert_eq!(c, Rgb::splat(want), "{}, α = {alpha}", tier.name());
+            }
+            seen += 1;
+        }
+        assert_eq!(seen, 4);
     }
 
     #[test]
@@ -488,7 +746,24 @@ mod tests {
     fn buffer_is_bit_equal_to_pixels_across_chunk_boundaries() {
         let m = Material::new([0.1; 3], [0.6, 0.3, 0.2], [0.5; 3], 37.0).unwrap();
         let sun = DirectionalLight::new(Light::white(1.0).unwrap(), [-1.0, 1.0, 1.0]).unwrap();
-        let bulb = PointLight::new([0.1; 3], [0.8; 3], [0.7; 3], [2.0, 1.0, 3.0]).unwrap();
+        let bulb =
+            PointLight::new([0.1; 3], [0.8; 3], [0.7; 3], [2.0, 1.0, 3.0], Falloff::None).unwrap();
+        let lamp = PointLight::new(
+            [0.0; 3],
+            [2.0; 3],
+            [1.5; 3],
+            [-1.0, 0.5, 1.2],
+            Falloff::InverseSquare,
+        )
+        .unwrap();
+        let gl = PointLight::new(
+            [0.05; 3],
+            [1.0; 3],
+            [1.0; 3],
+            [0.5, -2.0, 1.0],
+            Falloff::gl(0.5, 0.2, 0.1).unwrap(),
+        )
+        .unwrap();
         let lights = [
             Lights {
                 directional: vec![sun],
@@ -501,6 +776,14 @@ mod tests {
             Lights {
                 directional: vec![sun, sun],
                 point: vec![bulb],
+            },
+            Lights {
+                directional: vec![],
+                point: vec![lamp, gl],
+            },
+            Lights {
+                directional: vec![sun],
+                point: vec![gl, bulb, lamp, bulb],
             },
             Lights::default(),
         ];
@@ -571,7 +854,8 @@ mod tests {
     #[test]
     fn length_errors() {
         let m = Material::new([0.0; 3], [1.0; 3], [0.0; 3], 1.0).unwrap();
-        let bulb = PointLight::new([0.0; 3], [1.0; 3], [1.0; 3], [0.0, 0.0, 2.0]).unwrap();
+        let bulb =
+            PointLight::new([0.0; 3], [1.0; 3], [1.0; 3], [0.0, 0.0, 2.0], Falloff::None).unwrap();
         let lights = Lights {
             directional: vec![],
             point: vec![bulb],
@@ -602,5 +886,165 @@ mod tests {
         let zero = view([0.0; 3]).unwrap_err();
         assert!(matches!(zero, Failure::Phong(_)), "{zero:?}");
         assert!(zero.to_string().contains("zero vector"), "{zero}");
+    }
+
+    #[test]
+    fn falloff_names_coefficients_and_errors() {
+        assert_eq!(Falloff::parse("none"), Ok(Falloff::None));
+        assert_eq!(Falloff::parse("inverse-square"), Ok(Falloff::InverseSquare));
+        assert_eq!(Falloff::parse("gl").unwrap_err().to_string(), FALLOFF_SHAPE);
+        assert_eq!(
+            Falloff::parse("linear").unwrap_err().to_string(),
+            "unknown falloff \"linear\"; one of: none, inverse-square"
+        );
+        for name in Falloff::NAMES {
+            assert!(FALLOFF_TS.contains(&format!("\"{name}\"")), "{name}");
+        }
+        for f in [
+            Falloff::None,
+            Falloff::InverseSquare,
+            Falloff::gl(1.0, 0.0, 0.0).unwrap(),
+        ] {
+            assert!(Falloff::NAMES.contains(&f.name()));
+        }
+        assert_eq!(
+            Falloff::gl(1.0, 0.09, 0.032).unwrap().coefficients(),
+            Some([1.0, 0.09, 0.032])
+        );
+        assert_eq!(Falloff::InverseSquare.coefficients(), None);
+        let crate_error = Gl::new(1.0f32, -0.5, 0.0).unwrap_err();
+        let e = Falloff::gl(1.0, -0.5, 0.0).unwrap_err();
+        assert_eq!(e, Failure::Phong(crate_error));
+        assert_eq!(e.to_string(), crate_error.to_string());
+        // The factors are the crate's: 1/d² at d = 2 is 1/4 exactly.
+        assert_eq!(Falloff::InverseSquare.factor(2.0), 0.25);
+        assert_eq!(Falloff::None.factor(f32::NAN), 1.0);
+        assert_eq!(Falloff::gl(0.0, 0.0, 0.0).unwrap().factor(1.0), f32::MAX);
+    }
+
+    #[test]
+    fn point_lights_of_one_falloff_sum_as_the_crate_sums_them() {
+        // The engine shades each light alone and adds in order; the crate's own loop over a
+        // slice of one attenuation type must give the same bits, at every tier and model.
+        struct Crate<'a> {
+            m: &'a Material<f32>,
+            lights: &'a [PointLight],
+            v: Vec3<f32>,
+            p: Vec3<f32>,
+            n: Vec3<f32>,
+        }
+        impl Visit for Crate<'_> {
+            type Out = Rgb<f32>;
+            fn visit<S: Specular>(self) -> Rgb<f32> {
+                type M<S> = Shader<Clamped, S>;
+                match self.lights[0].falloff {
+                    Falloff::None => {
+                        let ls: Vec<_> = self.lights.iter().map(|l| l.point).collect();
+                        M::<S>::shade_point(self.m, &ls, self.v, self.p, self.n)
+                    }
+                    Falloff::InverseSquare => {
+                        let ls: Vec<_> = self
+                            .lights
+                            .iter()
+                            .map(|l| l.point.with_attenuation(InverseSquare))
+                            .collect();
+                        M::<S>::shade_point(self.m, &ls, self.v, self.p, self.n)
+                    }
+                    Falloff::Gl(g) => {
+                        let ls: Vec<_> = self
+                            .lights
+                            .iter()
+                            .map(|l| l.point.with_attenuation(g))
+                            .collect();
+                        M::<S>::shade_point(self.m, &ls, self.v, self.p, self.n)
+                    }
+                }
+            }
+        }
+        let mut rng = phong_support::Rng::new(5);
+        let m = Material::new([0.1; 3], [0.7, 0.4, 0.2], [0.6; 3], 40.0).unwrap();
+        let gl = Falloff::gl(0.3, 0.4, 0.2).unwrap();
+        for falloff in [Falloff::None, Falloff::InverseSquare, gl] {
+            for _ in 0..200 {
+                let lights: Vec<PointLight> = (0..3)
+                    .map(|_| {
+                        let at = rng.unit_vector::<f32>() * rng.uniform::<f32>(0.5, 3.0);
+                        let i = [
+                            rng.uniform(0.0, 3.0),
+                            rng.uniform(0.0, 3.0),
+                            rng.uniform(0.0, 3.0),
+                        ];
+                        PointLight::new([0.05; 3], i, i, at.to_array(), falloff).unwrap()
+                    })
+                    .collect();
+                let (v, n) = (rng.unit_vector::<f32>(), rng.unit_vector::<f32>());
+                let p = rng.unit_vector::<f32>() * rng.uniform::<f32>(0.0, 0.5);
+                let set = Lights {
+                    directional: vec![],
+                    point: lights.clone(),
+                };
+                for &tier in Tier::ALL {
+                    for &model in Model::ALL {
+                        let ours = Setup { model, tier }
+                            .shade_pixel(&m, &set, v, n, Some(p))
+                            .unwrap();
+                        let theirs = tier.visit(
+                            model,
+                            Crate {
+                                m: &m,
+                                lights: &lights,
+                                v,
+                                p,
+                                n,
+                            },
+                        );
+                        assert_eq!(
+                            ours.to_array().map(f32::to_bits),
+                            theirs.to_array().map(f32::to_bits),
+                            "{} {} {falloff:?}",
+                            model.name(),
+                            tier.name()
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn hand_derived_models_hold_through_the_engine() {
+        // phong-support's hand-derived cases, shaded as the JavaScript classes shade them (a
+        // directional light, the view normalised) at the default tier.
+        let mut count = 0;
+        for c in phong_support::hand::models::<f32>() {
+            let model = match c.model {
+                phong_support::hand::Model::Phong => Model::Phong,
+                phong_support::hand::Model::BlinnPhong => Model::BlinnPhong,
+                phong_support::hand::Model::TwoSidedPhong => continue,
+            };
+            let lights = Lights {
+                directional: vec![DirectionalLight::new(c.light, c.l).unwrap()],
+                point: vec![],
+            };
+            let s = Setup {
+                model,
+                tier: Tier::Faithful,
+            };
+            let got = s
+                .shade_pixel(
+                    &c.material,
+                    &lights,
+                    view(c.v.to_array()).unwrap(),
+                    c.n,
+                    None,
+                )
+                .unwrap();
+            for (g, w) in got.to_array().into_iter().zip(c.want.to_array()) {
+                phong::tolerance::check(g, w, c.tol)
+                    .unwrap_or_else(|e| panic!("{}: {g} against {w}: {e:?}", c.name));
+            }
+            count += 1;
+        }
+        assert_eq!(count, 6);
     }
 }

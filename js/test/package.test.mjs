@@ -13,19 +13,22 @@ const pkgDir = fileURLToPath(new URL('..', import.meta.url));
 const tsc = join(pkgDir, 'node_modules', 'typescript', 'bin', 'tsc');
 
 const use = `
-import init, { Material, DirectionalLight, PointLight, Lights, Shader, type Tier } from 'phong';
+import init, { Material, DirectionalLight, PointLight, Lights, Shader, type Tier, type Falloff } from 'phong';
 await init();
 const tier: Tier = 'fast';
 const m = new Material([0.1, 0.1, 0.1], [0.8, 0.2, 0.2], [0.5, 0.5, 0.5], 100);
 const lights = new Lights();
 lights.addDirectional(new DirectionalLight([0, 0, 0], [1, 1, 1], [1, 1, 1], [0, 1, 1]));
 lights.addPoint(new PointLight([0, 0, 0], [1, 1, 1], [1, 1, 1], [0, 0, 3]));
+const falloff: Falloff = { constant: 1, linear: 0.09, quadratic: 0.032 };
+lights.addPoint(new PointLight([0, 0, 0], [1, 1, 1], [1, 1, 1], [0, 2, 3], falloff));
+lights.addPoint(new PointLight([0, 0, 0], [9, 9, 9], [9, 9, 9], [2, 0, 3], 'inverse-square'));
 const s = new Shader('blinn-phong', tier);
 const px: Float32Array = s.shadePixel(m, lights, [0, 0, 1], [0, 0, 1], [0, 0, 0]);
 const normals = new Float32Array([0, 0, 1, 0, 0.6, 0.8]);
 const out: Float32Array = s.shade(m, lights, [0, 0, 1], normals, normals);
 const tiers: Tier[] = Shader.tiers();
-console.log(JSON.stringify({ px: Array.from(px), n: out.length, tiers: tiers.length }));
+console.log(JSON.stringify({ px: Array.from(px), n: out.length, tiers: tiers.length, lights: lights.length }));
 `;
 
 test('npm pack makes a package that a fresh project installs, imports and type-checks', () => {
@@ -42,13 +45,15 @@ test('npm pack makes a package that a fresh project installs, imports and type-c
     execFileSync('npm', ['install', '--offline', '--no-audit', '--no-fund', join(dir, packed[0].filename)], { cwd: project, stdio: 'pipe' });
 
     // Plain JavaScript under node.
-    const js = use.replace(', type Tier', '').replaceAll(': Float32Array', '').replaceAll(': Tier[]', '').replaceAll(': Tier', '');
+    const js = use.replace(', type Tier, type Falloff', '').replaceAll(': Float32Array', '').replaceAll(': Tier[]', '')
+      .replaceAll(': Tier', '').replaceAll(': Falloff', '');
     writeFileSync(join(project, 'use.mjs'), js);
     const ran = JSON.parse(execFileSync('node', ['use.mjs'], { cwd: project, encoding: 'utf8' }));
     assert.equal(ran.px.length, 3);
     assert.ok(ran.px.every((c) => c > 0));
     assert.equal(ran.n, 6);
-    assert.equal(ran.tiers, 7);
+    assert.equal(ran.tiers, 12);
+    assert.equal(ran.lights, 4);
 
     // TypeScript, with the package's own definitions.
     const tsArgs = ['--noEmit', '--strict', '--module', 'nodenext', '--moduleResolution', 'nodenext', '--target', 'es2022', '--lib', 'es2022,esnext.disposable,dom'];
@@ -59,6 +64,13 @@ test('npm pack makes a package that a fresh project installs, imports and type-c
     const bad = spawnSync('node', [tsc, ...tsArgs, 'bad.ts'], { cwd: project, encoding: 'utf8' });
     assert.notEqual(bad.status, 0);
     assert.match(bad.stdout, /"slow"/);
+    writeFileSync(join(project, 'bad-falloff.ts'), `import { PointLight } from 'phong';\n` +
+      `new PointLight([0, 0, 0], [1, 1, 1], [1, 1, 1], [0, 0, 1], 'linear');\n` +
+      `new PointLight([0, 0, 0], [1, 1, 1], [1, 1, 1], [0, 0, 1], { constant: 1, linear: 0 });\n`);
+    const badFalloff = spawnSync('node', [tsc, ...tsArgs, 'bad-falloff.ts'], { cwd: project, encoding: 'utf8' });
+    assert.notEqual(badFalloff.status, 0);
+    assert.match(badFalloff.stdout, /bad-falloff\.ts\(2,.*"linear"/);
+    assert.match(badFalloff.stdout, /bad-falloff\.ts\(3,[^]*'quadratic' is missing/);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }

@@ -16,6 +16,16 @@ export const f32s = (bits) => new Float32Array(Uint32Array.from(bits, (b) => b >
 /** The bit patterns of a Float32Array. */
 export const bitsOf = (xs) => Array.from(new Uint32Array(Float32Array.from(xs).buffer));
 
+/**
+ * A falloff as the cases write it (a name, or the bit patterns of the GL coefficients) as the
+ * package takes it: the name, or `{ constant, linear, quadratic }`.
+ */
+export function falloffOf(f) {
+  if (typeof f === 'string') return f;
+  const [constant, linear, quadratic] = f.map(f32);
+  return { constant, linear, quadratic };
+}
+
 /** The JS objects of one case's scene, built with the package's classes. */
 export function scene(phong, c) {
   const m = f32s(c.material);
@@ -25,9 +35,12 @@ export function scene(phong, c) {
     const a = f32s(bits);
     lights.addDirectional(new phong.DirectionalLight(a.subarray(0, 3), a.subarray(3, 6), a.subarray(6, 9), a.subarray(9, 12)));
   }
-  for (const bits of c.point) {
-    const a = f32s(bits);
-    lights.addPoint(new phong.PointLight(a.subarray(0, 3), a.subarray(3, 6), a.subarray(6, 9), a.subarray(9, 12)));
+  for (const { args, falloff } of c.point) {
+    const a = f32s(args);
+    const light = falloff === null
+      ? new phong.PointLight(a.subarray(0, 3), a.subarray(3, 6), a.subarray(6, 9), a.subarray(9, 12))
+      : new phong.PointLight(a.subarray(0, 3), a.subarray(3, 6), a.subarray(6, 9), a.subarray(9, 12), falloffOf(falloff));
+    lights.addPoint(light);
   }
   return { material, lights, view: f32s(c.view), shader: new phong.Shader(c.model, c.tier) };
 }

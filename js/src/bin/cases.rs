@@ -1,10 +1,16 @@
 //! Native half of the JavaScript tests: evaluates shared cases natively and writes them into a
-//! directory for `test/*.test.mjs`, every `f32` as its bit pattern:
+//! directory for `test/*.test.mjs`, every `f32` as its bit pattern. The inputs come from the
+//! crate's edge lists (`phong::edge`) and from `phong-support`: its `Rng` for the random
+//! scenes and its hand-derived full-model cases (`hand::models`).
 //!
 //! - `cases.json`: `pixels` (one `shadePixel` call each: model, tier, material, lights, view,
-//!   normal, position, expected colour), `buffers` (one `shade` call over a whole buffer each),
-//!   `reference` (the default tier, `faithful`, against the crate's free functions `phong::phong` and
-//!   `phong::blinn_phong`, which do not go through this crate's tier `match`), and `errors`
+//!   normal, position, expected colour; point lights with and without falloff), `hand` (the
+//!   hand-derived cases as such calls, at every tier of their model), `buffers` (one `shade`
+//!   call over a whole buffer each), `reference` (the default tier, `faithful`, against the
+//!   crate's free functions `phong::phong` and `phong::blinn_phong`), `falloffReference`
+//!   (point lights of one falloff each against the crate's `Shader::shade_point` over
+//!   `PointLight<f32, InverseSquare>` or `PointLight<f32, Gl<f32>>`; neither goes through this
+//!   crate's `match`es), `factors` (`PointLight.falloffAt` at the edge distances) and `errors`
 //!   (constructor arguments over `phong::edge::scalars` with the crate's error message, or
 //!   `null` where the crate accepts them);
 //! - `renders.json` and `render-*.rgb`: the demo page's picture (two spheres, see
@@ -14,43 +20,74 @@
 //! cargo run --release --bin cases -- target/js-cases
 //! ```
 
-use phong::{edge, DirectionalLight, Light, Material, Vec3};
-use phong_js::engine::{self, Lights, Model, PointLight, Setup, Tier};
+use phong::precision::Faithful;
+use phong::{
+    edge, BlinnPhong, Clamped, DirectionalLight, Gl, InverseSquare, Light, Material, Phong, Rgb,
+    Shader, Vec3,
+};
+use phong_js::engine::{self, Falloff, Lights, Model, PointLight, Setup, Tier};
+use phong_support::hand;
+use phong_support::Rng;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// A deterministic xorshift64* generator, so the cases are the same on every run.
-struct Rng(u64);
+/// A colour with channels uniform in `[0, hi)`, rounded to `f32`.
+fn colour(rng: &mut Rng, hi: f64) -> [f32; 3] {
+    [0.0; 3].map(|_| rng.uniform(0.0, hi))
+}
 
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+/// A unit vector in `f32` (`phong-support`'s, normalised by `phong` itself).
+fn unit(rng: &mut Rng) -> Vec3<f32> {
+    rng.unit_vector::<f32>()
+}
+
+/// A point light's falloff as the JavaScript test passes it.
+#[derive(Clone, Copy)]
+enum FalloffArg {
+    /// No fifth argument.
+    Absent,
+    /// A name: `"none"` or `"inverse-square"`.
+    Name(&'static str),
+    /// `{ constant, linear, quadratic }`.
+    Gl([f32; 3]),
+}
+
+impl FalloffArg {
+    fn falloff(self) -> Falloff {
+        match self {
+            FalloffArg::Absent => Falloff::None,
+            FalloffArg::Name(n) => Falloff::parse(n).expect("falloff name"),
+            FalloffArg::Gl([c, l, q]) => Falloff::gl(c, l, q).expect("valid falloff"),
+        }
     }
-    /// Uniform in `[lo, hi)`, rounded to `f32`.
-    fn uniform(&mut self, lo: f64, hi: f64) -> f32 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        (lo + (hi - lo) * u) as f32
+    fn json(self) -> String {
+        match self {
+            FalloffArg::Absent => "null".into(),
+            FalloffArg::Name(n) => quoted(n),
+            FalloffArg::Gl(c) => bits(&c),
+        }
     }
-    fn below(&mut self, n: u64) -> usize {
-        (self.next_u64() % n) as usize
-    }
-    fn rgb(&mut self, hi: f64) -> [f32; 3] {
-        [0.0; 3].map(|_| self.uniform(0.0, hi))
-    }
-    /// A unit vector in `f32` (normalised by `phong` itself).
-    fn unit(&mut self) -> Vec3<f32> {
-        loop {
-            let v = Vec3::new(
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            );
-            if let Ok(u) = v.try_normalize() {
-                return u;
+}
+
+/// Any of the falloffs, each kind equally likely; GL coefficients sometimes 0.
+fn random_falloff(rng: &mut Rng) -> FalloffArg {
+    match rng.below(4) {
+        0 => FalloffArg::Absent,
+        1 => FalloffArg::Name(if rng.below(2) == 0 {
+            "none"
+        } else {
+            "inverse-square"
+        }),
+        _ => {
+            let mut k = [
+                rng.uniform(0.0, 1.5),
+                rng.uniform(0.0, 0.5),
+                rng.uniform(0.0, 0.3),
+            ];
+            if rng.below(3) == 0 {
+                k[rng.below(3)] = 0.0;
             }
+            FalloffArg::Gl(k)
         }
     }
 }
@@ -70,7 +107,7 @@ fn quoted(s: &str) -> String {
 struct Scene {
     material: [f32; 10],
     directional: Vec<[f32; 12]>,
-    point: Vec<[f32; 12]>,
+    point: Vec<([f32; 12], FalloffArg)>,
     view: [f32; 3],
 }
 
@@ -99,9 +136,10 @@ impl Scene {
             point: self
                 .point
                 .iter()
-                .map(|a| PointLight {
+                .map(|(a, f)| PointLight {
                     point: phong::PointLight::new(light(a), [a[9], a[10], a[11]])
                         .expect("position"),
+                    falloff: f.falloff(),
                 })
                 .collect(),
         }
@@ -114,18 +152,23 @@ impl Scene {
             let v: Vec<String> = ls.iter().map(|l| bits(l)).collect();
             format!("[{}]", v.join(","))
         };
+        let points: Vec<String> = self
+            .point
+            .iter()
+            .map(|(l, f)| format!("{{\"args\":{},\"falloff\":{}}}", bits(l), f.json()))
+            .collect();
         format!(
-            "\"material\":{},\"directional\":{},\"point\":{},\"view\":{}",
+            "\"material\":{},\"directional\":{},\"point\":[{}],\"view\":{}",
             bits(&self.material),
             list(&self.directional),
-            list(&self.point),
+            points.join(","),
             bits(&self.view)
         )
     }
 }
 
 fn random_light(rng: &mut Rng, towards: Vec3<f32>) -> [f32; 12] {
-    let (a, d, s) = (rng.rgb(0.5), rng.rgb(2.0), rng.rgb(2.0));
+    let (a, d, s) = (colour(rng, 0.5), colour(rng, 2.0), colour(rng, 2.0));
     let t = towards.to_array();
     [
         a[0], a[1], a[2], d[0], d[1], d[2], s[0], s[1], s[2], t[0], t[1], t[2],
@@ -133,7 +176,7 @@ fn random_light(rng: &mut Rng, towards: Vec3<f32>) -> [f32; 12] {
 }
 
 fn random_scene(rng: &mut Rng, point_lights: bool) -> Scene {
-    let (a, d, s) = (rng.rgb(1.0), rng.rgb(1.0), rng.rgb(1.0));
+    let (a, d, s) = (colour(rng, 1.0), colour(rng, 1.0), colour(rng, 1.0));
     let alpha = match rng.below(4) {
         0 => rng.uniform(0.0, 10.0),
         1 => rng.uniform(0.0, 200.0),
@@ -145,17 +188,17 @@ fn random_scene(rng: &mut Rng, point_lights: bool) -> Scene {
         material: [a[0], a[1], a[2], d[0], d[1], d[2], s[0], s[1], s[2], alpha],
         directional: (0..dirs)
             .map(|_| {
-                let l = rng.unit();
+                let l = unit(rng);
                 random_light(rng, l)
             })
             .collect(),
         point: (0..points)
             .map(|_| {
-                let p = rng.unit() * rng.uniform(1.0, 5.0);
-                random_light(rng, p)
+                let p = unit(rng) * rng.uniform(1.0, 5.0);
+                (random_light(rng, p), random_falloff(rng))
             })
             .collect(),
-        view: (rng.unit() * rng.uniform(0.5, 3.0)).to_array(),
+        view: (unit(rng) * rng.uniform(0.5, 3.0)).to_array(),
     }
 }
 
@@ -173,20 +216,35 @@ fn setup_json(s: Setup) -> String {
     )
 }
 
+/// One `shadePixel` call with the colour the engine gives natively.
+fn pixel(s: Setup, scene: &Scene, n: Vec3<f32>, p: Option<Vec3<f32>>, extra: &str) -> String {
+    let c = s
+        .shade_pixel(&scene.material(), &scene.lights(), scene.v(), n, p)
+        .expect("shading");
+    pixel_json(setup_json(s), scene, n, p, c, extra)
+}
+
+fn pixel_json(
+    setup: String,
+    scene: &Scene,
+    n: Vec3<f32>,
+    p: Option<Vec3<f32>>,
+    c: Rgb<f32>,
+    extra: &str,
+) -> String {
+    let p = p.map_or("null".to_string(), |p| bits(&p.to_array()));
+    format!(
+        "{{{setup},{},\"normal\":{},\"position\":{p},\"expected\":{}{extra}}}",
+        scene.json(),
+        bits(&n.to_array()),
+        bits(&c.to_array())
+    )
+}
+
 fn pixels(rng: &mut Rng) -> Vec<String> {
     let mut out = Vec::new();
     let mut push = |s: Setup, scene: &Scene, n: Vec3<f32>, p: Option<Vec3<f32>>| {
-        let c = s
-            .shade_pixel(&scene.material(), &scene.lights(), scene.v(), n, p)
-            .expect("shading");
-        let p = p.map_or("null".to_string(), |p| bits(&p.to_array()));
-        out.push(format!(
-            "{{{},{},\"normal\":{},\"position\":{p},\"expected\":{}}}",
-            setup_json(s),
-            scene.json(),
-            bits(&n.to_array()),
-            bits(&c.to_array())
-        ));
+        out.push(pixel(s, scene, n, p, ""));
     };
     for s in setups() {
         // The unit configurations at every edge exponent, one white light along `l`.
@@ -211,15 +269,15 @@ fn pixels(rng: &mut Rng) -> Vec<String> {
         // Every edge vector as the normal and as the position, under random scenes.
         for n in edge::vectors::<f32>() {
             let scene = random_scene(rng, true);
-            push(s, &scene, n, Some(rng.unit()));
+            push(s, &scene, n, Some(unit(rng)));
             let scene = random_scene(rng, true);
-            push(s, &scene, rng.unit(), Some(n));
+            push(s, &scene, unit(rng), Some(n));
         }
         // Random scenes: up to two directional and two point lights.
         for _ in 0..150 {
             let scene = random_scene(rng, true);
-            let p = rng.unit() * rng.uniform(0.5, 1.5);
-            push(s, &scene, rng.unit(), Some(p));
+            let p = unit(rng) * rng.uniform(0.5, 1.5);
+            push(s, &scene, unit(rng), Some(p));
         }
     }
     out
@@ -237,9 +295,9 @@ fn buffers(rng: &mut Rng) -> Vec<String> {
             };
             // 700 pixels: more than two of the engine's 256-pixel chunks.
             let count = 700;
-            let normals: Vec<f32> = (0..count).flat_map(|_| rng.unit().to_array()).collect();
+            let normals: Vec<f32> = (0..count).flat_map(|_| unit(rng).to_array()).collect();
             let positions: Vec<f32> = (0..count)
-                .flat_map(|_| (rng.unit() * rng.uniform(0.5, 2.0)).to_array())
+                .flat_map(|_| (unit(rng) * rng.uniform(0.5, 2.0)).to_array())
                 .collect();
             let mut colours = vec![0.0; 3 * count];
             s.shade_buffer(
@@ -264,14 +322,172 @@ fn buffers(rng: &mut Rng) -> Vec<String> {
     out
 }
 
+/// The constructor arguments of a light (`La`, `Ld`, `Ls`, then `towards`).
+fn light_args(light: &Light<f32>, towards: Vec3<f32>) -> [f32; 12] {
+    let mut a = [0.0; 12];
+    for (k, c) in [light.ambient, light.diffuse, light.specular]
+        .into_iter()
+        .map(|i| i.rgb().to_array())
+        .chain([towards.to_array()])
+        .enumerate()
+    {
+        a[3 * k..3 * k + 3].copy_from_slice(&c);
+    }
+    a
+}
+
+/// `phong-support`'s hand-derived full-model cases as `shadePixel` calls: one directional
+/// light towards `l` (unit as given, so the light's normalisation keeps it), at every tier of
+/// the case's model; JavaScript must give the native bits. (At the default tier the engine's
+/// unit test `hand_derived_models_hold_through_the_engine` checks them against the derived
+/// values.)
+fn hand_cases() -> Vec<String> {
+    let mut out = Vec::new();
+    for c in hand::models::<f32>() {
+        let model = match c.model {
+            hand::Model::Phong => Model::Phong,
+            hand::Model::BlinnPhong => Model::BlinnPhong,
+            hand::Model::TwoSidedPhong => continue, // not offered in JavaScript
+        };
+        let m = &c.material;
+        let mut material = [0.0; 10];
+        for (k, r) in [m.ambient, m.diffuse, m.specular].into_iter().enumerate() {
+            material[3 * k..3 * k + 3].copy_from_slice(&r.rgb().to_array());
+        }
+        material[9] = m.exponent.get();
+        let scene = Scene {
+            material,
+            directional: vec![light_args(&c.light, c.l)],
+            point: vec![],
+            view: c.v.to_array(),
+        };
+        assert_eq!(scene.lights().directional[0].l(), c.l, "{}", c.name);
+        for &tier in Tier::ALL {
+            let s = Setup { model, tier };
+            let got = s
+                .shade_pixel(&scene.material(), &scene.lights(), scene.v(), c.n, None)
+                .expect("shading");
+            out.push(pixel_json(
+                setup_json(s),
+                &scene,
+                c.n,
+                None,
+                got,
+                &format!(",\"name\":{}", quoted(c.name)),
+            ));
+        }
+    }
+    out
+}
+
+/// Point lights of one falloff kind (one or two of them) at the default tier, against the
+/// crate's `Shader::shade_point` over its typed lights (`PointLight<f32, InverseSquare>`,
+/// `PointLight<f32, Gl<f32>>`), not through the engine.
+fn falloff_reference(rng: &mut Rng) -> Vec<String> {
+    fn sum<S: phong::Specular>(scene: &Scene, p: Vec3<f32>, n: Vec3<f32>) -> Rgb<f32> {
+        type M<S> = Shader<Clamped, S>;
+        let (m, v, lights) = (scene.material(), scene.v(), scene.lights());
+        let point = |l: &PointLight| l.point;
+        match lights.point[0].falloff {
+            Falloff::InverseSquare => {
+                let typed: Vec<_> = lights
+                    .point
+                    .iter()
+                    .map(|l| point(l).with_attenuation(InverseSquare))
+                    .collect();
+                M::<S>::shade_point(&m, &typed, v, p, n)
+            }
+            Falloff::Gl(_) => {
+                let typed: Vec<phong::PointLight<f32, Gl<f32>>> = lights
+                    .point
+                    .iter()
+                    .map(|l| match l.falloff {
+                        Falloff::Gl(g) => point(l).with_attenuation(g),
+                        _ => unreachable!("one kind per scene"),
+                    })
+                    .collect();
+                M::<S>::shade_point(&m, &typed, v, p, n)
+            }
+            Falloff::None => unreachable!("a falloff per scene"),
+        }
+    }
+    let mut out = Vec::new();
+    for k in 0..400 {
+        let mut scene = random_scene(rng, false);
+        scene.directional.clear();
+        let gl = k % 2 == 1;
+        scene.point = (0..1 + rng.below(2))
+            .map(|_| {
+                let at = unit(rng) * rng.uniform(0.5, 4.0);
+                let f = if gl {
+                    FalloffArg::Gl([
+                        rng.uniform(0.0, 1.5),
+                        rng.uniform(0.0, 0.5),
+                        rng.uniform(0.0, 0.3),
+                    ])
+                } else {
+                    FalloffArg::Name("inverse-square")
+                };
+                (random_light(rng, at), f)
+            })
+            .collect();
+        let (n, p) = (unit(rng), unit(rng) * rng.uniform(0.0, 1.0));
+        for (model, c) in [
+            (Model::Phong, sum::<Phong<Faithful>>(&scene, p, n)),
+            (Model::BlinnPhong, sum::<BlinnPhong<Faithful>>(&scene, p, n)),
+        ] {
+            let s = Setup {
+                model,
+                tier: Tier::Faithful,
+            };
+            out.push(pixel_json(setup_json(s), &scene, n, Some(p), c, ""));
+        }
+    }
+    out
+}
+
+/// `PointLight.falloffAt(d)` for each kind of falloff at every edge scalar (negative, NaN and
+/// infinite ones too: the factor is total), with the crate's `Attenuation::factor`.
+fn factors() -> Vec<String> {
+    use phong::Attenuation;
+    type Factor = fn(f32) -> f32;
+    let kinds: [(FalloffArg, Factor); 5] = [
+        (FalloffArg::Absent, |d| phong::NoFalloff.factor(d)),
+        (FalloffArg::Name("inverse-square"), |d| {
+            InverseSquare.factor(d)
+        }),
+        (FalloffArg::Gl([1.0, 0.09, 0.032]), |d| {
+            Gl::new(1.0, 0.09, 0.032).unwrap().factor(d)
+        }),
+        (FalloffArg::Gl([0.0, 0.0, 0.0]), |d| {
+            Gl::new(0.0, 0.0, 0.0).unwrap().factor(d)
+        }),
+        (FalloffArg::Gl([0.0, 2.0, 0.0]), |d| {
+            Gl::new(0.0, 2.0, 0.0).unwrap().factor(d)
+        }),
+    ];
+    let mut out = Vec::new();
+    for (f, factor) in kinds {
+        for d in edge::scalars::<f32>() {
+            out.push(format!(
+                "{{\"falloff\":{},\"distance\":{},\"expected\":{}}}",
+                f.json(),
+                d.to_bits(),
+                factor(d).to_bits()
+            ));
+        }
+    }
+    out
+}
+
 /// The default tier (`Faithful`) against `phong::phong` and `phong::blinn_phong` directly.
 fn reference(rng: &mut Rng) -> Vec<String> {
     let mut out = Vec::new();
     for _ in 0..300 {
         let mut scene = random_scene(rng, false);
-        let l = rng.unit();
+        let l = unit(rng);
         scene.directional = vec![random_light(rng, l)];
-        let (m, lights, v, n) = (scene.material(), scene.lights(), scene.v(), rng.unit());
+        let (m, lights, v, n) = (scene.material(), scene.lights(), scene.v(), unit(rng));
         let sun = lights.directional[0];
         for (model, f) in [
             (Model::Phong, phong::phong::<f32> as fn(_, _, _, _, _) -> _),
@@ -344,6 +560,9 @@ fn errors() -> Vec<String> {
                     .and_then(|l| phong::PointLight::new(l, args[3]))
                     .map(|_| ()),
             );
+        }
+        for k in [[s, 0.0, 0.0], [1.0, s, 0.0], [1.0, 0.5, s], [s, s, s]] {
+            push("Falloff", &[k], None, Gl::new(k[0], k[1], k[2]).map(|_| ()));
         }
         for place in [[s, 0.0, 0.0], [s, s, s], [0.0, 1.0, s]] {
             let args = [ok, ok, ok, place];
@@ -421,6 +640,7 @@ fn render(s: Setup, alpha: f32) -> Vec<u8> {
         directional: vec![],
         point: vec![PointLight {
             point: phong::PointLight::new(light, d.bulb).expect("bulb"),
+            falloff: Falloff::None,
         }],
     };
     let (w, h) = (2 * d.px, d.px);
@@ -479,11 +699,14 @@ fn main() -> std::io::Result<()> {
         .unwrap_or_else(|| "target/js-cases".into());
     let dir = Path::new(&dir);
     std::fs::create_dir_all(dir)?;
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15);
     let sections = [
         ("pixels", pixels(&mut rng)),
+        ("hand", hand_cases()),
         ("buffers", buffers(&mut rng)),
         ("reference", reference(&mut rng)),
+        ("falloffReference", falloff_reference(&mut rng)),
+        ("factors", factors()),
         ("errors", errors()),
     ];
     let mut json = String::from("{\n");
