@@ -1,6 +1,7 @@
 // Shading speed: the package's `Shader.shadeInto` over a buffer of sphere normals, at every
 // tier, against the same Blinn-Phong loop written in plain JavaScript (f64 arithmetic,
-// Math.pow: the exact tier's formula). One directional light, viewer on +z, α = 100.
+// Math.pow: the formula of the default tier, `faithful`). One directional light, viewer on +z,
+// α = 100 (the integer-N tiers ignore α and raise to N).
 // Runs in the browser (bench/index.html, driven by bench/browser.mjs) and under node
 // (bench/node.mjs). Each figure is the best of `rounds` rounds, the candidates interleaved
 // within each round.
@@ -39,7 +40,8 @@ export function runBench(phong, { px = 512, rounds = 30 } = {}) {
   const h = unit(l.map((x, k) => x + VIEW[k]));
   const candidates = phong.Shader.tiers().map((tier) => {
     const shader = new phong.Shader('blinn-phong', tier);
-    return { name: `wasm blinn-phong ${tier}`, run: () => shader.shadeInto(material, lights, VIEW, normals, null, out) };
+    const note = shader.usesExponent ? '' : ` (c^${tier.slice('integer-'.length)}, α not used)`;
+    return { tier, name: `wasm blinn-phong ${tier}${note}`, run: () => shader.shadeInto(material, lights, VIEW, normals, null, out) };
   });
   const jsOut = new Float32Array(normals.length);
   candidates.push({ name: 'plain JavaScript loop (f64, Math.pow)', run: () => shadeJs(normals, jsOut, l, h, ALPHA) });
@@ -51,15 +53,15 @@ export function runBench(phong, { px = 512, rounds = 30 } = {}) {
       best[k] = Math.min(best[k], performance.now() - t0);
     });
   }
-  // The JS loop computes in f64; its largest difference from the exact tier's f32 result.
-  candidates[0].run();
+  // The JS loop computes in f64; its largest difference from the default tier's f32 result.
+  candidates.find((c) => c.tier === 'faithful').run();
   let diff = 0;
   for (let i = 0; i < out.length; i++) diff = Math.max(diff, Math.abs(out[i] - jsOut[i]));
   const js = best[best.length - 1];
   return {
     pixels,
     rounds,
-    maxDiffJsVsExact: diff,
+    maxDiffJsVsFaithful: diff,
     rows: candidates.map((c, k) => ({ name: c.name, nsPerPixel: (best[k] * 1e6) / pixels, vsJs: js / best[k] })),
   };
 }
@@ -73,7 +75,7 @@ export function table(result) {
     '|---|---:|---:|',
     ...result.rows.map((r) => `| ${r.name} | ${r.nsPerPixel.toFixed(2)} | ${r.vsJs.toFixed(2)}× |`),
     '',
-    `largest difference, plain JS (f64) vs the exact tier (f32): ${result.maxDiffJsVsExact.toExponential(2)}`,
+    `largest difference, plain JS (f64) vs the faithful tier (f32): ${result.maxDiffJsVsFaithful.toExponential(2)}`,
   ];
   return lines.join('\n');
 }
