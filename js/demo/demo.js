@@ -20,6 +20,10 @@ $('tier').value = 'fast';
 
 function draw() {
   const settings = { model: $('model').value, tier: $('tier').value, exponent: Number($('exponent').value) };
+  // The integer-N tiers raise to their own N: the exponent controls do nothing there.
+  const shader = new phong.Shader(settings.model, settings.tier);
+  $('exponent').disabled = $('exponent-range').disabled = !shader.usesExponent;
+  shader.free();
   try {
     const t0 = performance.now();
     const { width, height, rgba } = render(phong, settings, sphere);

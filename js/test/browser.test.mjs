@@ -80,6 +80,8 @@ test('the demo page renders the native picture in chromium', { skip: !present &&
       assert.ok(max <= 1, `${r.file}: ${differ} channels differ, by up to ${max}`);
       const status = await page.$eval('#status', (e) => e.textContent);
       assert.match(status, new RegExp(`^${r.model}, ${r.tier}, α = ${r.exponent}: `));
+      // The exponent controls are off exactly for the tiers that ignore the exponent.
+      assert.equal(await page.$eval('#exponent', (e) => e.disabled), r.tier.startsWith('integer-'), r.tier);
     }
     console.log(`# ${renders.length} settings, largest pixel difference from the native render: ${worst}`);
 
