@@ -32,6 +32,7 @@
 
 use phong::precision::{Faithful, Pow};
 use phong::Exponent;
+use phong_support::ulps::f32_ulp_at;
 use std::thread;
 
 /// The exponents checked exhaustively (others with `--alpha A`, e.g. `--alpha 0.3`: every `α`
@@ -39,15 +40,6 @@ use std::thread;
 const ALPHAS: [f32; 14] = [
     1.0, 2.5, 5.0, 7.3, 10.0, 33.3, 100.0, 123.456, 1000.0, 2718.28, 1e4, 65_504.0, 3.3e5, 1e6,
 ];
-
-fn ulp_at(v: f64) -> f64 {
-    if v < f64::from(f32::MIN_POSITIVE) {
-        2f64.powi(-149)
-    } else {
-        let k = ((v.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-        2f64.powi(k - 23)
-    }
-}
 
 #[derive(Clone, Copy, Default)]
 struct Stats {
@@ -202,7 +194,7 @@ fn sweep(form: Form, alpha: f32, threads: u32) -> Stats {
                     let u = f32::from_bits(bits);
                     let got = eval(form, u, a);
                     let exact = reference(form, u, a64);
-                    let ulp = ulp_at(exact);
+                    let ulp = f32_ulp_at(exact);
                     let e = (f64::from(got) - exact).abs() / ulp;
                     s.checked += 1;
                     if e > s.max_ulps {

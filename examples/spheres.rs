@@ -5,9 +5,10 @@
 //!   ([`Finish::blinn_phong_exponent`]), which matches Phong's highlight;
 //! - `exponents.png`: Phong at the exponent series 10, 100, 1000, 10000 ([`Finish`] presets);
 //! - `two_sided.png`: clamped and two-sided Lambert with the light behind the sphere;
-//! - `tiers.png`: the precision tiers in [`TIERS`] in `f32` (top row) and each one's difference
-//!   from the `f64` exact reference (bottom row, log scale: black is an exact match, white a
-//!   difference of 0.1 or more, each step of 1/8 of the range a factor of 10).
+//! - `tiers.png`: every precision tier of [`registry`] in `f32` (top row) and each one's
+//!   difference from the `f64` exact reference at the exponent the tier raises to (bottom row,
+//!   log scale: black is an exact match, white a difference of 0.1 or more, each step of 1/8 of
+//!   the range a factor of 10).
 //!
 //! ```sh
 //! cargo run --release --example spheres              # into target/phong-out/, 256 px panels
@@ -20,30 +21,39 @@
 //! `[0, 1]` and written as 8-bit sRGB (the transfer function from the `palette` crate).
 
 use palette::{LinSrgb, Srgb};
-use phong::precision::{Faithful, Fast, NearMirror, SchlickPow, SphericalGaussian};
+use phong::registry::{self, TierVisitor};
 use phong::{
-    BlinnPhong, Clamped, Diffuse, DirectionalLight, Exact, Finish, Float, Light, Material,
-    NoDiffuse, NoSpecular, Phong, Pow, Reflectance, Rgb, Shader, Specular, TwoSided, Vec3,
+    BlinnPhong, Clamped, Diffuse, DirectionalLight, Exact, Exponent, Finish, Float, Light,
+    Material, NoDiffuse, NoSpecular, Phong, Pow, Reflectance, Rgb, Shader, Specular, TwoSided,
+    Vec3,
 };
+use phong_support::tiers::label;
 use std::error::Error;
 use std::fs::{self, File};
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// The precision tiers shown in `tiers.png`, each as its name and an `f32` evaluation of the
-/// full Phong model at that tier. Adding a tier is one line: `(T::NAME, shade_tier::<T, f32>)`.
-const TIERS: &[(&str, TierFn)] = &[
-    (Faithful::NAME, shade_tier::<Faithful, f32>),
-    (Exact::NAME, shade_tier::<Exact, f32>),
-    (Fast::NAME, shade_tier::<Fast, f32>),
-    ("near-mirror fast", shade_tier::<NearMirror<Fast>, f32>),
-    (
-        SphericalGaussian::NAME,
-        shade_tier::<SphericalGaussian, f32>,
-    ),
-    (SchlickPow::NAME, shade_tier::<SchlickPow, f32>),
-];
+/// One panel of `tiers.png`: a registered tier's name, its `f32` evaluation of the full Phong
+/// model and the exponent its `f64` reference is taken at ([`Pow::effective_exponent`]).
+struct TierPanel {
+    name: String,
+    eval: TierFn,
+    exponent: fn(f64) -> f64,
+}
+
+/// Every tier of [`registry`], in its order.
+struct TierPanels(Vec<TierPanel>);
+
+impl TierVisitor for TierPanels {
+    fn visit<P: Pow>(&mut self) {
+        self.0.push(TierPanel {
+            name: label::<P>().to_string(),
+            eval: shade_tier::<P, f32>,
+            exponent: P::effective_exponent,
+        });
+    }
+}
 
 /// One tier's `f32` evaluation at a unit normal.
 type TierFn = fn(&Scene<f32>, Vec3<f32>) -> Rgb<f32>;
@@ -234,7 +244,7 @@ fn shaded<D: Diffuse, S: Specular>(px: usize, scene: &Scene<f32>) -> Image {
     })
 }
 
-/// The full Phong model at tier `P` (an entry of [`TIERS`] in `f32`; the reference in `f64`).
+/// The full Phong model at tier `P` (a [`TierPanel`] in `f32`; the reference in `f64`).
 fn shade_tier<P: Pow, T: Float>(scene: &Scene<T>, n: Vec3<T>) -> Rgb<T> {
     type M<P> = Shader<Clamped, Phong<P>>;
     let inc = M::<P>::prepare(scene.sun.l(), scene.v);
@@ -257,14 +267,23 @@ fn log_grey(d: f64) -> [f64; 3] {
 fn tiers(px: usize, alpha: Finish) -> Result<(Image, Vec<String>), Box<dyn Error>> {
     let s32 = Scene::<f32>::new(alpha, FRONT_LIGHT)?;
     let s64 = Scene::<f64>::new(alpha, FRONT_LIGHT)?;
-    let reference = |n: Vec3<f32>| {
-        let n = Vec3::new(f64::from(n.x), f64::from(n.y), f64::from(n.z));
-        shade_tier::<Exact, f64>(&s64, n)
-    };
+    let mut panels = TierPanels(Vec::new());
+    registry::for_each_tier(&mut panels);
     let mut top = Vec::new();
     let mut bottom = Vec::new();
     let mut notes = Vec::new();
-    for &(name, eval) in TIERS {
+    for TierPanel {
+        name,
+        eval,
+        exponent,
+    } in panels.0
+    {
+        let power = exponent(s64.material.exponent.get());
+        let s64 = s64.with_exponent(Exponent::new(power)?);
+        let reference = |n: Vec3<f32>| {
+            let n = Vec3::new(f64::from(n.x), f64::from(n.y), f64::from(n.z));
+            shade_tier::<Exact, f64>(&s64, n)
+        };
         top.push(sphere(px, |n| rgb_f64(eval(&s32, n))));
         let mut max_diff = 0.0f64;
         bottom.push(sphere(px, |n| {

@@ -4,8 +4,14 @@
 //! cargo run --release --example tradeoff
 //! ```
 //!
+//! Rows: every tier of `phong::registry` (named by type; the near-mirror tiers in their
+//! `(1 − x)^α` form, the default tier also as one non-inlined call per evaluation), then
+//! `f32::powf`, `libm::powf` and micromath's `powf`.
+//!
 //! Errors: every 257th `f32` in `[0, 1]` and every `f32` in `[1 − 2⁻¹⁰, 1]`, for
-//! α ∈ {1, 10, 100, 1000, 10⁴}, against `f64` (the integer tier at `N = α`). The maximum
+//! α ∈ {1, 10, 100, 1000, 10⁴}, against `f64` at the tier's effective exponent
+//! (`Pow::effective_exponent`: `Integer<N>` raises to its own `N` whatever `α`, so its row is
+//! `c^N`, timed as such). The maximum
 //! relative error is taken where the exact `c^α ≥ 2⁻³²` (the fast tier's flush threshold; below
 //! it every candidate's absolute error is under `2⁻³²`), the maximum absolute error everywhere.
 //!
@@ -21,10 +27,11 @@ mod common;
 
 use common::*;
 use micromath::F32Ext;
-use phong::precision::{
-    Exact, Faithful, Fast, Integer, NearMirror, Pow, SchlickPow, SphericalGaussian,
-};
+use phong::precision::Pow;
+use phong::registry::{self, TierVisitor};
 use phong::{Exponent, Rgb, Vec3};
+use phong_support::tiers::{is_default, label};
+use phong_support::ulps::f32_ulp_at;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -42,11 +49,12 @@ fn bases() -> Vec<f32> {
 }
 
 /// One candidate for the error sweep: `c^α` (or, for the near-mirror form, `(1 − x)^α` with
-/// `x = 1 − c` rounded to `f32`, against its own exact reference).
+/// `x = 1 − c` rounded to `f32`, against its own exact reference), and the exponent its
+/// reference is taken at for the table's `α` (`Pow::effective_exponent`: `N` for `Integer<N>`).
 #[derive(Clone, Copy)]
 enum Eval {
-    Plain(fn(f32, f32) -> f32),
-    OneMinus(fn(f32, f32) -> f32),
+    Plain(Scalar, fn(f64) -> f64),
+    OneMinus(Scalar, fn(f64) -> f64),
 }
 
 fn tier_fn<P: Pow>(c: f32, a: f32) -> f32 {
@@ -55,15 +63,8 @@ fn tier_fn<P: Pow>(c: f32, a: f32) -> f32 {
 fn one_minus_fn<P: Pow>(x: f32, a: f32) -> f32 {
     P::pow_one_minus(x, Exponent::new(a).unwrap())
 }
-fn integer_fn(c: f32, a: f32) -> f32 {
-    let e = Exponent::new(a).unwrap();
-    match a as u32 {
-        1 => Integer::<1>::pow(c, e),
-        10 => Integer::<10>::pow(c, e),
-        100 => Integer::<100>::pow(c, e),
-        1000 => Integer::<1000>::pow(c, e),
-        _ => Integer::<10000>::pow(c, e),
-    }
+fn same(a: f64) -> f64 {
+    a
 }
 fn std_fn(c: f32, a: f32) -> f32 {
     c.powf(a)
@@ -75,29 +76,20 @@ fn micromath_fn(c: f32, a: f32) -> f32 {
     F32Ext::powf(c, a)
 }
 
-/// Spacing of `f32` at the real value `v ≥ 0`.
-fn ulp_at(v: f64) -> f64 {
-    if v < f64::from(f32::MIN_POSITIVE) {
-        2f64.powi(-149)
-    } else {
-        let k = ((v.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-        2f64.powi(k - 23)
-    }
-}
-
 /// (max abs error, max rel error and max error in ulps of `f32` at the exact value, both
 /// where the exact value is at least 2^-32).
 fn errors(eval: Eval, bases: &[f32]) -> (f64, f64, f64) {
     let (mut abs, mut rel, mut ulps) = (0.0f64, 0.0f64, 0.0f64);
     for &a in &ALPHAS {
-        let a64 = f64::from(a);
         for &c in bases {
             let (got, exact) = match eval {
-                Eval::Plain(f) => {
+                Eval::Plain(f, power) => {
+                    let a64 = power(f64::from(a));
                     let e = if c > 0.0 { f64::from(c).powf(a64) } else { 0.0 };
                     (f(c, a), e)
                 }
-                Eval::OneMinus(f) => {
+                Eval::OneMinus(f, power) => {
+                    let a64 = power(f64::from(a));
                     let x = (1.0 - f64::from(c)) as f32;
                     let e = if x < 1.0 {
                         (a64 * (-f64::from(x)).ln_1p()).exp()
@@ -115,7 +107,7 @@ fn errors(eval: Eval, bases: &[f32]) -> (f64, f64, f64) {
             };
             abs = abs.max(err);
             if exact >= REL_FROM {
-                ulps = ulps.max(err / ulp_at(exact));
+                ulps = ulps.max(err / f32_ulp_at(exact));
                 rel = rel.max(err / exact);
             }
         }
@@ -123,20 +115,72 @@ fn errors(eval: Eval, bases: &[f32]) -> (f64, f64, f64) {
     (abs, rel, ulps)
 }
 
-/// One call at a time (not inlined, so not vectorised): the scalar cost of the faithful tier.
+/// One call at a time (not inlined, so not vectorised): the scalar cost of a tier.
 #[inline(never)]
-fn faithful_call(c: f32, a: Exponent<f32>) -> f32 {
-    Faithful::pow(c, a)
+fn scalar_call<P: Pow>(c: f32, a: Exponent<f32>) -> f32 {
+    P::pow(c, a)
 }
 
 #[inline(never)]
-fn faithful_scalar(c: &[f32], a: Exponent<f32>, out: &mut [f32]) {
+fn scalar<P: Pow>(c: &[f32], a: Exponent<f32>, out: &mut [f32]) {
     for (o, &c) in out.iter_mut().zip(c) {
-        *o = faithful_call(c, a);
+        *o = scalar_call::<P>(c, a);
     }
 }
 
 type Kernel = Box<dyn Fn(&[f32], &mut [f32])>;
+type Shade = fn(&Scene, &[Vec3<f32>], &mut [Rgb<f32>]);
+type Scalar = fn(f32, f32) -> f32;
+
+/// The table's rows for every registered tier, in the registry's order: the near-mirror tiers
+/// in their `(1 − x)^α` form on `x = 1 − c`, the default tier also as scalar calls.
+struct TierRows {
+    a: Exponent<f32>,
+    x: std::rc::Rc<Vec<f32>>,
+    rows: Vec<(String, Eval, Kernel)>,
+}
+
+impl TierVisitor for TierRows {
+    fn visit<P: Pow>(&mut self) {
+        let (a, name) = (self.a, label::<P>());
+        let power = P::effective_exponent;
+        if P::NEAR_MIRROR {
+            let x = self.x.clone();
+            self.rows.push((
+                format!("{name} ((1-x)^a)"),
+                Eval::OneMinus(one_minus_fn::<P>, power),
+                Box::new(move |_, o| one_minus::<P>(&x, a, o)),
+            ));
+            return;
+        }
+        let default = if is_default::<P>() { " (default)" } else { "" };
+        self.rows.push((
+            format!("{name}{default}"),
+            Eval::Plain(tier_fn::<P>, power),
+            Box::new(move |c, o| tier::<P>(c, a, o)),
+        ));
+        if is_default::<P>() {
+            self.rows.push((
+                format!("{name}, scalar calls (not inlined)"),
+                Eval::Plain(tier_fn::<P>, power),
+                Box::new(move |c, o| scalar::<P>(c, a, o)),
+            ));
+        }
+    }
+}
+
+/// Whole-buffer Blinn-Phong for every registered tier.
+struct BufferLoops(Vec<(String, Shade)>);
+
+impl TierVisitor for BufferLoops {
+    fn visit<P: Pow>(&mut self) {
+        let default = if is_default::<P>() { " (default)" } else { "" };
+        self.0.push((
+            format!("BlinnPhong<{}>{default}", label::<P>()),
+            shade_crate::<P>,
+        ));
+    }
+}
 
 fn main() {
     let bases = bases();
@@ -144,77 +188,38 @@ fn main() {
     let a = Exponent::new(alpha).unwrap();
     let cos = cosines(alpha);
     let x: Vec<f32> = cos.iter().map(|&c| 1.0 - c).collect();
-    let x2 = x.clone();
 
     // (name, error evaluation, timed kernel at α = 100)
-    let x3 = x.clone();
-    let rows: Vec<(&str, Eval, Kernel)> = vec![
-        (
-            "Faithful (default)",
-            Eval::Plain(tier_fn::<Faithful>),
-            Box::new(move |c, o| tier::<Faithful>(c, a, o)),
-        ),
-        (
-            "Faithful, scalar calls (not inlined)",
-            Eval::Plain(tier_fn::<Faithful>),
-            Box::new(move |c, o| faithful_scalar(c, a, o)),
-        ),
-        (
-            "NearMirror<Faithful> ((1-x)^a)",
-            Eval::OneMinus(one_minus_fn::<Faithful>),
-            Box::new(move |_, o| one_minus::<Faithful>(&x3, a, o)),
-        ),
-        (
-            "Exact (libm pow)",
-            Eval::Plain(tier_fn::<Exact>),
-            Box::new(move |c, o| tier::<Exact>(c, a, o)),
-        ),
-        (
-            "Fast",
-            Eval::Plain(tier_fn::<Fast>),
-            Box::new(move |c, o| tier::<Fast>(c, a, o)),
-        ),
-        (
-            "NearMirror<Fast> ((1-x)^a)",
-            Eval::OneMinus(one_minus_fn::<Fast>),
-            Box::new(move |_, o| one_minus::<Fast>(&x, a, o)),
-        ),
-        (
-            "NearMirror<Exact> (exp(a ln_1p(-x)))",
-            Eval::OneMinus(one_minus_fn::<Exact>),
-            Box::new(move |_, o| one_minus::<Exact>(&x2, a, o)),
-        ),
-        (
-            "Integer<N> (N = a)",
-            Eval::Plain(integer_fn),
-            Box::new(move |c, o| tier::<Integer<100>>(c, a, o)),
-        ),
-        (
-            "SphericalGaussian",
-            Eval::Plain(tier_fn::<SphericalGaussian>),
-            Box::new(move |c, o| tier::<SphericalGaussian>(c, a, o)),
-        ),
-        (
-            "Schlick",
-            Eval::Plain(tier_fn::<SchlickPow>),
-            Box::new(move |c, o| tier::<SchlickPow>(c, a, o)),
-        ),
+    let mut tiers = TierRows {
+        a,
+        x: std::rc::Rc::new(x),
+        rows: Vec::new(),
+    };
+    registry::for_each_tier(&mut tiers);
+    let mut rows = tiers.rows;
+    let others: [(&str, Scalar, Kernel); 3] = [
         (
             "f32::powf (std)",
-            Eval::Plain(std_fn),
+            std_fn,
             Box::new(move |c, o| std_powf(c, alpha, o)),
         ),
         (
             "libm::powf",
-            Eval::Plain(libm_fn),
+            libm_fn,
             Box::new(move |c, o| libm_powf(c, alpha, o)),
         ),
         (
             "micromath F32Ext::powf",
-            Eval::Plain(micromath_fn),
+            micromath_fn,
             Box::new(move |c, o| micromath_powf(c, alpha, o)),
         ),
     ];
+    let first_other = rows.len();
+    rows.extend(
+        others
+            .into_iter()
+            .map(|(name, f, k)| (name.to_string(), Eval::Plain(f, same), k)),
+    );
 
     // Timings first (interleaved, best of ROUNDS), then the error sweeps.
     const ROUNDS: usize = 400;
@@ -229,8 +234,7 @@ fn main() {
             best[i] = best[i].min(t.elapsed().as_secs_f64() * 1e9 / LEN as f64);
         }
     }
-    let ns = |name: &str| best[rows.iter().position(|r| r.0 == name).unwrap()];
-    let (libm_ns, std_ns) = (ns("libm::powf"), ns("f32::powf (std)"));
+    let (std_ns, libm_ns) = (best[first_other], best[first_other + 1]);
 
     println!("pow: c^a for c in [0, 1], f32; errors over a in {{1, 10, 100, 1000, 1e4}}, timing at a = 100");
     println!("(max rel error and ulps where the exact value >= 2^-32; best of {ROUNDS} interleaved rounds)");
@@ -254,22 +258,9 @@ fn main() {
     let mut rgb = vec![Rgb::<f32>::BLACK; SIDE * SIDE];
     let mut gout = vec![glam::Vec3::ZERO; SIDE * SIDE];
     let s = scene();
-    type Shade = fn(&Scene, &[Vec3<f32>], &mut [Rgb<f32>]);
-    let loops: [(&str, Shade); 7] = [
-        ("BlinnPhong<Faithful> (default)", shade_crate::<Faithful>),
-        ("BlinnPhong<Exact>", shade_crate::<Exact>),
-        ("BlinnPhong<Fast>", shade_crate::<Fast>),
-        (
-            "BlinnPhong<NearMirror<Fast>>",
-            shade_crate::<NearMirror<Fast>>,
-        ),
-        ("BlinnPhong<Integer<100>>", shade_crate::<Integer<100>>),
-        (
-            "BlinnPhong<SphericalGaussian>",
-            shade_crate::<SphericalGaussian>,
-        ),
-        ("BlinnPhong<SchlickPow>", shade_crate::<SchlickPow>),
-    ];
+    let mut loops = BufferLoops(Vec::new());
+    registry::for_each_tier(&mut loops);
+    let loops = loops.0;
     // The batch API at the default tier, struct of arrays.
     let (m, dl) = soa_scene(&s);
     let nx: Vec<f32> = raw.iter().map(|a| a[0]).collect();
@@ -315,7 +306,7 @@ fn main() {
     println!();
     println!("| loop | ns/pixel | vs copy roof | vs glam + f32::powf |");
     println!("|---|---|---|---|");
-    let names = loops.iter().map(|l| l.0).chain([
+    let names = loops.iter().map(|l| l.0.as_str()).chain([
         "glam Vec3 + f32::powf",
         "copy of the buffer (roof)",
         "Shader<Clamped, BlinnPhong> (default) shade_directional_soa",

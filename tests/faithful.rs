@@ -5,19 +5,10 @@
 
 use phong::precision::{Exact, Faithful, Pow};
 use phong::Exponent;
+use phong_support::ulps::f32_ulp_at;
 
 fn ex(a: f32) -> Exponent<f32> {
     Exponent::new(a).unwrap()
-}
-
-/// Spacing of `f32` at the real value `v ≥ 0`.
-fn ulp_at(v: f64) -> f64 {
-    if v < f64::from(f32::MIN_POSITIVE) {
-        2f64.powi(-149)
-    } else {
-        let k = ((v.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-        2f64.powi(k - 23)
-    }
 }
 
 const ALPHAS: [f32; 14] = [
@@ -53,7 +44,7 @@ fn pow_within_bound_on_a_sample() {
             let c = f32::from_bits(bits);
             let exact = f64::from(c).powf(f64::from(a));
             let got = f64::from(Faithful::pow(c, ex(a)));
-            let e = (got - exact).abs() / ulp_at(exact);
+            let e = (got - exact).abs() / f32_ulp_at(exact);
             assert!(e <= Faithful::MAX_ULPS_F32, "c = {c:e}, a = {a}: {e} ulps");
             worst = worst.max(e);
         }
@@ -73,7 +64,7 @@ fn pow_one_minus_within_bound_on_a_sample() {
             let x = f32::from_bits(bits);
             let exact = (f64::from(a) * (-f64::from(x)).ln_1p()).exp();
             let got = f64::from(Faithful::pow_one_minus(x, ex(a)));
-            let e = (got - exact).abs() / ulp_at(exact);
+            let e = (got - exact).abs() / f32_ulp_at(exact);
             assert!(e <= Faithful::MAX_ULPS_F32, "x = {x:e}, a = {a}: {e} ulps");
         }
     }

@@ -289,11 +289,7 @@ fn within_bound<P: Pow>() {
     for a in ALPHAS {
         let a32 = a as f32;
         let alpha = Exponent::new(a32).unwrap();
-        let power = if P::FACTS.uses_exponent {
-            f64::from(a32)
-        } else {
-            f64::from(registry::INTEGER_N)
-        };
+        let power = P::effective_exponent(f64::from(a32));
         let bound = P::bound::<f32>(f64::from(a32));
         for &b in &bases {
             let exact = if b > 0.0 {

@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use micromath::F32Ext;
-use phong::precision::{Integer, Pow};
+use phong::precision::Pow;
 use phong::{halfway, lambert, BlinnPhong, Exponent, Rgb, Vec3};
 
 pub const LEN: usize = 4096;
@@ -47,16 +47,6 @@ pub fn libm_powf(c: &[f32], alpha: f32, out: &mut [f32]) {
 pub fn micromath_powf(c: &[f32], alpha: f32, out: &mut [f32]) {
     for (o, &c) in out.iter_mut().zip(c) {
         *o = F32Ext::powf(c, alpha);
-    }
-}
-
-pub fn integer_for(alpha: f32) -> fn(&[f32], Exponent<f32>, &mut [f32]) {
-    match alpha as u32 {
-        1 => tier::<Integer<1>>,
-        10 => tier::<Integer<10>>,
-        100 => tier::<Integer<100>>,
-        1000 => tier::<Integer<1000>>,
-        _ => tier::<Integer<10000>>,
     }
 }
 

@@ -83,6 +83,21 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
         }
     }
 
+    /// The exponent the tier raises to when the material's is `alpha`: `alpha` itself, except
+    /// for a tier whose exponent is fixed by its type ([`Integer<N>`]: `N`, whatever `alpha`;
+    /// [`Facts::uses_exponent`] is `false` exactly for such tiers). A reference `c^α` to compare
+    /// the tier against is taken at this exponent.
+    ///
+    /// ```
+    /// use phong::precision::{Fast, Integer, Pow};
+    /// assert_eq!(Fast::effective_exponent(100.0), 100.0);
+    /// assert_eq!(Integer::<8>::effective_exponent(100.0), 8.0);
+    /// ```
+    #[must_use]
+    fn effective_exponent(alpha: f64) -> f64 {
+        alpha
+    }
+
     /// `c^α` for `c ∈ [0, 1]`.
     fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T;
 
@@ -316,6 +331,11 @@ impl<const N: u32> Pow for Integer<N> {
         mirror_limit: MirrorLimit::Reached,
         uses_exponent: false,
     };
+
+    /// `N`: the material's exponent is ignored.
+    fn effective_exponent(_alpha: f64) -> f64 {
+        f64::from(N)
+    }
 
     #[inline]
     fn pow<T: Float>(c: T, _alpha: Exponent<T>) -> T {
@@ -586,6 +606,10 @@ impl<P: Pow> Pow for NearMirror<P> {
 
     fn bound<T: Float>(alpha: f64) -> Bound {
         P::bound::<T>(alpha)
+    }
+
+    fn effective_exponent(alpha: f64) -> f64 {
+        P::effective_exponent(alpha)
     }
 
     #[inline]

@@ -173,6 +173,8 @@ pub struct Tier {
     pub pow_one_minus_f32: fn(f32, Exponent<f32>) -> f32,
     /// [`Pow::pow_one_minus`] for `f64`.
     pub pow_one_minus_f64: fn(f64, Exponent<f64>) -> f64,
+    /// [`Pow::effective_exponent`].
+    pub effective_exponent: fn(f64) -> f64,
     /// [`Pow::bound`] for `f32`.
     pub bound_f32: fn(f64) -> crate::precision::Bound,
     /// [`Pow::bound`] for `f64`.
@@ -192,6 +194,7 @@ impl Tier {
             pow_f64: P::pow::<f64>,
             pow_one_minus_f32: P::pow_one_minus::<f32>,
             pow_one_minus_f64: P::pow_one_minus::<f64>,
+            effective_exponent: P::effective_exponent,
             bound_f32: P::bound::<f32>,
             bound_f64: P::bound::<f64>,
         }
@@ -344,6 +347,19 @@ mod tests {
         let mut n = Names(0);
         for_each_tier(&mut n);
         assert_eq!(n.0, TIERS.len());
+    }
+
+    #[test]
+    fn a_tier_ignores_the_exponent_exactly_when_its_facts_say_so() {
+        for t in TIERS {
+            for alpha in [0.0, 0.5, 3.0, 100.0, 1e6] {
+                let same = (t.effective_exponent)(alpha) == alpha;
+                assert!(same || !t.facts.uses_exponent, "{}", (t.type_name)());
+            }
+            let ignores =
+                [0.5, 3.0].map(t.effective_exponent) == [3.0, 0.5].map(t.effective_exponent);
+            assert_eq!(ignores, !t.facts.uses_exponent, "{}", (t.type_name)());
+        }
     }
 
     #[test]
