@@ -12,7 +12,9 @@ error, then the coefficients, lowest degree first:
     python3 tools/fit.py exp64 10   # Q64 (f64 exponential)
 
     python3 tools/fit.py --check        # the f32 modes, compared with the constants in the
-                                        # source; exits 1 on any difference (CI runs it)
+                                        # source, and every constant's bit pattern beside it
+                                        # (fast.rs, faithful.rs); exits 1 on any difference
+                                        # (CI runs it)
     python3 tools/fit.py --check --all  # the f64 modes as well
 
 The --check fits run in parallel, one process each. On the project's 2-core VM one f32 fit
@@ -73,10 +75,27 @@ def source_constants():
         out[m.group(1)] = [float(x.replace('_', '')) for x in nums]
     return out
 
+def bit_patterns():
+    """(value, hex) for every constant written `value, // 0x...` in the math backend's kernels."""
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'src', 'math')
+    for name in ('fast.rs', 'faithful.rs'):
+        src = open(os.path.join(here, name)).read()
+        for m in re.finditer(r'^\s*(?:const \w+: f64 = )?([-+]?\d[\d_]*\.\d*(?:e[-+]?\d+)?)[,;]?\s+// 0x([0-9a-f]+)$', src, re.M):
+            yield name, float(m.group(1).replace('_', '')), m.group(2)
+
 if sys.argv[1] == '--check':
     import subprocess
     consts = source_constants()
     bad = 0
+    # Each constant's bit pattern beside it is the value's (f32 for 8 hex digits, else f64).
+    n = 0
+    for name, v, h in bit_patterns():
+        bits = struct.unpack('<I', struct.pack('<f', v))[0] if len(h) == 8 else struct.unpack('<Q', struct.pack('<d', v))[0]
+        n += 1
+        if bits != int(h, 16):
+            bad += 1
+            print(f'{name}: {v!r} has bits {bits:#x}, the comment says 0x{h}')
+    print(f'bit patterns beside the constants: {n} checked')
     todo = [c for c in CHECKS if '--all' in sys.argv or c[0].endswith('32') or c[0] == 'log32s']
     procs = [subprocess.Popen([sys.executable, os.path.abspath(__file__), m, str(d)],
                               stdout=subprocess.PIPE, text=True) for m, d, _ in todo]

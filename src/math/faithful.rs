@@ -27,11 +27,8 @@
 //! No branches (value selects only), no tables, no FMA: the same bits on every target, and
 //! slice loops vectorise with SSE2 (two `f64` lanes per register).
 
-const SQRT_HALF_BITS64: u64 = 0x3fe6_a09e_667f_3bcd;
-/// `1.5·2^52`: adding and subtracting it rounds an `f64` of magnitude `< 2^51` to an integer.
-const MAGIC64: f64 = 6_755_399_441_055_744.0;
-/// `2^52`.
-const TWO52: f64 = 4_503_599_627_370_496.0;
+use super::fast::{decompose_f64 as decompose, MAGIC64};
+
 /// `y = α·log2 c` is clamped to at least `−Y_MIN`: `2^−160` still rounds to `+0` in `f32`
 /// (below half the smallest subnormal, `2^−150`), and `2^n` stays a normal `f64`.
 const Y_MIN: f64 = 160.0;
@@ -60,18 +57,6 @@ const Q64: [f64; 7] = [
     0.00015466781695069843, // 0x3f2445ca6e5c2bf4
     1.5196132081697076e-05, // 0x3eefde5c7d793524
 ];
-
-/// `(e, t)` with `x = 2^e·(1 + t)`, `1 + t ∈ [√½, √2)`, for a positive normal `x`, by integer
-/// operations and the `2^52` trick only (no integer-to-float instruction).
-#[inline(always)]
-fn decompose(x: f64) -> (f64, f64) {
-    let ix = x
-        .to_bits()
-        .wrapping_add(0x3FF0_0000_0000_0000 - SQRT_HALF_BITS64);
-    let e = f64::from_bits((ix >> 52) | 0x4330_0000_0000_0000) - (TWO52 + 1023.0);
-    let t = f64::from_bits((ix & 0x000F_FFFF_FFFF_FFFF) + SQRT_HALF_BITS64) - 1.0; // exact
-    (e, t)
-}
 
 /// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]` (Estrin in `z = s²`).
 #[inline(always)]

@@ -17,23 +17,46 @@
 //! Flush rule: where `α·log2 b < −FLUSH_Y` the result is exactly `+0` (no subnormal is ever
 //! produced, none is ever multiplied).
 
-/// `2^y` is flushed to `+0` for `y < −FLUSH_Y_F32` (results below `2^−32 ≈ 2.3e−10`).
-pub(crate) const FLUSH_Y_F32: f32 = 32.0;
-/// `2^y` is flushed to `+0` for `y < −FLUSH_Y_F64` (results below `2^−1022`, the smallest
-/// normal `f64`).
-pub(crate) const FLUSH_Y_F64: f64 = 1022.0;
-/// The `f32` flush threshold as a result, `2^−FLUSH_Y_F32`: the one definition behind
-/// `Float::FAST_FLUSH_BELOW` and `Fast::FLUSH_BELOW_F32` (a test ties them).
-pub(crate) const FLUSH_BELOW_F32: f32 = 1.0 / 4_294_967_296.0;
-/// The `f64` flush threshold as a result, `2^−FLUSH_Y_F64`.
-pub(crate) const FLUSH_BELOW_F64: f64 = f64::MIN_POSITIVE;
+// The f32 and f64 kernels below are written the same way, section by section and line by
+// line: constants, `decompose`, `log2_parts`, `log2_unit`, `exp2_frac`, `exp2_core`,
+// `exp2_nonpos`, `pow01`, `pow_one_minus`. Where they differ, a comment says why (the f64
+// logarithm's leading coefficient is split off; the f64 exponent is converted by the `2^52`
+// trick because SSE2 has no `i64 → f64` conversion; f32 has a second, higher-degree `2^f` for
+// the near-mirror form).
 
-const SQRT_HALF_BITS: u32 = 0x3f35_04f3;
+use super::Float;
+
+/// `Σ c[k]·x^k` by Horner's rule (`N − 1` multiplications and additions, each rounded).
+#[inline(always)]
+fn horner<T: Float, const N: usize>(c: &[T; N], x: T) -> T {
+    let mut acc = c[N - 1];
+    let mut i = N - 1;
+    while i > 0 {
+        i -= 1;
+        acc = acc * x + c[i];
+    }
+    acc
+}
+
+// ------------------------------------------------------------------------------------ f32 --
+
+/// `2^y` is flushed to `+0` for `y < −FLUSH_Y_F32`: results below `2^−32 ≈ 2.3e−10`.
+pub(crate) const FLUSH_Y_F32: f32 = FLUSH_EXPONENT_F32 as f32;
+/// The `f32` flush threshold as a result, `2^−FLUSH_Y_F32`: the one definition behind
+/// `Float::FAST_FLUSH_BELOW` and `Fast::FLUSH_BELOW_F32` (tests tie them to it and to the docs).
+pub(crate) const FLUSH_BELOW_F32: f32 = 1.0 / (1u64 << FLUSH_EXPONENT_F32) as f32;
+/// The one `f32` flush exponent: 32.
+const FLUSH_EXPONENT_F32: u32 = 32;
+
+/// The bits of `√½` rounded to `f32`.
+const SQRT_HALF_BITS32: u32 = 0x3f35_04f3;
 /// `1.5·2^23`: adding and subtracting it rounds an `f32` of magnitude `< 2^22` to an integer.
 const MAGIC32: f32 = 12_582_912.0;
+/// `2^23`: every positive `f32` up to 1 times this is normal (and the product exact).
+const TWO23: f32 = 8_388_608.0;
 
-/// `log2(1 + t) = s·L(s²)`, `s = t/(2 + t)`, `s² ≤ (3 − 2√2)²`; approximation error 1.3e−8
-/// relative.
+/// `log2(1 + t) = s·L(s²)`, `s = t/(2 + t)`, `s² ≤ (3 − 2√2)²`: `L(z) = Σ L32[k]·z^k`;
+/// approximation error 1.3e−8 relative (`python3 tools/fit.py log32s 3`). Bit patterns beside.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const L32: [f32; 4] = [
     2.885390043258667,   // 0x4038aa3b
@@ -41,8 +64,19 @@ const L32: [f32; 4] = [
     0.5767142176628113,  // 0x3f13a38b
     0.43173983693122864, // 0x3edd0d01
 ];
-/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 1.1e−7 relative. Used by the
-/// near-mirror form `(1 − x)^α`, which is chosen for accuracy at the peak.
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`: `Q(f) = Σ Q32[k]·f^k`; approximation error 2.8e−6
+/// relative (`python3 tools/fit.py exp32 4`; one degree less than [`Q32_HI`]: about 10 %
+/// faster, within `Fast`'s bound). Bit patterns beside.
+#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
+const Q32: [f32; 4] = [
+    0.6931241750717163,   // 0x3f317096
+    0.24024099111557007,  // 0x3e7601bc
+    0.05590658262372017,  // 0x3d64fe4d
+    0.009582838043570518, // 0x3c1d0156
+];
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`, one degree more; approximation error 1.1e−7
+/// relative (`python3 tools/fit.py exp32 5`). Used by the near-mirror form `(1 − x)^α`, which
+/// is chosen for accuracy at the peak. Bit patterns beside.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const Q32_HI: [f32; 5] = [
     0.6931470036506653,    // 0x3f317215
@@ -51,50 +85,63 @@ const Q32_HI: [f32; 5] = [
     0.009671534411609173,  // 0x3c1e755b
     0.0013264692388474941, // 0x3aaddcec
 ];
-/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 2.8e−6 relative (one degree less
-/// than [`Q32_HI`]: about 10 % faster, within `Fast`'s bound).
-#[allow(clippy::excessive_precision, clippy::unreadable_literal)]
-const Q32: [f32; 4] = [
-    0.6931241750717163,   // 0x3f317096
-    0.24024099111557007,  // 0x3e7601bc
-    0.05590658262372017,  // 0x3d64fe4d
-    0.009582838043570518, // 0x3c1d0156
-];
 
-/// `log2 x` for `x ∈ (0, 1]`, normal or subnormal.
+/// `(e, t)` with `x = 2^e·(1 + t)`, `1 + t ∈ [√½, √2)`, for a positive normal `x`. (`x = 0`
+/// gives finite values, which the callers mask.)
 #[inline(always)]
-fn log2_unit_f32(x: f32) -> f32 {
-    // `x·2^23` is normal and exact for every positive `x ≤ 1` (the smallest subnormal is
-    // `2^−149`), so one multiply replaces a subnormal test; the exponent is corrected below.
-    let ix = (x * 8_388_608.0)
-        .to_bits()
-        .wrapping_add(0x3F80_0000 - SQRT_HALF_BITS);
-    let e = ((ix >> 23) as i32 - (127 + 23)) as f32;
-    let t = f32::from_bits((ix & 0x007F_FFFF) + SQRT_HALF_BITS) - 1.0; // Sterbenz: exact
-    log2_parts_f32(e, t)
+fn decompose_f32(x: f32) -> (f32, f32) {
+    let ix = x.to_bits().wrapping_add(0x3F80_0000 - SQRT_HALF_BITS32);
+    let e = ((ix >> 23) as i32 - 127) as f32; // SSE2 converts i32 → f32 directly
+    let t = f32::from_bits((ix & 0x007F_FFFF) + SQRT_HALF_BITS32) - 1.0; // Sterbenz: exact
+    (e, t)
 }
 
-/// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]`.
+/// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]` (Horner in `z = s²`).
 #[inline(always)]
 fn log2_parts_f32(e: f32, t: f32) -> f32 {
     let s = t / (2.0 + t);
     let z = s * s;
-    let p = L32[0] + z * (L32[1] + z * (L32[2] + z * L32[3]));
-    e + s * p
+    e + s * horner(&L32, z)
 }
 
-/// `2^y` for `y ≤ 0` (not checked: the callers' `y = α·log2 b` is never positive, and
-/// `n = 0` then has `f ≤ 0`, so the result is at most 1); `+0` for `y < −FLUSH_Y_F32` and
-/// `y = −∞`. `two_f` is the polynomial `2^f` on `[−½, ½]`.
+/// `log2 x` for `x ∈ [0, 1]`, normal or subnormal (`x = 0` gives the finite −150, which the
+/// callers mask).
 #[inline(always)]
-fn exp2_core_with(y: f32, two_f: impl Fn(f32) -> f32) -> f32 {
+fn log2_unit_f32(x: f32) -> f32 {
+    // `x·2^23` is normal and exact for every positive `x ≤ 1` (the smallest subnormal is
+    // `2^−149`), so one multiply replaces a subnormal test; the exponent is corrected here.
+    let (e, t) = decompose_f32(x * TWO23);
+    log2_parts_f32(e - 23.0, t)
+}
+
+/// `2^f` on `[−½, ½]` by [`Q32`] (Estrin).
+#[inline(always)]
+fn exp2_frac_f32(f: f32) -> f32 {
+    let f2 = f * f;
+    let q = (Q32[0] + Q32[1] * f) + f2 * (Q32[2] + Q32[3] * f);
+    1.0 + f * q
+}
+
+/// `2^f` on `[−½, ½]` by [`Q32_HI`] (Estrin).
+#[inline(always)]
+fn exp2_frac_hi_f32(f: f32) -> f32 {
+    let f2 = f * f;
+    let q = (Q32_HI[0] + Q32_HI[1] * f) + f2 * ((Q32_HI[2] + Q32_HI[3] * f) + f2 * Q32_HI[4]);
+    1.0 + f * q
+}
+
+/// `2^y` for `y ≤ 0` (not checked: the callers' `y = α·log2 b` is never positive, and `n = 0`
+/// then has `f ≤ 0`, so the result is at most 1); `+0` for `y < −FLUSH_Y_F32` and `y = −∞`.
+/// `exp2_frac` is the polynomial `2^f` on `[−½, ½]`.
+#[inline(always)]
+fn exp2_core_f32(y: f32, exp2_frac: impl Fn(f32) -> f32) -> f32 {
     let flush = y < -FLUSH_Y_F32;
     let yc = if flush { -FLUSH_Y_F32 } else { y };
     let z = yc + MAGIC32;
     let n = z - MAGIC32;
     let f = yc - n; // exact
     let scale = f32::from_bits(z.to_bits().wrapping_add(127) << 23);
-    let r = two_f(f) * scale;
+    let r = exp2_frac(f) * scale;
     if flush {
         0.0
     } else {
@@ -102,31 +149,11 @@ fn exp2_core_with(y: f32, two_f: impl Fn(f32) -> f32) -> f32 {
     }
 }
 
-/// [`exp2_core_with`] with [`Q32`].
-#[inline(always)]
-fn exp2_core_f32(y: f32) -> f32 {
-    exp2_core_with(y, |f| {
-        let f2 = f * f;
-        let q = (Q32[0] + Q32[1] * f) + f2 * (Q32[2] + Q32[3] * f);
-        1.0 + f * q
-    })
-}
-
-/// [`exp2_core_with`] with [`Q32_HI`].
-#[inline(always)]
-fn exp2_core_hi_f32(y: f32) -> f32 {
-    exp2_core_with(y, |f| {
-        let f2 = f * f;
-        let q = (Q32_HI[0] + Q32_HI[1] * f) + f2 * ((Q32_HI[2] + Q32_HI[3] * f) + f2 * Q32_HI[4]);
-        1.0 + f * q
-    })
-}
-
 /// `2^y` for `y ≤ 0` (positive `y` and NaN are treated as 0); `+0` for `y < −FLUSH_Y_F32`
 /// (and for `y = −∞`); at most 1.
 #[inline(always)]
 pub(crate) fn exp2_nonpos_f32(y: f32) -> f32 {
-    exp2_core_f32(if y < 0.0 { y } else { 0.0 })
+    exp2_core_f32(if y < 0.0 { y } else { 0.0 }, exp2_frac_f32)
 }
 
 /// `c^α` for the clamped cosine: `c` is clamped to `[0, 1]` first (NaN gives 0); `c = 0`
@@ -136,9 +163,7 @@ pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
     let lo = if c > 0.0 { c } else { 0.0 }; // NaN > 0 is false: NaN gives 0
     let b = if lo < 1.0 { lo } else { 1.0 };
     let pos = b > 0.0;
-    // b = +0 needs no special input: its logarithm comes out as the finite −150, and the
-    // result is masked below.
-    let r = exp2_core_f32(alpha * log2_unit_f32(b));
+    let r = exp2_core_f32(alpha * log2_unit_f32(b), exp2_frac_f32);
     if pos {
         r
     } else {
@@ -156,9 +181,7 @@ pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
     let mid = x <= 0.5;
     let b = 1.0 - x; // exact for x ∈ [½, 1]
     let bc = if b > 0.0 { b } else { 1.0 };
-    let ix = bc.to_bits().wrapping_add(0x3F80_0000 - SQRT_HALF_BITS);
-    let ec = ((ix >> 23) as i32 - 127) as f32;
-    let tc = f32::from_bits((ix & 0x007F_FFFF) + SQRT_HALF_BITS) - 1.0;
+    let (ec, tc) = decompose_f32(bc);
     let e = if small {
         0.0
     } else if mid {
@@ -173,7 +196,7 @@ pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
     } else {
         tc
     };
-    let r = exp2_core_hi_f32(alpha * log2_parts_f32(e, t));
+    let r = exp2_core_f32(alpha * log2_parts_f32(e, t), exp2_frac_hi_f32);
     let r = if x < 1.0 { r } else { 0.0 }; // NaN < 1 is false: NaN gives 0
     if x > 0.0 {
         r
@@ -186,9 +209,25 @@ pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
 
 // ------------------------------------------------------------------------------------ f64 --
 
+/// `2^y` is flushed to `+0` for `y < −FLUSH_Y_F64`: results below `2^−1022`, the smallest
+/// normal `f64`.
+pub(crate) const FLUSH_Y_F64: f64 = FLUSH_EXPONENT_F64 as f64;
+/// The `f64` flush threshold as a result, `2^−FLUSH_Y_F64` (the smallest normal `f64`).
+pub(crate) const FLUSH_BELOW_F64: f64 = f64::MIN_POSITIVE;
+/// The one `f64` flush exponent: 1022, that of the smallest normal (`f64::MIN_EXP` is −1021).
+const FLUSH_EXPONENT_F64: u32 = (1 - f64::MIN_EXP) as u32;
+
+/// The bits of `√½` rounded to `f64`.
 const SQRT_HALF_BITS64: u64 = 0x3fe6_a09e_667f_3bcd;
-/// `log2(1 + t) = s·(A0 + z·R(z))`, `s = t/(2 + t)`, `z = s² ≤ (3 − 2√2)²`; approximation error
-/// 1.9e−16 relative.
+/// `1.5·2^52`: adding and subtracting it rounds an `f64` of magnitude `< 2^51` to an integer.
+pub(crate) const MAGIC64: f64 = 6_755_399_441_055_744.0;
+/// `2^52`: every positive `f64` up to 1 times this is normal (and the product exact).
+const TWO52: f64 = 4_503_599_627_370_496.0;
+
+/// `log2(1 + t) = s·(A0 + z·R(z))`, `s = t/(2 + t)`, `z = s² ≤ (3 − 2√2)²`:
+/// `R(z) = Σ R64[k]·z^k`; approximation error 1.9e−16 relative (`python3 tools/fit.py log64 6`,
+/// which prints `A0` first). The leading coefficient is split off (`s·A0` rounded on its own),
+/// which the `f64` accuracy needs. Bit patterns beside.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const A0: f64 = 2.8853900817779268; // 0x40071547652b82fe
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
@@ -200,7 +239,9 @@ const R64: [f64; 6] = [
     0.26147176593052374, // 0x3fd0bbf412dfef11
     0.24262844737042372, // 0x3fcf0e72ef448252
 ];
-/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`; approximation error 2.3e−16 relative.
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`: `Q(f) = Σ Q64[k]·f^k`; approximation error 2.3e−16
+/// relative (`python3 tools/fit.py exp64 10`; already at the `f64` rounding, so the
+/// near-mirror form uses it too). Bit patterns beside.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 const Q64: [f64; 10] = [
     0.6931471805599492,     // 0x3fe62e42fefa3a12
@@ -214,71 +255,77 @@ const Q64: [f64; 10] = [
     1.0208336301602484e-07, // 0x3e7b671d83a3c327
     7.038177680277152e-09,  // 0x3e3e3a8ee60d5e0d
 ];
-/// `1.5·2^52`: adding and subtracting it rounds an `f64` of magnitude `< 2^51` to an integer.
-const MAGIC64: f64 = 6_755_399_441_055_744.0;
-const TWO52: f64 = 4_503_599_627_370_496.0;
 
+/// `(e, t)` with `x = 2^e·(1 + t)`, `1 + t ∈ [√½, √2)`, for a positive normal `x` (also the
+/// faithful kernel's). (`x = 0` gives finite values, which the callers mask.)
 #[inline(always)]
-fn horner64<const N: usize>(c: &[f64; N], x: f64) -> f64 {
-    let mut acc = c[N - 1];
-    let mut i = N - 1;
-    while i > 0 {
-        i -= 1;
-        acc = acc * x + c[i];
-    }
-    acc
+pub(crate) fn decompose_f64(x: f64) -> (f64, f64) {
+    let ix = x
+        .to_bits()
+        .wrapping_add(0x3FF0_0000_0000_0000 - SQRT_HALF_BITS64);
+    // The `2^52` trick, not `as f64`: SSE2 has no `i64 → f64` conversion.
+    let e = f64::from_bits((ix >> 52) | 0x4330_0000_0000_0000) - (TWO52 + 1023.0);
+    let t = f64::from_bits((ix & 0x000F_FFFF_FFFF_FFFF) + SQRT_HALF_BITS64) - 1.0; // Sterbenz: exact
+    (e, t)
 }
 
-/// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]`.
+/// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]` (Horner in `z = s²`,
+/// the leading term on its own).
 #[inline(always)]
 fn log2_parts_f64(e: f64, t: f64) -> f64 {
     let s = t / (2.0 + t);
     let z = s * s;
-    e + (s * A0 + s * (z * horner64(&R64, z)))
+    e + (s * A0 + s * (z * horner(&R64, z)))
 }
 
-/// `(e, t)` with `x = 2^e·(1 + t)`, `1 + t ∈ [√½, √2)`, for a positive normal `x`. Integer
-/// operations only (SSE2 has no `i64 → f64` conversion).
+/// `log2 x` for `x ∈ [0, 1]`, normal or subnormal (`x = 0` gives the finite −1075, which the
+/// callers mask).
 #[inline(always)]
-fn decompose_f64(x: f64) -> (f64, f64) {
-    let ix = x
-        .to_bits()
-        .wrapping_add(0x3FF0_0000_0000_0000 - SQRT_HALF_BITS64);
-    let e = f64::from_bits((ix >> 52) | 0x4330_0000_0000_0000) - (TWO52 + 1023.0);
-    let t = f64::from_bits((ix & 0x000F_FFFF_FFFF_FFFF) + SQRT_HALF_BITS64) - 1.0;
-    (e, t)
+fn log2_unit_f64(x: f64) -> f64 {
+    // `x·2^52` is normal and exact for every positive `x ≤ 1` (the smallest subnormal is
+    // `2^−1074`), so one multiply replaces a subnormal test; the exponent is corrected here.
+    let (e, t) = decompose_f64(x * TWO52);
+    log2_parts_f64(e - 52.0, t)
 }
 
-/// `2^y` for `y ≤ 0`; `+0` for `y < −FLUSH_Y_F64` (and for `y = −∞`); at most 1.
+/// `2^f` on `[−½, ½]` by [`Q64`] (Horner).
 #[inline(always)]
-pub(crate) fn exp2_nonpos_f64(y: f64) -> f64 {
+fn exp2_frac_f64(f: f64) -> f64 {
+    1.0 + f * horner(&Q64, f)
+}
+
+/// `2^y` for `y ≤ 0` (not checked, as for [`exp2_core_f32`]); `+0` for `y < −FLUSH_Y_F64` and
+/// `y = −∞`. `exp2_frac` is the polynomial `2^f` on `[−½, ½]`.
+#[inline(always)]
+fn exp2_core_f64(y: f64, exp2_frac: impl Fn(f64) -> f64) -> f64 {
     let flush = y < -FLUSH_Y_F64;
     let yc = if flush { -FLUSH_Y_F64 } else { y };
-    let yc = if yc < 0.0 { yc } else { 0.0 };
     let z = yc + MAGIC64;
     let n = z - MAGIC64;
     let f = yc - n; // exact
-    let p = 1.0 + f * horner64(&Q64, f);
     let scale = f64::from_bits(z.to_bits().wrapping_add(1023) << 52);
-    let r = p * scale;
-    let r = if flush { 0.0 } else { r };
-    if r < 1.0 {
-        r
+    let r = exp2_frac(f) * scale;
+    if flush {
+        0.0
     } else {
-        1.0
+        r
     }
+}
+
+/// `2^y` for `y ≤ 0` (positive `y` and NaN are treated as 0); `+0` for `y < −FLUSH_Y_F64`
+/// (and for `y = −∞`); at most 1.
+#[inline(always)]
+pub(crate) fn exp2_nonpos_f64(y: f64) -> f64 {
+    exp2_core_f64(if y < 0.0 { y } else { 0.0 }, exp2_frac_f64)
 }
 
 /// As [`pow01_f32`], for `f64`.
 #[inline(always)]
 pub(crate) fn pow01_f64(c: f64, alpha: f64) -> f64 {
-    let lo = if c > 0.0 { c } else { 0.0 };
+    let lo = if c > 0.0 { c } else { 0.0 }; // NaN > 0 is false: NaN gives 0
     let b = if lo < 1.0 { lo } else { 1.0 };
     let pos = b > 0.0;
-    let bb = if pos { b } else { f64::from_bits(1) };
-    // `x·2^52` is normal and exact for every positive `x ≤ 1`.
-    let (e, t) = decompose_f64(bb * TWO52);
-    let r = exp2_nonpos_f64(alpha * log2_parts_f64(e - 52.0, t));
+    let r = exp2_core_f64(alpha * log2_unit_f64(b), exp2_frac_f64);
     if pos {
         r
     } else {
@@ -291,7 +338,7 @@ pub(crate) fn pow01_f64(c: f64, alpha: f64) -> f64 {
 pub(crate) fn pow_one_minus_f64(x: f64, alpha: f64) -> f64 {
     let small = x <= 0.292_893_218_813_452_5; // 1 − √½, rounded up
     let mid = x <= 0.5;
-    let b = 1.0 - x;
+    let b = 1.0 - x; // exact for x ∈ [½, 1]
     let bc = if b > 0.0 { b } else { 1.0 };
     let (ec, tc) = decompose_f64(bc);
     let e = if small {
@@ -304,12 +351,12 @@ pub(crate) fn pow_one_minus_f64(x: f64, alpha: f64) -> f64 {
     let t = if small {
         -x
     } else if mid {
-        1.0 - 2.0 * x
+        1.0 - 2.0 * x // exact: 2x ∈ [½, 1]
     } else {
         tc
     };
-    let r = exp2_nonpos_f64(alpha * log2_parts_f64(e, t));
-    let r = if x < 1.0 { r } else { 0.0 };
+    let r = exp2_core_f64(alpha * log2_parts_f64(e, t), exp2_frac_f64);
+    let r = if x < 1.0 { r } else { 0.0 }; // NaN < 1 is false: NaN gives 0
     if x > 0.0 {
         r
     } else if x <= 0.0 {

@@ -221,9 +221,29 @@ impl Fast {
     /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]` (measured 2.3e−13 by `tests/precision.rs`; the error grows
     /// with `|α·log2 c|` up to 1022).
     pub const MAX_REL_ERROR_F64: f64 = 5.0e-13;
-    /// `f32` results whose exact value is below `2⁻³²` are returned as `+0`.
+    /// `f32` results whose exact value is below `2⁻³²` are returned as `+0` (the kernels'
+    /// one definition, `Float::FAST_FLUSH_BELOW` for `f32`).
+    ///
+    /// ```
+    /// use phong::precision::{Fast, Pow};
+    /// use phong::{Exponent, Float};
+    /// assert_eq!(Fast::FLUSH_BELOW_F32, 2f64.powi(-32));
+    /// assert_eq!(Fast::FLUSH_BELOW_F32, f64::from(<f32 as Float>::FAST_FLUSH_BELOW));
+    /// // 0.5^31 is kept, 0.5^33 flushed.
+    /// assert_eq!(Fast::pow(0.5f32, Exponent::new(31.0).unwrap()), 2f32.powi(-31));
+    /// assert_eq!(Fast::pow(0.5f32, Exponent::new(33.0).unwrap()), 0.0);
+    /// ```
     pub const FLUSH_BELOW_F32: f64 = crate::math::FLUSH_BELOW_F32 as f64;
     /// `f64` results whose exact value is below `2⁻¹⁰²²` (the smallest normal) are `+0`.
+    ///
+    /// ```
+    /// use phong::precision::{Fast, Pow};
+    /// use phong::{Exponent, Float};
+    /// assert_eq!(Fast::FLUSH_BELOW_F64, 2f64.powi(-1022));
+    /// assert_eq!(Fast::FLUSH_BELOW_F64, <f64 as Float>::FAST_FLUSH_BELOW);
+    /// assert!(Fast::pow(0.5f64, Exponent::new(1021.0).unwrap()) > 0.0);
+    /// assert_eq!(Fast::pow(0.5f64, Exponent::new(1023.0).unwrap()), 0.0);
+    /// ```
     pub const FLUSH_BELOW_F64: f64 = crate::math::FLUSH_BELOW_F64;
 }
 
