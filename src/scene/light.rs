@@ -6,22 +6,12 @@ use crate::scene::attenuation::{Attenuation, NoFalloff};
 use crate::scene::attenuation::{Gl, InverseSquare};
 use crate::{Error, ErrorValue, Rgb, Vec3};
 
-const AMBIENT: [&str; 3] = [
-    "ambient intensity (r)",
-    "ambient intensity (g)",
-    "ambient intensity (b)",
-];
-const DIFFUSE: [&str; 3] = [
-    "diffuse intensity (r)",
-    "diffuse intensity (g)",
-    "diffuse intensity (b)",
-];
-const SPECULAR: [&str; 3] = [
-    "specular intensity (r)",
-    "specular intensity (g)",
-    "specular intensity (b)",
-];
-const INTENSITY: [&str; 3] = ["intensity (r)", "intensity (g)", "intensity (b)"];
+use crate::scene::channels::{channel_names, check_channels};
+
+const AMBIENT: [&str; 3] = channel_names!("ambient intensity");
+const DIFFUSE: [&str; 3] = channel_names!("diffuse intensity");
+const SPECULAR: [&str; 3] = channel_names!("specular intensity");
+const INTENSITY: [&str; 3] = channel_names!("intensity");
 
 /// A light intensity: an [`Rgb`] with every channel finite and `≥ 0` (it may exceed 1),
 /// checked at construction.
@@ -48,20 +38,21 @@ impl<T: Float> Intensity<T> {
     }
 
     fn named(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Self, Error> {
-        for (value, field) in rgb.to_array().into_iter().zip(fields) {
+        check_channels(rgb, fields, |value, field| {
             if !value.is_finite() {
-                return Err(Error::NonFiniteIntensity {
+                Err(Error::NonFiniteIntensity {
                     field,
                     value: ErrorValue::of(value),
-                });
-            }
-            if value < T::ZERO {
-                return Err(Error::NegativeIntensity {
+                })
+            } else if value < T::ZERO {
+                Err(Error::NegativeIntensity {
                     field,
                     value: ErrorValue::of(value),
-                });
+                })
+            } else {
+                Ok(())
             }
-        }
+        })?;
         Ok(Self(rgb.map(|c| c + T::ZERO)))
     }
 

@@ -3,23 +3,12 @@
 use crate::math::Float;
 use crate::{Error, ErrorValue, Rgb};
 
-/// Field names for the three channels of each reflectance, so error messages name both.
-const AMBIENT: [&str; 3] = [
-    "ambient reflectance (r)",
-    "ambient reflectance (g)",
-    "ambient reflectance (b)",
-];
-const DIFFUSE: [&str; 3] = [
-    "diffuse reflectance (r)",
-    "diffuse reflectance (g)",
-    "diffuse reflectance (b)",
-];
-const SPECULAR: [&str; 3] = [
-    "specular reflectance (r)",
-    "specular reflectance (g)",
-    "specular reflectance (b)",
-];
-const REFLECTANCE: [&str; 3] = ["reflectance (r)", "reflectance (g)", "reflectance (b)"];
+use crate::scene::channels::{channel_names, check_channels};
+
+const AMBIENT: [&str; 3] = channel_names!("ambient reflectance");
+const DIFFUSE: [&str; 3] = channel_names!("diffuse reflectance");
+const SPECULAR: [&str; 3] = channel_names!("specular reflectance");
+const REFLECTANCE: [&str; 3] = channel_names!("reflectance");
 
 /// A reflectance: an [`Rgb`] with every channel in `[0, 1]`, checked at construction.
 ///
@@ -81,14 +70,16 @@ impl<T: Float> Reflectance<T> {
     }
 
     fn named(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Self, Error> {
-        for (value, field) in rgb.to_array().into_iter().zip(fields) {
-            if !(value >= T::ZERO && value <= T::ONE) {
-                return Err(Error::ReflectanceOutOfRange {
+        check_channels(rgb, fields, |value, field| {
+            if value >= T::ZERO && value <= T::ONE {
+                Ok(())
+            } else {
+                Err(Error::ReflectanceOutOfRange {
                     field,
                     value: ErrorValue::of(value),
-                });
+                })
             }
-        }
+        })?;
         Ok(Self(rgb.map(|c| c + T::ZERO)))
     }
 
@@ -294,18 +285,17 @@ impl<T: Float> Material<T> {
     /// ```
     pub fn energy_conserving(self) -> Result<Self, Error> {
         let sum = self.diffuse.rgb() + self.specular.rgb();
-        for (value, field) in sum.to_array().into_iter().zip([
-            "diffuse + specular reflectance (r)",
-            "diffuse + specular reflectance (g)",
-            "diffuse + specular reflectance (b)",
-        ]) {
+        let fields = channel_names!("diffuse + specular reflectance");
+        check_channels(sum, &fields, |value, field| {
             if value > T::ONE {
-                return Err(Error::EnergyNotConserved {
+                Err(Error::EnergyNotConserved {
                     field,
                     value: ErrorValue::of(value),
-                });
+                })
+            } else {
+                Ok(())
             }
-        }
+        })?;
         Ok(self)
     }
 

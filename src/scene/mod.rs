@@ -7,6 +7,7 @@
 //! compile-time checked constants ([`constants`](crate::constants)).
 
 pub(crate) mod attenuation;
+mod channels;
 pub mod constants;
 pub(crate) mod error;
 pub(crate) mod light;
