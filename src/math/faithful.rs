@@ -27,7 +27,8 @@
 //! No branches (value selects only), no tables, no FMA: the same bits on every target, and
 //! slice loops vectorise with SSE2 (two `f64` lanes per register).
 
-use super::fast::{decompose_f64 as decompose, MAGIC64};
+use super::fast::{one_minus_parts, one_minus_select, Kernel};
+use super::Float;
 
 /// `y = α·log2 c` is clamped to at least `−Y_MIN`: `2^−160` still rounds to `+0` in `f32`
 /// (below half the smallest subnormal, `2^−150`), and `2^n` stays a normal `f64`.
@@ -74,8 +75,8 @@ fn log2_parts(e: f64, t: f64) -> f64 {
 fn exp2_to_f32(y: f64) -> f32 {
     let yc = if y > -Y_MIN { y } else { -Y_MIN }; // also catches −∞
     let yc = if yc < 0.0 { yc } else { 0.0 };
-    let z = yc + MAGIC64;
-    let n = z - MAGIC64;
+    let z = yc + f64::ROUND_TO_INTEGER;
+    let n = z - f64::ROUND_TO_INTEGER;
     let f = yc - n; // exact
     let f2 = f * f;
     let f4 = f2 * f2;
@@ -83,8 +84,7 @@ fn exp2_to_f32(y: f64) -> f32 {
         + f2 * (Q64[2] + Q64[3] * f)
         + f4 * ((Q64[4] + Q64[5] * f) + f2 * Q64[6]);
     let p = 1.0 + f * q;
-    let scale = f64::from_bits(z.to_bits().wrapping_add(1023) << 52);
-    let r = (p * scale) as f32;
+    let r = (p * f64::two_to(z)) as f32;
     if r < 1.0 {
         r
     } else {
@@ -98,13 +98,11 @@ fn exp2_to_f32(y: f64) -> f32 {
 /// finite result in `[0, 1]`.
 #[inline(always)]
 pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
-    let lo = if c > 0.0 { c } else { 0.0 }; // NaN > 0 is false: NaN gives 0
-    let b = if lo < 1.0 { lo } else { 1.0 };
-    let pos = b > 0.0;
+    let b = c.clamp01();
     // b = +0 needs no special input: its split gives finite garbage, masked below.
-    let (e, t) = decompose(f64::from(b));
+    let (e, t) = f64::decompose(f64::from(b));
     let r = exp2_to_f32(f64::from(alpha) * log2_parts(e, t));
-    if pos {
+    if b > 0.0 {
         r
     } else {
         0.0
@@ -113,39 +111,15 @@ pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
 
 /// `(1 − x)^α` for `x = 1 − c` given directly, without rounding `1 − x`: `log2(1 − x)` from an
 /// exact reduction (`t = −x` for `x ≤ 1 − √½`, `e = −1, t = 1 − 2x` up to `x = ½`, the exact
-/// `1 − x` above), all in `f64`. Same bound as [`pow01_f32`] against the exact `(1 − x)^α`.
+/// `1 − x` above, the fast kernels' `one_minus_parts`), all in `f64`. Same bound as [`pow01_f32`] against the exact `(1 − x)^α`.
 /// `x ≤ 0` gives 1, `x ≥ 1` and NaN give 0, for every `α`.
 #[inline(always)]
 pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
-    let x = f64::from(x);
-    let small = x <= 0.292_893_218_813_452_5; // 1 − √½, rounded up
-    let mid = x <= 0.5;
-    let b = 1.0 - x; // exact for x ∈ [½, 1] (and for every f32 x above 2^−29)
-    let bc = if b > 0.0 { b } else { 1.0 };
-    let (ec, tc) = decompose(bc);
-    let e = if small {
-        0.0
-    } else if mid {
-        -1.0
-    } else {
-        ec
-    };
-    let t = if small {
-        -x
-    } else if mid {
-        1.0 - 2.0 * x // exact
-    } else {
-        tc
-    };
+    // The fast kernels' reduction, in f64: `1 − x` is exact for x ∈ [½, 1] (and for every
+    // f32 x above 2^−29).
+    let (e, t) = one_minus_parts(f64::from(x));
     let r = exp2_to_f32(f64::from(alpha) * log2_parts(e, t));
-    let r = if x < 1.0 { r } else { 0.0 }; // NaN < 1 is false: NaN gives 0
-    if x > 0.0 {
-        r
-    } else if x <= 0.0 {
-        1.0
-    } else {
-        0.0
-    }
+    one_minus_select(x, r)
 }
 
 /// The `f64` form of the faithful tier: `libm`'s `pow` (see
