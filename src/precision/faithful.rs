@@ -1,7 +1,7 @@
 //! The faithful tier: `c^α` within [`Faithful::MAX_ULPS_F32`] ulps in `f32`, the crate's default.
 
 use crate::math::Float;
-use crate::precision::{Bound, Facts, MirrorLimit, Monotone, Pow, Reversal};
+use crate::precision::{Bound, Exact, Facts, Pow};
 use crate::Exponent;
 
 /// The faithful tier, the default of [`Phong`](crate::Phong) and
@@ -77,22 +77,15 @@ impl Pow for Faithful {
     const NAME: &'static str = "faithful (f64 exp2/log2, one rounding)";
     const FACTS: Facts = Facts {
         // 0.55 ulp of the result is at most 0.55·2⁻²³ of it; in the subnormal range 0.55 of
-        // 2⁻¹⁴⁹. f64 is libm's pow, as `Exact`.
+        // 2⁻¹⁴⁹.
         bound_f32: Bound::new(
             Faithful::MAX_ULPS_F32 / 8_388_608.0,
             Faithful::MAX_ULPS_F32 * 1.401_298_464_324_817e-45,
         ),
-        bound_f64: Bound::new(1.0 / 4_503_599_627_370_496.0, 5e-324),
-        flush_below_f32: 0.0,
-        flush_below_f64: 0.0,
-        subnormal_results: true,
-        subnormal_cosines_are_zero: false,
-        monotone: Monotone {
-            anywhere: Reversal::floats(1),
-            near_one: Reversal::NONE,
-        },
-        mirror_limit: MirrorLimit::Reached,
-        uses_exponent: true,
+        // The rest is `Exact`'s: in f64 this tier is libm's pow; in f32, like libm, it neither
+        // flushes nor zeroes subnormal cosines, reverses by at most one ulp (none near 1: the
+        // sweep found none anywhere) and reaches the mirror limit.
+        ..Exact::FACTS
     };
 
     #[inline]

@@ -454,20 +454,9 @@ impl Pow for SphericalGaussian {
         // The largest of `max_abs_error` (at α = 1); `bound` gives the one at each α.
         bound_f32: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
         bound_f64: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
-        flush_below_f32: Fast::FLUSH_BELOW_F32,
-        flush_below_f64: Fast::FLUSH_BELOW_F64,
-        subnormal_results: false,
-        subnormal_cosines_are_zero: false,
-        monotone: Monotone {
-            anywhere: Reversal {
-                floats: 1,
-                relative_f32: 2.0 * Fast::MAX_REL_ERROR_F32,
-                relative_f64: 2.0 * Fast::MAX_REL_ERROR_F64,
-            },
-            near_one: Reversal::floats(1),
-        },
-        mirror_limit: MirrorLimit::Reached,
-        uses_exponent: true,
+        // The rest is `Fast`'s, whose `exp2` this tier is: its flush, its monotonicity up to
+        // twice its relative bound, the mirror limit.
+        ..Fast::FACTS
     };
 
     fn bound<T: Float>(alpha: f64) -> Bound {
