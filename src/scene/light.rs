@@ -6,7 +6,7 @@ use crate::scene::attenuation::{Attenuation, NoFalloff};
 use crate::scene::attenuation::{Gl, InverseSquare};
 use crate::{Error, ErrorValue, Rgb, Vec3};
 
-use crate::scene::channels::{channel_names, check_channels};
+use crate::scene::channels::{channel_names, validated_rgb};
 
 const AMBIENT: [&str; 3] = channel_names!("ambient intensity");
 const DIFFUSE: [&str; 3] = channel_names!("diffuse intensity");
@@ -36,47 +36,24 @@ impl<T: Float> Intensity<T> {
     pub fn new(rgb: impl Into<Rgb<T>>) -> Result<Self, Error> {
         Self::named(rgb.into(), &INTENSITY)
     }
-
-    fn named(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Self, Error> {
-        check_channels(rgb, fields, |value, field| {
-            if !value.is_finite() {
-                Err(Error::NonFiniteIntensity {
-                    field,
-                    value: ErrorValue::of(value),
-                })
-            } else if value < T::ZERO {
-                Err(Error::NegativeIntensity {
-                    field,
-                    value: ErrorValue::of(value),
-                })
-            } else {
-                Ok(())
-            }
-        })?;
-        Ok(Self(rgb.map(|c| c + T::ZERO)))
-    }
-
-    /// The channels.
-    #[inline]
-    #[must_use]
-    pub fn rgb(self) -> Rgb<T> {
-        self.0
-    }
-
-    /// For [`intensity!`](crate::intensity!), which has checked the channels at compile time.
-    /// Not part of the API.
-    #[doc(hidden)]
-    #[inline]
-    #[must_use]
-    pub const fn __checked_at_compile_time(rgb: Rgb<T>) -> Self {
-        Self(rgb)
-    }
 }
 
-impl<T: Float> From<Intensity<T>> for Rgb<T> {
-    #[inline]
-    fn from(i: Intensity<T>) -> Self {
-        i.0
+validated_rgb!(Intensity, intensity_check, "intensity");
+
+/// `Ok` for a finite intensity channel `≥ 0`.
+fn intensity_check<T: Float>(value: T, field: &'static str) -> Result<(), Error> {
+    if !value.is_finite() {
+        Err(Error::NonFiniteIntensity {
+            field,
+            value: ErrorValue::of(value),
+        })
+    } else if value < T::ZERO {
+        Err(Error::NegativeIntensity {
+            field,
+            value: ErrorValue::of(value),
+        })
+    } else {
+        Ok(())
     }
 }
 

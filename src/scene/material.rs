@@ -3,7 +3,7 @@
 use crate::math::Float;
 use crate::{Error, ErrorValue, Rgb};
 
-use crate::scene::channels::{channel_names, check_channels};
+use crate::scene::channels::{channel_names, check_channels, validated_rgb};
 
 const AMBIENT: [&str; 3] = channel_names!("ambient reflectance");
 const DIFFUSE: [&str; 3] = channel_names!("diffuse reflectance");
@@ -59,42 +59,19 @@ impl<T: Float> Reflectance<T> {
             (if c < T::ONE { c } else { T::ONE }) + T::ZERO
         }))
     }
-
-    /// For [`reflectance!`](crate::reflectance!), which has checked the channels at compile
-    /// time. Not part of the API: a reflectance is built through a checking constructor.
-    #[doc(hidden)]
-    #[inline]
-    #[must_use]
-    pub const fn __checked_at_compile_time(rgb: Rgb<T>) -> Self {
-        Self(rgb)
-    }
-
-    fn named(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Self, Error> {
-        check_channels(rgb, fields, |value, field| {
-            if value >= T::ZERO && value <= T::ONE {
-                Ok(())
-            } else {
-                Err(Error::ReflectanceOutOfRange {
-                    field,
-                    value: ErrorValue::of(value),
-                })
-            }
-        })?;
-        Ok(Self(rgb.map(|c| c + T::ZERO)))
-    }
-
-    /// The channels.
-    #[inline]
-    #[must_use]
-    pub fn rgb(self) -> Rgb<T> {
-        self.0
-    }
 }
 
-impl<T: Float> From<Reflectance<T>> for Rgb<T> {
-    #[inline]
-    fn from(r: Reflectance<T>) -> Self {
-        r.0
+validated_rgb!(Reflectance, reflectance_check, "reflectance");
+
+/// `Ok` for a reflectance channel in `[0, 1]` (not NaN).
+fn reflectance_check<T: Float>(value: T, field: &'static str) -> Result<(), Error> {
+    if value >= T::ZERO && value <= T::ONE {
+        Ok(())
+    } else {
+        Err(Error::ReflectanceOutOfRange {
+            field,
+            value: ErrorValue::of(value),
+        })
     }
 }
 
