@@ -21,6 +21,7 @@ use phong::{
     Float, Intensity, Light, Material, NearMirror, NoDiffuse, NoSpecular, Phong, Pow, Reflectance,
     SchlickPow, Shader, SphericalGaussian, TwoSided, Vec3,
 };
+use phong_support::dd::{length_dd, two_sum};
 use std::collections::BTreeMap;
 
 // ------------------------------------------------------------------------------ harness --
@@ -541,36 +542,6 @@ macro_rules! tiers {
 }
 
 // ---------------------------------------------------------------------------- vectors --
-
-/// `(hi, lo)` with `hi + lo = a + b` exactly.
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-/// The length of an `f64` vector as `(s, corr)`, `s + corr` the real length to about `2⁻¹⁰⁰`
-/// relative, after scaling by the power of two `scale` (so `s` is in `[1, 4)`).
-fn length_dd(v: Vec3<f64>) -> (f64, f64, f64) {
-    let m = v.x.abs().max(v.y.abs()).max(v.z.abs());
-    let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    let scale = libm::exp2(f64::from(-e));
-    let (mut hi, mut lo) = (0.0, 0.0);
-    for c in v.to_array() {
-        let c = c * scale;
-        let p = c * c;
-        let pe = c.mul_add(c, -p);
-        let (s, e1) = two_sum(hi, p);
-        hi = s;
-        lo += e1 + pe;
-    }
-    let (hi, lo) = two_sum(hi, lo);
-    let s = hi.sqrt();
-    let p = s * s;
-    let pe = s.mul_add(s, -p);
-    let corr = ((hi - p) - pe + lo) / (2.0 * s);
-    (s, corr, scale)
-}
 
 /// A vector from the campaign's component generator: random exponents over the whole range
 /// (subnormals included), signed zeros, stepped special values.

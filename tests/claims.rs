@@ -15,6 +15,7 @@ use phong::{
 };
 
 use phong_support::checks as fuzz;
+use phong_support::dd::length_dd;
 
 fn ex<T: Float>(a: T) -> Exponent<T> {
     Exponent::new(a).unwrap()
@@ -125,34 +126,6 @@ impl NextUp for f32 {
     fn next_up_(self) -> Self {
         f32::from_bits(self.to_bits() + 1)
     }
-}
-
-/// `(hi, lo)` with `hi + lo = a + b` exactly.
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-/// The real length of an `f64` vector as `s + corr` (to about 2⁻¹⁰⁰ relative), scaled by the
-/// power of two `scale`.
-fn length_dd(v: Vec3<f64>) -> (f64, f64, f64) {
-    let m = v.x.abs().max(v.y.abs()).max(v.z.abs());
-    let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    let scale = libm::exp2(f64::from(-e));
-    let (mut hi, mut lo) = (0.0, 0.0);
-    for c in v.to_array() {
-        let c = c * scale;
-        let p = c * c;
-        let (s, e1) = two_sum(hi, p);
-        hi = s;
-        lo += e1 + c.mul_add(c, -p);
-    }
-    let (hi, lo) = two_sum(hi, lo);
-    let s = hi.sqrt();
-    let p = s * s;
-    let corr = ((hi - p) - s.mul_add(s, -p) + lo) / (2.0 * s);
-    (s, corr, scale)
 }
 
 /// Claim 4, restated with its measure: `Vec3::length` is within 2 floats of the correctly
