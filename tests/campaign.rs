@@ -19,9 +19,10 @@ use phong::tolerance::{check, ulps_between, Mismatch, Tolerance};
 use phong::{
     edge, halfway, reflect, reflect_incident, BlinnPhong, Clamped, Error, Exact, Exponent, Fast,
     Float, Intensity, Light, Material, NearMirror, NoDiffuse, NoSpecular, Phong, Pow, Reflectance,
-    SchlickPow, Shader, SphericalGaussian, TwoSided, Vec3,
+    SchlickPow, SphericalGaussian, TwoSided, Vec3,
 };
 use phong_support::dd::{length_dd, two_sum};
+use phong_support::shade::shade_once;
 use std::collections::BTreeMap;
 
 // ------------------------------------------------------------------------------ harness --
@@ -968,14 +969,8 @@ fn rotated<T: F>(t: &mut Tally, rng: &mut Rng, n: u64) {
                 };
             macro_rules! one {
                 ($d:ty, $s:ty) => {{
-                    let sh =
-                        Shader::<$d, $s>::shade(&m, &light, &Shader::<$d, $s>::prepare(l, v), n);
-                    let ns = Shader::<$d, NoSpecular>::shade(
-                        &m,
-                        &light,
-                        &Shader::<$d, NoSpecular>::prepare(l, v),
-                        n,
-                    );
+                    let sh = shade_once::<$d, $s, _>(&m, &light, n, l, v);
+                    let ns = shade_once::<$d, NoSpecular, _>(&m, &light, n, l, v);
                     check_one(t, concat!(stringify!($d), " × ", stringify!($s)), sh, ns);
                 }};
             }

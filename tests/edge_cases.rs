@@ -21,6 +21,7 @@ use phong::{
     Incidence, Intensity, Light, Material, NoDiffuse, NoSpecular, Phong, PointLight, Pow,
     Reflectance, Rgb, Shader, Specular, TwoSided, Vec3,
 };
+use phong_support::shade::shade_once;
 
 fn eps<T: Float>() -> f64 {
     T::EPSILON.to_f64()
@@ -598,7 +599,7 @@ fn check_model<T: Float, D: Diffuse, S: Specular>(
     l: Vec3<T>,
     v: Vec3<T>,
 ) -> Rgb<T> {
-    let i = Shader::<D, S>::shade(m, light, &Shader::<D, S>::prepare(l, v), n);
+    let i = shade_once::<D, S, T>(m, light, n, l, v);
     energy_is_valid(i).unwrap_or_else(|e| panic!("{n:?} {l:?} {v:?}: {e}"));
     bounded_by_f64(i, model_bound(m, light), 4.0 * eps::<T>()).unwrap_or_else(|e| panic!("{e}"));
     // No specular where the light is below the surface (n·l ≤ 0 or NaN).

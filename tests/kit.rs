@@ -20,8 +20,9 @@ use phong::tolerance::Tolerance;
 use phong::{
     blinn_phong, blinn_phong_lobe, halfway, phong, phong_lobe, reflect, reflect_incident,
     BlinnPhong, Clamped, Exponent, Float, Light, Material, NoDiffuse, NoSpecular, Phong, Rgb,
-    Shader, Specular, TwoSided, Vec3,
+    TwoSided, Vec3,
 };
+use phong_support::shade::shade_once as by_type;
 use proptest::strategy::Strategy;
 use proptest::test_runner::{Config, RngSeed};
 
@@ -93,16 +94,6 @@ fn phong_full<T: Float>(m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) -> 
 
 fn blinn_phong_full<T: Float>(m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) -> Rgb<T> {
     lambert_brdf(m.diffuse) + m.specular.rgb() * blinn_phong_brdf(n, l, v, m.exponent)
-}
-
-fn by_type<D: phong::Diffuse, S: Specular, T: Float>(
-    m: &Material<T>,
-    light: &Light<T>,
-    n: Vec3<T>,
-    l: Vec3<T>,
-    v: Vec3<T>,
-) -> Rgb<T> {
-    Shader::<D, S>::shade(m, light, &Shader::<D, S>::prepare(l, v), n)
 }
 
 fn pass<C: Clone + std::fmt::Debug>(what: &str, r: Result<(), Failure<C>>) {

@@ -33,6 +33,7 @@ use phong::{
     reflect_incident, BlinnPhong, Clamped, Exponent, Float, Intensity, Light, Material, NoSpecular,
     Phong, Reflectance, Rgb, Shader, TwoSided, Vec3,
 };
+use phong_support::shade::shade_once;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 
@@ -109,21 +110,11 @@ fn all_colour_outputs<T: Float>(
         ("blinn_phong", blinn_phong(m, light, n, l, v)),
         (
             "Shader<TwoSided, Phong>",
-            Shader::<TwoSided, Phong>::shade(
-                m,
-                light,
-                &Shader::<TwoSided, Phong>::prepare(l, v),
-                n,
-            ),
+            shade_once::<TwoSided, Phong, _>(m, light, n, l, v),
         ),
         (
             "Shader<TwoSided, BlinnPhong>",
-            Shader::<TwoSided, BlinnPhong>::shade(
-                m,
-                light,
-                &Shader::<TwoSided, BlinnPhong>::prepare(l, v),
-                n,
-            ),
+            shade_once::<TwoSided, BlinnPhong, _>(m, light, n, l, v),
         ),
     ]
 }

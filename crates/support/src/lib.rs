@@ -6,6 +6,7 @@
 //! - [`convert`]: `f64 ⇄ T` for scalars, vectors and colours.
 //! - [`model`]: the rounding-error models the tests' tolerances are derived from.
 //! - [`hand`]: the hand-derived reference cases, reported through [`hand::Report`].
+//! - [`shade`]: a composition chosen by type, shaded once with the full models' signature.
 //! - [`tiers`]: what the examples and benches that iterate the tier registry show of a tier.
 //! - [`ulps`]: the spacing of `f32` at a real value, the measure of the faithful tier's bound.
 //! - with the `std` feature, `checks` (what the fuzz targets assert), `codec` (the byte layout of a fuzz input and the seed corpus from
@@ -30,6 +31,7 @@ pub mod furnace;
 pub mod hand;
 pub mod model;
 mod rng;
+pub mod shade;
 pub mod tiers;
 pub mod ulps;
 
