@@ -19,8 +19,10 @@ use phong::tolerance::{check, ulps_between, Mismatch, Tolerance};
 use phong::{
     edge, halfway, reflect, reflect_incident, BlinnPhong, Clamped, Error, Exact, Exponent, Fast,
     Float, Intensity, Light, Material, NearMirror, NoDiffuse, NoSpecular, Phong, Pow, Reflectance,
-    SchlickPow, Shader, SphericalGaussian, TwoSided, Vec3,
+    SchlickPow, SphericalGaussian, TwoSided, Vec3,
 };
+use phong_support::dd::{length_dd, two_sum};
+use phong_support::shade::shade_once;
 use std::collections::BTreeMap;
 
 // ------------------------------------------------------------------------------ harness --
@@ -542,36 +544,6 @@ macro_rules! tiers {
 
 // ---------------------------------------------------------------------------- vectors --
 
-/// `(hi, lo)` with `hi + lo = a + b` exactly.
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-/// The length of an `f64` vector as `(s, corr)`, `s + corr` the real length to about `2⁻¹⁰⁰`
-/// relative, after scaling by the power of two `scale` (so `s` is in `[1, 4)`).
-fn length_dd(v: Vec3<f64>) -> (f64, f64, f64) {
-    let m = v.x.abs().max(v.y.abs()).max(v.z.abs());
-    let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    let scale = libm::exp2(f64::from(-e));
-    let (mut hi, mut lo) = (0.0, 0.0);
-    for c in v.to_array() {
-        let c = c * scale;
-        let p = c * c;
-        let pe = c.mul_add(c, -p);
-        let (s, e1) = two_sum(hi, p);
-        hi = s;
-        lo += e1 + pe;
-    }
-    let (hi, lo) = two_sum(hi, lo);
-    let s = hi.sqrt();
-    let p = s * s;
-    let pe = s.mul_add(s, -p);
-    let corr = ((hi - p) - pe + lo) / (2.0 * s);
-    (s, corr, scale)
-}
-
 /// A vector from the campaign's component generator: random exponents over the whole range
 /// (subnormals included), signed zeros, stepped special values.
 fn vector<T: F>(rng: &mut Rng) -> Vec3<T> {
@@ -997,14 +969,8 @@ fn rotated<T: F>(t: &mut Tally, rng: &mut Rng, n: u64) {
                 };
             macro_rules! one {
                 ($d:ty, $s:ty) => {{
-                    let sh =
-                        Shader::<$d, $s>::shade(&m, &light, &Shader::<$d, $s>::prepare(l, v), n);
-                    let ns = Shader::<$d, NoSpecular>::shade(
-                        &m,
-                        &light,
-                        &Shader::<$d, NoSpecular>::prepare(l, v),
-                        n,
-                    );
+                    let sh = shade_once::<$d, $s, _>(&m, &light, n, l, v);
+                    let ns = shade_once::<$d, NoSpecular, _>(&m, &light, n, l, v);
                     check_one(t, concat!(stringify!($d), " × ", stringify!($s)), sh, ns);
                 }};
             }

@@ -83,6 +83,21 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
         }
     }
 
+    /// The exponent the tier raises to when the material's is `alpha`: `alpha` itself, except
+    /// for a tier whose exponent is fixed by its type ([`Integer<N>`]: `N`, whatever `alpha`;
+    /// [`Facts::uses_exponent`] is `false` exactly for such tiers). A reference `c^α` to compare
+    /// the tier against is taken at this exponent.
+    ///
+    /// ```
+    /// use phong::precision::{Fast, Integer, Pow};
+    /// assert_eq!(Fast::effective_exponent(100.0), 100.0);
+    /// assert_eq!(Integer::<8>::effective_exponent(100.0), 8.0);
+    /// ```
+    #[must_use]
+    fn effective_exponent(alpha: f64) -> f64 {
+        alpha
+    }
+
     /// `c^α` for `c ∈ [0, 1]`.
     fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T;
 
@@ -206,9 +221,29 @@ impl Fast {
     /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]` (measured 2.3e−13 by `tests/precision.rs`; the error grows
     /// with `|α·log2 c|` up to 1022).
     pub const MAX_REL_ERROR_F64: f64 = 5.0e-13;
-    /// `f32` results whose exact value is below `2⁻³²` are returned as `+0`.
+    /// `f32` results whose exact value is below `2⁻³²` are returned as `+0` (the kernels'
+    /// one definition, `Float::FAST_FLUSH_BELOW` for `f32`).
+    ///
+    /// ```
+    /// use phong::precision::{Fast, Pow};
+    /// use phong::{Exponent, Float};
+    /// assert_eq!(Fast::FLUSH_BELOW_F32, 2f64.powi(-32));
+    /// assert_eq!(Fast::FLUSH_BELOW_F32, f64::from(<f32 as Float>::FAST_FLUSH_BELOW));
+    /// // 0.5^31 is kept, 0.5^33 flushed.
+    /// assert_eq!(Fast::pow(0.5f32, Exponent::new(31.0).unwrap()), 2f32.powi(-31));
+    /// assert_eq!(Fast::pow(0.5f32, Exponent::new(33.0).unwrap()), 0.0);
+    /// ```
     pub const FLUSH_BELOW_F32: f64 = crate::math::FLUSH_BELOW_F32 as f64;
     /// `f64` results whose exact value is below `2⁻¹⁰²²` (the smallest normal) are `+0`.
+    ///
+    /// ```
+    /// use phong::precision::{Fast, Pow};
+    /// use phong::{Exponent, Float};
+    /// assert_eq!(Fast::FLUSH_BELOW_F64, 2f64.powi(-1022));
+    /// assert_eq!(Fast::FLUSH_BELOW_F64, <f64 as Float>::FAST_FLUSH_BELOW);
+    /// assert!(Fast::pow(0.5f64, Exponent::new(1021.0).unwrap()) > 0.0);
+    /// assert_eq!(Fast::pow(0.5f64, Exponent::new(1023.0).unwrap()), 0.0);
+    /// ```
     pub const FLUSH_BELOW_F64: f64 = crate::math::FLUSH_BELOW_F64;
 }
 
@@ -317,6 +352,11 @@ impl<const N: u32> Pow for Integer<N> {
         uses_exponent: false,
     };
 
+    /// `N`: the material's exponent is ignored.
+    fn effective_exponent(_alpha: f64) -> f64 {
+        f64::from(N)
+    }
+
     #[inline]
     fn pow<T: Float>(c: T, _alpha: Exponent<T>) -> T {
         let flush = |x: T| if x >= T::MIN_POSITIVE { x } else { T::ZERO };
@@ -414,20 +454,9 @@ impl Pow for SphericalGaussian {
         // The largest of `max_abs_error` (at α = 1); `bound` gives the one at each α.
         bound_f32: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
         bound_f64: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
-        flush_below_f32: Fast::FLUSH_BELOW_F32,
-        flush_below_f64: Fast::FLUSH_BELOW_F64,
-        subnormal_results: false,
-        subnormal_cosines_are_zero: false,
-        monotone: Monotone {
-            anywhere: Reversal {
-                floats: 1,
-                relative_f32: 2.0 * Fast::MAX_REL_ERROR_F32,
-                relative_f64: 2.0 * Fast::MAX_REL_ERROR_F64,
-            },
-            near_one: Reversal::floats(1),
-        },
-        mirror_limit: MirrorLimit::Reached,
-        uses_exponent: true,
+        // The rest is `Fast`'s, whose `exp2` this tier is: its flush, its monotonicity up to
+        // twice its relative bound, the mirror limit.
+        ..Fast::FACTS
     };
 
     fn bound<T: Float>(alpha: f64) -> Bound {
@@ -586,6 +615,10 @@ impl<P: Pow> Pow for NearMirror<P> {
 
     fn bound<T: Float>(alpha: f64) -> Bound {
         P::bound::<T>(alpha)
+    }
+
+    fn effective_exponent(alpha: f64) -> f64 {
+        P::effective_exponent(alpha)
     }
 
     #[inline]

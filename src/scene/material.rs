@@ -3,23 +3,12 @@
 use crate::math::Float;
 use crate::{Error, ErrorValue, Rgb};
 
-/// Field names for the three channels of each reflectance, so error messages name both.
-const AMBIENT: [&str; 3] = [
-    "ambient reflectance (r)",
-    "ambient reflectance (g)",
-    "ambient reflectance (b)",
-];
-const DIFFUSE: [&str; 3] = [
-    "diffuse reflectance (r)",
-    "diffuse reflectance (g)",
-    "diffuse reflectance (b)",
-];
-const SPECULAR: [&str; 3] = [
-    "specular reflectance (r)",
-    "specular reflectance (g)",
-    "specular reflectance (b)",
-];
-const REFLECTANCE: [&str; 3] = ["reflectance (r)", "reflectance (g)", "reflectance (b)"];
+use crate::scene::channels::{channel_names, check_channels, validated_rgb};
+
+const AMBIENT: [&str; 3] = channel_names!("ambient reflectance");
+const DIFFUSE: [&str; 3] = channel_names!("diffuse reflectance");
+const SPECULAR: [&str; 3] = channel_names!("specular reflectance");
+const REFLECTANCE: [&str; 3] = channel_names!("reflectance");
 
 /// A reflectance: an [`Rgb`] with every channel in `[0, 1]`, checked at construction.
 ///
@@ -70,40 +59,19 @@ impl<T: Float> Reflectance<T> {
             (if c < T::ONE { c } else { T::ONE }) + T::ZERO
         }))
     }
-
-    /// For [`reflectance!`](crate::reflectance!), which has checked the channels at compile
-    /// time. Not part of the API: a reflectance is built through a checking constructor.
-    #[doc(hidden)]
-    #[inline]
-    #[must_use]
-    pub const fn __checked_at_compile_time(rgb: Rgb<T>) -> Self {
-        Self(rgb)
-    }
-
-    fn named(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Self, Error> {
-        for (value, field) in rgb.to_array().into_iter().zip(fields) {
-            if !(value >= T::ZERO && value <= T::ONE) {
-                return Err(Error::ReflectanceOutOfRange {
-                    field,
-                    value: ErrorValue::of(value),
-                });
-            }
-        }
-        Ok(Self(rgb.map(|c| c + T::ZERO)))
-    }
-
-    /// The channels.
-    #[inline]
-    #[must_use]
-    pub fn rgb(self) -> Rgb<T> {
-        self.0
-    }
 }
 
-impl<T: Float> From<Reflectance<T>> for Rgb<T> {
-    #[inline]
-    fn from(r: Reflectance<T>) -> Self {
-        r.0
+validated_rgb!(Reflectance, reflectance_check, "reflectance");
+
+/// `Ok` for a reflectance channel in `[0, 1]` (not NaN).
+fn reflectance_check<T: Float>(value: T, field: &'static str) -> Result<(), Error> {
+    if value >= T::ZERO && value <= T::ONE {
+        Ok(())
+    } else {
+        Err(Error::ReflectanceOutOfRange {
+            field,
+            value: ErrorValue::of(value),
+        })
     }
 }
 
@@ -294,18 +262,17 @@ impl<T: Float> Material<T> {
     /// ```
     pub fn energy_conserving(self) -> Result<Self, Error> {
         let sum = self.diffuse.rgb() + self.specular.rgb();
-        for (value, field) in sum.to_array().into_iter().zip([
-            "diffuse + specular reflectance (r)",
-            "diffuse + specular reflectance (g)",
-            "diffuse + specular reflectance (b)",
-        ]) {
+        let fields = channel_names!("diffuse + specular reflectance");
+        check_channels(sum, &fields, |value, field| {
             if value > T::ONE {
-                return Err(Error::EnergyNotConserved {
+                Err(Error::EnergyNotConserved {
                     field,
                     value: ErrorValue::of(value),
-                });
+                })
+            } else {
+                Ok(())
             }
-        }
+        })?;
         Ok(self)
     }
 
