@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The library's Cargo features build in combination (`cargo hack --feature-powerset`): every
-# feature alone and every pair, on the host and for a no_std target (the `proptest` feature
-# needs std and is host only). Pairs, not the whole powerset: the features are independent
-# files under src/features/, and the 2^8 combinations took over 20 minutes on the 2-core VM.
+# feature alone and every pair, on the host. Pairs, not the whole powerset: the features are
+# independent files under src/features/, and the 2^8 combinations took over 20 minutes on the
+# 2-core VM. The no_std target gets each feature alone in 51-features.sh (built, not only
+# checked); the features hold no target-specific code, so pairs are checked once, on the host
+# (for both targets they took another 1.5 minutes).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 export CARGO_TERM_COLOR=never
@@ -12,6 +14,4 @@ if [ "$(cargo hack --version 2>/dev/null)" != "cargo-hack $hack_version" ]; then
 fi
 export CARGO_TARGET_DIR=target/powerset
 cargo hack --feature-powerset --depth 2 --exclude-features default --no-dev-deps check --lib --quiet
-cargo hack --feature-powerset --depth 2 --exclude-features default,proptest --no-dev-deps \
-  check --lib --quiet --target thumbv7em-none-eabihf
-echo "ok: every feature and every pair of features builds (host and thumbv7em-none-eabihf)"
+echo "ok: every feature and every pair of features builds on the host"

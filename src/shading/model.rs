@@ -196,7 +196,10 @@ pub(crate) fn saturate_channel<T: Float>(c: T) -> T {
     }
 }
 
-/// The full Phong model for one light, clamped diffuse, exact tier:
+/// The full Phong model for one light, clamped diffuse, default tier
+/// ([`Faithful`](crate::precision::Faithful): its `c^α` within
+/// [`MAX_ULPS_F32`](crate::precision::Faithful::MAX_ULPS_F32) ulps in `f32`, `libm`'s `pow` in
+/// `f64`):
 /// `Ra·La + Rd·Ld·max(0, n·l) + Rs·Ls·max(0, v·r)^α`, with no specular where `n·l ≤ 0`.
 ///
 /// `Shader::<Clamped, Phong>::shade` for a single light; see [`Shader`] for the rules and
@@ -223,7 +226,10 @@ pub fn phong<T: Float>(
     M::shade(m, light, &M::prepare(l, v), n)
 }
 
-/// The full Blinn-Phong model for one light, clamped diffuse, exact tier:
+/// The full Blinn-Phong model for one light, clamped diffuse, default tier
+/// ([`Faithful`](crate::precision::Faithful): its `c^α` within
+/// [`MAX_ULPS_F32`](crate::precision::Faithful::MAX_ULPS_F32) ulps in `f32`, `libm`'s `pow` in
+/// `f64`):
 /// `Ra·La + Rd·Ld·max(0, n·l) + Rs·Ls·max(0, n·h)^α`, with no specular where `n·l ≤ 0`.
 ///
 /// `Shader::<Clamped, BlinnPhong>::shade` for a single light; the halfway vector is computed
