@@ -126,77 +126,49 @@ fn grey(
     Some((m, l))
 }
 
-/// One channel of the full `phong::phong` model for a grey material (`ra`, `rd`, `rs`, `α`)
-/// under a grey light (`la`, `ld`, `ls`), or NaN for invalid material or light values.
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub extern "C" fn phong(
-    nx: f32,
-    ny: f32,
-    nz: f32,
-    lx: f32,
-    ly: f32,
-    lz: f32,
-    vx: f32,
-    vy: f32,
-    vz: f32,
-    ra: f32,
-    rd: f32,
-    rs: f32,
-    alpha: f32,
-    la: f32,
-    ld: f32,
-    ls: f32,
-) -> f32 {
-    match grey(ra, rd, rs, alpha, la, ld, ls) {
-        Some((m, light)) => {
-            phong::phong(
-                &m,
-                &light,
-                Vec3::new(nx, ny, nz),
-                Vec3::new(lx, ly, lz),
-                Vec3::new(vx, vy, vz),
-            )
-            .r
+/// The exports of one full model (`phong::phong` or `phong::blinn_phong`): one channel for a
+/// grey material and a grey light, NaN for invalid material or light values.
+macro_rules! full_model {
+    ($(#[$doc:meta])* $name:ident) => {
+        $(#[$doc])*
+        #[no_mangle]
+        #[allow(clippy::too_many_arguments)]
+        pub extern "C" fn $name(
+            nx: f32,
+            ny: f32,
+            nz: f32,
+            lx: f32,
+            ly: f32,
+            lz: f32,
+            vx: f32,
+            vy: f32,
+            vz: f32,
+            ra: f32,
+            rd: f32,
+            rs: f32,
+            alpha: f32,
+            la: f32,
+            ld: f32,
+            ls: f32,
+        ) -> f32 {
+            let (n, l, v) = (Vec3::new(nx, ny, nz), Vec3::new(lx, ly, lz), Vec3::new(vx, vy, vz));
+            match grey(ra, rd, rs, alpha, la, ld, ls) {
+                Some((m, light)) => phong::$name(&m, &light, n, l, v).r,
+                None => f32::NAN,
+            }
         }
-        None => f32::NAN,
-    }
+    };
 }
 
-/// One channel of the full `phong::blinn_phong` model; arguments as for [`phong()`].
-#[no_mangle]
-#[allow(clippy::too_many_arguments)]
-pub extern "C" fn blinn_phong(
-    nx: f32,
-    ny: f32,
-    nz: f32,
-    lx: f32,
-    ly: f32,
-    lz: f32,
-    vx: f32,
-    vy: f32,
-    vz: f32,
-    ra: f32,
-    rd: f32,
-    rs: f32,
-    alpha: f32,
-    la: f32,
-    ld: f32,
-    ls: f32,
-) -> f32 {
-    match grey(ra, rd, rs, alpha, la, ld, ls) {
-        Some((m, light)) => {
-            phong::blinn_phong(
-                &m,
-                &light,
-                Vec3::new(nx, ny, nz),
-                Vec3::new(lx, ly, lz),
-                Vec3::new(vx, vy, vz),
-            )
-            .r
-        }
-        None => f32::NAN,
-    }
+full_model! {
+    /// One channel of the full `phong::phong` model for a grey material (`ra`, `rd`, `rs`, `α`)
+    /// under a grey light (`la`, `ld`, `ls`), or NaN for invalid material or light values.
+    phong
+}
+
+full_model! {
+    /// One channel of the full `phong::blinn_phong` model; arguments as for [`phong()`].
+    blinn_phong
 }
 
 /// Counts the outcomes of the hand-derived cases.
