@@ -13,6 +13,7 @@
 
 mod faithful;
 mod fast;
+mod scale;
 
 pub(crate) use fast::{FLUSH_BELOW_F32, FLUSH_BELOW_F64};
 
@@ -139,6 +140,14 @@ pub trait Float:
     /// `exp(alpha·ln_1p(−self))`.
     fn faithful_pow_one_minus(self, alpha: Self) -> Self;
 
+    /// `(s, 1/s)`: a power of two `s` that brings a positive finite `self` to `s·self ∈ [1, 2)`
+    /// (`[2, 4)` in the largest binade, `[2^(1 − MANTISSA_DIGITS), 1)` for a subnormal `self`),
+    /// with `s` and `1/s` both normal, so multiplying by either is exact unless the product is
+    /// subnormal. A scaling by multiplication where a division by `self` would round: the
+    /// crate's robust normalisations use it. For zero, infinite or NaN `self`, some pair of
+    /// normal powers of two with `s·(1/s) = 1`. Bit operations only, no branch.
+    fn pow2_scale(self) -> (Self, Self);
+
     /// Whether the value is neither infinite nor NaN.
     fn is_finite(self) -> bool;
     /// Whether the value is NaN.
@@ -206,7 +215,8 @@ macro_rules! impl_float {
         fast_pow_one_minus: $fpom:path,
         fast_exp2_nonpos: $fexp2:path,
         faithful_pow01: $faithpow:path,
-        faithful_pow_one_minus: $faithpom:path $(,)?
+        faithful_pow_one_minus: $faithpom:path,
+        pow2_scale: $p2s:path $(,)?
     ) => {
         impl Float for $t {
             const ZERO: Self = 0.0;
@@ -305,6 +315,10 @@ macro_rules! impl_float {
                 $faithpom(self, alpha)
             }
             #[inline]
+            fn pow2_scale(self) -> (Self, Self) {
+                $p2s(self)
+            }
+            #[inline]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
@@ -337,6 +351,7 @@ impl_float! {
     fast_exp2_nonpos: fast::exp2_nonpos_f32,
     faithful_pow01: faithful::pow01_f32,
     faithful_pow_one_minus: faithful::pow_one_minus_f32,
+    pow2_scale: scale::pow2_scale_f32,
 }
 
 impl_float! {
@@ -360,6 +375,7 @@ impl_float! {
     fast_exp2_nonpos: fast::exp2_nonpos_f64,
     faithful_pow01: faithful::pow01_f64,
     faithful_pow_one_minus: faithful::pow_one_minus_f64,
+    pow2_scale: scale::pow2_scale_f64,
 }
 
 #[cfg(test)]

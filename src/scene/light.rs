@@ -258,47 +258,73 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
         self.position
     }
 
-    /// `position − p`, or, where that overflows (both near `±T::MAX`), the difference of the
-    /// halved points, with `true` for "halved".
-    #[inline]
-    fn offset(&self, p: Vec3<T>) -> (Vec3<T>, bool) {
-        let d = self.position - p;
-        if d.is_finite() {
-            (d, false)
-        } else {
-            // Halving is exact for the huge components that overflowed.
-            (self.position * T::HALF - p * T::HALF, true)
-        }
-    }
-
     /// The unit direction from surface point `p` towards the light, robustly normalised.
     /// At the light's own position (or for a non-finite `p`) there is no direction: the result
     /// is the zero vector, which makes every cosine, and so every diffuse and specular term, 0.
     /// For any other finite `p` the result is unit length, also where `position − p` overflows
     /// (both near `±T::MAX`): the difference is then taken of the halved points.
-    #[inline]
+    ///
+    /// Method: the offset is scaled by the power of two that brings its largest
+    /// component into `[1, 4)` (exact: no division), then multiplied by the reciprocal of the
+    /// square root of its squared length; each component is within `3u` relative (`u = ε/2`)
+    /// of the exact direction's (the squared length carries `2.5u`, its root and reciprocal
+    /// `u`, the product `u/2`), and the result is within `3ε` of unit length. Branch-free, so
+    /// the batch loops run it in lanes.
+    #[inline(always)]
     #[must_use]
     pub fn l_at(&self, p: impl Into<Vec3<T>>) -> Vec3<T> {
-        self.offset(p.into()).0.normalize_or(Vec3::ZERO)
+        towards(self.position, p.into()).0
     }
 
     /// What a shadow ray and a falloff need at surface point `p`: `(l, d)`, the unit direction
     /// towards the light (bit-equal to [`PointLight::l_at`]) and the distance `d = |position − p|`.
     ///
-    /// `d` is [`Vec3::length`] of the offset (within 2 ulps, no overflow or underflow of the
-    /// squares); where the offset itself overflows the true distance exceeds `T::MAX` and `d`
-    /// is `+∞` (so [`InverseSquare`] and [`Gl`] give 0 there). At the light's own position `(0, 0)`: the zero `l` shades as
+    /// `d` is the square root of the exactly scaled offset's squared length, scaled back
+    /// exactly: within 2 ulps of the real distance (the `2.5u` of the squared length halved by
+    /// the root, plus the root's rounding; no overflow or underflow of the squares); where the
+    /// offset itself overflows the true distance exceeds `T::MAX` and `d` is `+∞` (so
+    /// [`InverseSquare`] and [`Gl`] give 0 there). At the light's own position `(0, 0)`: the zero `l` shades as
     /// no light. A non-finite `p` gives the zero `l` and a NaN or infinite `d`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn incident_at(&self, p: impl Into<Vec3<T>>) -> (Vec3<T>, T) {
-        let (d, halved) = self.offset(p.into());
-        let len = d.length();
-        (
-            d.normalize_or(Vec3::ZERO),
-            if halved { len * T::TWO } else { len },
-        )
+        towards(self.position, p.into())
     }
+}
+
+/// `(u, d)`: the unit direction `u` from `p` towards `target` and the distance `d`, for finite
+/// points; the kernel of [`PointLight::incident_at`] (and of a camera's per-pixel viewer).
+///
+/// The offset `target − p` is taken of the halved points where it overflows (exact for the huge
+/// components that overflowed; `d` is doubled back). It is multiplied by the power of two
+/// [`Float::pow2_scale`] of its largest magnitude (exact), so the squared length lies in
+/// `[1, 48)` and neither overflows nor underflows; `u` is the scaled offset times
+/// `1/√(squared length)`, `d` the root times the inverse scale (exact). Where there is no
+/// direction (`target = p`, or a non-finite `p`) `u` is the zero vector and `d` is 0 (same
+/// point), NaN (a NaN component) or `+∞`. Selects only, no branch and one division.
+#[inline(always)]
+pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
+    let full = target - p;
+    let fits = full.x.is_finite() & full.y.is_finite() & full.z.is_finite();
+    // Halving is exact for the huge components that overflowed.
+    let half = target * T::HALF - p * T::HALF;
+    let d = full.zip_map(half, |a, b| if fits { a } else { b });
+    let m = d.max_abs();
+    let ok = d.x.is_finite() & d.y.is_finite() & d.z.is_finite() & (m > T::ZERO);
+    let (s, inv_s) = m.pow2_scale();
+    let u = d * s;
+    let root = u.length_squared().sqrt();
+    let r = T::ONE / root;
+    let unit = u.map(|c| if ok { c * r } else { T::ZERO });
+    let len = root * inv_s;
+    let len = if fits { len } else { len * T::TWO };
+    // No direction: 0 at the point itself, else the NaN or `+∞` of the non-finite offset.
+    let bad = if m == T::ZERO {
+        T::ZERO
+    } else {
+        d.x.abs() + d.y.abs() + d.z.abs()
+    };
+    (unit, if ok { len } else { bad })
 }
 
 #[cfg(test)]
