@@ -145,6 +145,25 @@ impl<T: Float> Exponent<T> {
         }
     }
 
+    /// An exponent for a per-pixel value that may be out of range (a texture sample): `α`
+    /// limited to `[0, T::MAX]`, NaN and negative values giving 0 (a bad texel gets the
+    /// broadest lobe rather than an error), `+∞` giving `T::MAX`, `−0` giving `+0`.
+    ///
+    /// Exact (a limit rounds nothing): values [`Exponent::new`] accepts are kept bit for bit.
+    ///
+    /// ```
+    /// use phong::Exponent;
+    /// assert_eq!(Exponent::saturating(64.0f32).get(), 64.0);
+    /// assert_eq!(Exponent::saturating(f32::NAN).get(), 0.0);
+    /// assert_eq!(Exponent::saturating(f32::INFINITY).get(), f32::MAX);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn saturating(alpha: T) -> Self {
+        let a = if alpha > T::ZERO { alpha } else { T::ZERO };
+        Self((if a < T::MAX { a } else { T::MAX }) + T::ZERO)
+    }
+
     /// The exponent's value.
     #[inline]
     #[must_use]

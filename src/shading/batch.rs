@@ -21,9 +21,15 @@
 use crate::lobes::specular::Specular;
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
-use crate::shading::model::{saturate, saturate_channel};
+use crate::shading::gbuffer;
+use crate::shading::lanes::{self, Unread};
 use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Material, PointLight, Rgb, Shader, Vec3};
+
+pub use crate::shading::gbuffer::{
+    ColourChannel, Colours, ExponentChannel, Exponents, GBuffer, Lit, Orthographic, Perspective,
+    Shadowed, Uniform, View, Visibility,
+};
 
 /// Struct-of-arrays input: one slice per component (normals, or surface positions).
 ///
@@ -127,23 +133,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         out: &mut [Rgb<T>],
     ) -> usize {
         let len = normals.len().min(out.len());
-        let (normals, out) = (&normals[..len], &mut out[..len]);
-        // The first light writes, the others add: one pass over `out` per light, and the same
-        // additions as the scalar fold (`BLACK + I₀ + I₁ + …`).
-        let Some((first, rest)) = lights.split_first() else {
-            out.fill(Rgb::BLACK);
-            return len;
-        };
-        let inc = Self::prepare(first.l(), v);
-        for (o, &n) in out.iter_mut().zip(normals) {
-            *o = Rgb::BLACK + Self::shade(m, &first.light, &inc, n);
-        }
-        for d in rest {
-            let inc = Self::prepare(d.l(), v);
-            for (o, &n) in out.iter_mut().zip(normals) {
-                *o = saturate(*o + Self::shade(m, &d.light, &inc, n));
-            }
-        }
+        let mut out = &mut out[..len];
+        let kernel = gbuffer::directional::<T, D, S, _>(m, v, Lit);
+        lanes::run(&kernel, lights, &normals, &Unread, &mut out, len);
         len
     }
 
@@ -175,32 +167,10 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         normals: Components<'_, T>,
         out: Channels<'_, T>,
     ) -> usize {
+        let mut out = out;
         let len = normals.len().min(out.len());
-        // Re-sliced to one length, so the indexing below has no bounds checks left.
-        let (nx, ny, nz) = (&normals.x[..len], &normals.y[..len], &normals.z[..len]);
-        let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
-        let Some((first, rest)) = lights.split_first() else {
-            r.fill(T::ZERO);
-            g.fill(T::ZERO);
-            b.fill(T::ZERO);
-            return len;
-        };
-        let inc = Self::prepare(first.l(), v);
-        for i in 0..len {
-            let c = Self::shade(m, &first.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
-            r[i] = T::ZERO + c.r;
-            g[i] = T::ZERO + c.g;
-            b[i] = T::ZERO + c.b;
-        }
-        for d in rest {
-            let inc = Self::prepare(d.l(), v);
-            for i in 0..len {
-                let c = Self::shade(m, &d.light, &inc, Vec3::new(nx[i], ny[i], nz[i]));
-                r[i] = saturate_channel(r[i] + c.r);
-                g[i] = saturate_channel(g[i] + c.g);
-                b[i] = saturate_channel(b[i] + c.b);
-            }
-        }
+        let kernel = gbuffer::directional::<T, D, S, _>(m, v, Lit);
+        lanes::run(&kernel, lights, &normals, &Unread, &mut out, len);
         len
     }
 
@@ -233,11 +203,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         out: &mut [Rgb<T>],
     ) -> usize {
         let len = positions.len().min(normals.len()).min(out.len());
-        let (positions, normals, out) = (&positions[..len], &normals[..len], &mut out[..len]);
-        // Pixel-outer: `l` and `h` are per pixel anyway, and `out` is written once.
-        for ((o, &p), &n) in out.iter_mut().zip(positions).zip(normals) {
-            *o = Self::shade_point(m, lights, v, p, n);
-        }
+        let mut out = &mut out[..len];
+        let kernel = gbuffer::point::<T, A, D, S, _>(m, v, Lit);
+        lanes::run(&kernel, lights, &normals, &positions, &mut out, len);
         len
     }
 
@@ -253,21 +221,10 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         normals: Components<'_, T>,
         out: Channels<'_, T>,
     ) -> usize {
+        let mut out = out;
         let len = positions.len().min(normals.len()).min(out.len());
-        let (px, py, pz) = (
-            &positions.x[..len],
-            &positions.y[..len],
-            &positions.z[..len],
-        );
-        let (nx, ny, nz) = (&normals.x[..len], &normals.y[..len], &normals.z[..len]);
-        let (r, g, b) = (&mut out.r[..len], &mut out.g[..len], &mut out.b[..len]);
-        for i in 0..len {
-            let p = Vec3::new(px[i], py[i], pz[i]);
-            let c = Self::shade_point(m, lights, v, p, Vec3::new(nx[i], ny[i], nz[i]));
-            r[i] = c.r;
-            g[i] = c.g;
-            b[i] = c.b;
-        }
+        let kernel = gbuffer::point::<T, A, D, S, _>(m, v, Lit);
+        lanes::run(&kernel, lights, &normals, &positions, &mut out, len);
         len
     }
 }

@@ -3,6 +3,8 @@
 use crate::lobes::specular::Specular;
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
+use crate::shading::gbuffer::{self, PixelMajor, Visibility};
+use crate::shading::lanes::{self, Unread};
 use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Material, PointLight, Rgb, Shader, Vec3};
 
@@ -35,20 +37,14 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         visibility: &[T],
         out: &mut [Rgb<T>],
     ) -> usize {
-        let k = lights.len();
-        let len = normals.len().min(out.len());
-        let len = visibility
-            .len()
-            .checked_div(k)
-            .map_or(len, |px| len.min(px));
-        for (i, (o, &n)) in out[..len].iter_mut().zip(&normals[..len]).enumerate() {
-            let vis = if k == 0 {
-                &[][..]
-            } else {
-                &visibility[i * k..(i + 1) * k]
-            };
-            *o = Self::shade_directional_visible(m, lights, v, n, vis);
-        }
+        let vis = PixelMajor {
+            vis: visibility,
+            k: lights.len(),
+        };
+        let len = normals.len().min(out.len()).min(vis.len(lights.len()));
+        let mut out = &mut out[..len];
+        let kernel = gbuffer::directional::<T, D, S, _>(m, v, vis);
+        lanes::run(&kernel, lights, &normals, &Unread, &mut out, len);
         len
     }
 
@@ -67,20 +63,15 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         visibility: &[T],
         out: &mut [Rgb<T>],
     ) -> usize {
-        let k = lights.len();
+        let vis = PixelMajor {
+            vis: visibility,
+            k: lights.len(),
+        };
         let len = positions.len().min(normals.len()).min(out.len());
-        let len = visibility
-            .len()
-            .checked_div(k)
-            .map_or(len, |px| len.min(px));
-        for i in 0..len {
-            let vis = if k == 0 {
-                &[][..]
-            } else {
-                &visibility[i * k..(i + 1) * k]
-            };
-            out[i] = Self::shade_point_visible(m, lights, v, positions[i], normals[i], vis);
-        }
+        let len = len.min(vis.len(lights.len()));
+        let mut out = &mut out[..len];
+        let kernel = gbuffer::point::<T, A, D, S, _>(m, v, vis);
+        lanes::run(&kernel, lights, &normals, &positions, &mut out, len);
         len
     }
 }

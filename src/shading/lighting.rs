@@ -109,7 +109,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// lit, between for soft shadows); lights beyond `visibility.len()` are fully visible. Each
     /// light's own ambient part is not shadowed. With every factor 1 the result is bit-equal to
     /// [`Shader::shade_directional`].
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn shade_directional_visible<T: Float>(
         m: &Material<T>,
@@ -130,7 +130,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// [`Shader::shade_directional_visible`]): light `k`'s direct part is scaled by
     /// `visibility[k]` (limited to `[0, 1]`) times its falloff. With every factor 1 the result
     /// is bit-equal to [`Shader::shade_point`].
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn shade_point_visible<T: Float, A: Attenuation<T>>(
         m: &Material<T>,
@@ -142,14 +142,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     ) -> Rgb<T> {
         let mut acc = Rgb::BLACK;
         for (k, pl) in lights.iter().enumerate() {
-            let vis = visibility.get(k).map_or(T::ONE, |&w| w.clamp01());
-            let (l, w) = if A::NEEDS_DISTANCE {
-                let (l, d) = pl.incident_at(p);
-                (l, vis * pl.attenuation_at(d))
-            } else {
-                (pl.l_at(p), vis)
-            };
-            acc = saturate(acc + Self::shade_scaled(m, &pl.light, &Self::prepare(l, v), n, w));
+            let vis = visibility.get(k).map_or(T::ONE, |&w| w);
+            acc = saturate(acc + Self::point_part_visible(m, pl, v, p, n, vis));
         }
         acc
     }

@@ -4,6 +4,8 @@
 
 pub mod batch;
 mod batch_visible;
+mod gbuffer;
+mod lanes;
 pub(crate) mod lighting;
 pub(crate) mod model;
 mod physical;

@@ -130,8 +130,13 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// viewer, then the per-pixel geometry.
     ///
     /// Builds each light's [`Incidence`] on the call; to shade many normals, call
-    /// [`Shader::prepare`] once per light and [`Shader::shade`] per normal instead.
-    #[inline]
+    /// [`Shader::prepare`] once per light and [`Shader::shade`] per normal instead, or use the
+    /// [`batch`](crate::batch) forms, which do so.
+    ///
+    /// A plain loop, always inlined, so the sum over `k` lights costs `k` times one light's
+    /// [`Shader::prepare`] and [`Shader::shade`] (an iterator `fold` here stayed an out-of-line
+    /// call, which cost several times that with four lights).
+    #[inline(always)]
     #[must_use]
     pub fn shade_directional<T: Float>(
         m: &Material<T>,
@@ -139,9 +144,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         v: Vec3<T>,
         n: Vec3<T>,
     ) -> Rgb<T> {
-        lights.iter().fold(Rgb::BLACK, |acc, d| {
-            saturate(acc + Self::shade(m, &d.light, &Self::prepare(d.l(), v), n))
-        })
+        let mut acc = Rgb::BLACK;
+        for d in lights {
+            acc = saturate(acc + Self::shade(m, &d.light, &Self::prepare(d.l(), v), n));
+        }
+        acc
     }
 
     /// The sum over point lights at surface point `p`, with unit normal `n` and unit `v`; each
@@ -150,8 +157,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// specular parts by `A(d)` at distance `d` (as [`Shader::shade_scaled`]); with
     /// [`NoFalloff`](crate::NoFalloff) no distance is computed.
     ///
-    /// A plain loop, always inlined: the batch entry points call it per pixel, where an
-    /// iterator `fold` stayed an out-of-line call (measured about 4× slower).
+    /// A plain loop, always inlined: the batch entry points run the same per-light body in
+    /// lanes, and an iterator `fold` stayed an out-of-line call (measured about 4× slower).
     ///
     /// Argument order, shared with the [`batch`](crate::batch) forms: material, lights, the
     /// viewer, then the per-pixel geometry (position, normal).
@@ -166,16 +173,49 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     ) -> Rgb<T> {
         let mut acc = Rgb::BLACK;
         for pl in lights {
-            let i = if A::NEEDS_DISTANCE {
-                // Falloff scales the direct part only (`Ia + w·Id + w·Is`).
-                let (l, d) = pl.incident_at(p);
-                Self::shade_scaled(m, &pl.light, &Self::prepare(l, v), n, pl.attenuation_at(d))
-            } else {
-                Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n)
-            };
-            acc = saturate(acc + i);
+            acc = saturate(acc + Self::point_part(m, pl, v, p, n));
         }
         acc
+    }
+
+    /// One point light's part of [`Shader::shade_point`] (the per-light body every sum and
+    /// batch shares): `Ia + A(d)·(Id + Is)` with `l` from [`PointLight::incident_at`].
+    #[inline(always)]
+    pub(crate) fn point_part<T: Float, A: Attenuation<T>>(
+        m: &Material<T>,
+        pl: &PointLight<T, A>,
+        v: Vec3<T>,
+        p: Vec3<T>,
+        n: Vec3<T>,
+    ) -> Rgb<T> {
+        if A::NEEDS_DISTANCE {
+            // Falloff scales the direct part only (`Ia + w·Id + w·Is`).
+            let (l, d) = pl.incident_at(p);
+            Self::shade_scaled(m, &pl.light, &Self::prepare(l, v), n, pl.attenuation_at(d))
+        } else {
+            Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n)
+        }
+    }
+
+    /// One point light's part of [`Shader::shade_point_visible`] with the (unclamped)
+    /// visibility factor `vis`: `Ia + clamp01(vis)·A(d)·(Id + Is)`.
+    #[inline(always)]
+    pub(crate) fn point_part_visible<T: Float, A: Attenuation<T>>(
+        m: &Material<T>,
+        pl: &PointLight<T, A>,
+        v: Vec3<T>,
+        p: Vec3<T>,
+        n: Vec3<T>,
+        vis: T,
+    ) -> Rgb<T> {
+        let vis = vis.clamp01();
+        let (l, w) = if A::NEEDS_DISTANCE {
+            let (l, d) = pl.incident_at(p);
+            (l, vis * pl.attenuation_at(d))
+        } else {
+            (pl.l_at(p), vis)
+        };
+        Self::shade_scaled(m, &pl.light, &Self::prepare(l, v), n, w)
     }
 }
 

@@ -1,0 +1,1098 @@
+//! The G-buffer pass: what a software rasteriser or a ray tracer has after visibility (a normal
+//! and a position per pixel, optionally material channels per pixel and a shadow factor per
+//! light and pixel), shaded under the crate's lights, from a camera position or a fixed
+//! viewing direction.
+//!
+//! Every optional input is a type parameter with a "not given" choice that costs nothing:
+//! [`Uniform`] material channels read the [`Material`] (no loads), [`Lit`] visibility
+//! multiplies nothing, an [`Orthographic`] view has one `v` (so a directional light's halfway
+//! vector is prepared once per light, not per pixel). The per-pixel work is the scalar path's
+//! own functions run in lanes (see [`batch`](crate::batch)), so each pixel is bit-equal to the
+//! scalar sum it stands for.
+
+use crate::batch::{Channels, Components};
+use crate::lobes::specular::{Incidence, Specular};
+use crate::math::Float;
+use crate::scene::attenuation::Attenuation;
+use crate::scene::light::towards;
+use crate::shading::lanes::{self, lane, set_lane, Kernel, Lanes, Unread, LANES};
+use crate::terms::lambert::Diffuse;
+use crate::{DirectionalLight, Exponent, Material, PointLight, Reflectance, Rgb, Shader, Vec3};
+use core::marker::PhantomData;
+
+mod sealed {
+    pub trait Sealed {}
+}
+
+/// Where the viewer is: [`Orthographic`] (one direction `v` for every pixel) or
+/// [`Perspective`] (a camera position; `v` per pixel). Sealed.
+pub trait View<T: Float>: Copy + sealed::Sealed {
+    /// Whether `v` depends on the pixel (and so is computed per pixel, with the halfway
+    /// vector).
+    const PER_PIXEL: bool;
+    /// The unit direction from surface point `p` towards the viewer.
+    fn v_at(&self, p: Vec3<T>) -> Vec3<T>;
+}
+
+/// A viewer at infinity: the same unit direction `v` towards it from every surface point
+/// (an orthographic camera, or a distant viewer's approximation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Orthographic<T> {
+    /// The unit direction towards the viewer (not checked).
+    pub v: Vec3<T>,
+}
+
+impl<T> Orthographic<T> {
+    /// The view from direction `v` (unit length, not checked; as the `v` of
+    /// [`Shader::shade`]).
+    #[inline]
+    #[must_use]
+    pub const fn new(v: Vec3<T>) -> Self {
+        Self { v }
+    }
+}
+
+impl<T> sealed::Sealed for Orthographic<T> {}
+impl<T: Float> View<T> for Orthographic<T> {
+    const PER_PIXEL: bool = false;
+    #[inline(always)]
+    fn v_at(&self, _: Vec3<T>) -> Vec3<T> {
+        self.v
+    }
+}
+
+/// A camera at position `eye`: `v = (eye − p)/|eye − p|` per surface point `p`.
+///
+/// `v` is computed as a point light's `l` ([`PointLight::l_at`]: exact power-of-two scaling,
+/// each component within `3u` relative of the exact direction, `u = ε/2`), also where
+/// `eye − p` overflows. Degenerate input: a surface point at the eye itself (or a non-finite
+/// one) gets the zero `v`: Phong's lobe is 0 there and Blinn-Phong's halfway vector is `l`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Perspective<T> {
+    /// The camera position (finite, not checked).
+    pub eye: Vec3<T>,
+}
+
+impl<T> Perspective<T> {
+    /// The view from the camera position `eye`.
+    #[inline]
+    #[must_use]
+    pub const fn new(eye: Vec3<T>) -> Self {
+        Self { eye }
+    }
+}
+
+impl<T> sealed::Sealed for Perspective<T> {}
+impl<T: Float> View<T> for Perspective<T> {
+    const PER_PIXEL: bool = true;
+    #[inline(always)]
+    fn v_at(&self, p: Vec3<T>) -> Vec3<T> {
+        towards(self.eye, p).0
+    }
+}
+
+/// A material channel that is not given per pixel: the [`Material`]'s own value is used, and
+/// nothing is loaded. The default of every [`GBuffer`] channel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct Uniform;
+
+/// A colour per pixel (struct of arrays): pixel `i` has `(r[i], g[i], b[i])`, used as a
+/// reflectance through [`Reflectance::saturating`] (each channel limited to `[0, 1]`, NaN to
+/// 0: a bad texel shades black, it is not an error).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Colours<'a, T> {
+    /// The red channel.
+    pub r: &'a [T],
+    /// The green channel.
+    pub g: &'a [T],
+    /// The blue channel.
+    pub b: &'a [T],
+}
+
+impl<'a, T> Colours<'a, T> {
+    /// The three channel slices (used up to the shortest).
+    #[inline]
+    #[must_use]
+    pub const fn new(r: &'a [T], g: &'a [T], b: &'a [T]) -> Self {
+        Self { r, g, b }
+    }
+}
+
+/// An exponent per pixel, used through [`Exponent::saturating`] (limited to `[0, T::MAX]`,
+/// NaN to 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Exponents<'a, T> {
+    /// The exponents `α`, one per pixel.
+    pub alpha: &'a [T],
+}
+
+impl<'a, T> Exponents<'a, T> {
+    /// The exponent slice.
+    #[inline]
+    #[must_use]
+    pub const fn new(alpha: &'a [T]) -> Self {
+        Self { alpha }
+    }
+}
+
+/// A colour channel of a [`GBuffer`]: [`Uniform`] or [`Colours`]. Sealed.
+pub trait ColourChannel<T: Float>: Copy + sealed::Sealed {
+    /// What one chunk of pixels loads (nothing for [`Uniform`]).
+    type Chunk: Copy;
+    /// The number of pixels given (`usize::MAX` for [`Uniform`]).
+    fn len(&self) -> usize;
+    /// Loads pixels `start..start + count`.
+    fn load(&self, start: usize, count: usize) -> Self::Chunk;
+    /// Pixel `i` of a loaded chunk, or `uniform` where the channel is not given.
+    fn at(chunk: &Self::Chunk, i: usize, uniform: Reflectance<T>) -> Reflectance<T>;
+}
+
+impl sealed::Sealed for Uniform {}
+impl<T: Float> ColourChannel<T> for Uniform {
+    type Chunk = ();
+    #[inline(always)]
+    fn len(&self) -> usize {
+        usize::MAX
+    }
+    #[inline(always)]
+    fn load(&self, _: usize, _: usize) {}
+    #[inline(always)]
+    fn at(_: &(), _: usize, uniform: Reflectance<T>) -> Reflectance<T> {
+        uniform
+    }
+}
+
+impl<T> sealed::Sealed for Colours<'_, T> {}
+impl<T: Float> ColourChannel<T> for Colours<'_, T> {
+    type Chunk = Lanes<T>;
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.r.len().min(self.g.len()).min(self.b.len())
+    }
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> Lanes<T> {
+        [
+            lanes::load(self.r, start, count),
+            lanes::load(self.g, start, count),
+            lanes::load(self.b, start, count),
+        ]
+    }
+    #[inline(always)]
+    fn at(chunk: &Lanes<T>, i: usize, _: Reflectance<T>) -> Reflectance<T> {
+        Reflectance::saturating(Rgb::new(chunk[0][i], chunk[1][i], chunk[2][i]))
+    }
+}
+
+/// The exponent channel of a [`GBuffer`]: [`Uniform`] or [`Exponents`]. Sealed.
+pub trait ExponentChannel<T: Float>: Copy + sealed::Sealed {
+    /// What one chunk of pixels loads (nothing for [`Uniform`]).
+    type Chunk: Copy;
+    /// The number of pixels given (`usize::MAX` for [`Uniform`]).
+    fn len(&self) -> usize;
+    /// Loads pixels `start..start + count`.
+    fn load(&self, start: usize, count: usize) -> Self::Chunk;
+    /// Pixel `i` of a loaded chunk, or `uniform` where the channel is not given.
+    fn at(chunk: &Self::Chunk, i: usize, uniform: Exponent<T>) -> Exponent<T>;
+}
+
+impl<T: Float> ExponentChannel<T> for Uniform {
+    type Chunk = ();
+    #[inline(always)]
+    fn len(&self) -> usize {
+        usize::MAX
+    }
+    #[inline(always)]
+    fn load(&self, _: usize, _: usize) {}
+    #[inline(always)]
+    fn at(_: &(), _: usize, uniform: Exponent<T>) -> Exponent<T> {
+        uniform
+    }
+}
+
+impl<T> sealed::Sealed for Exponents<'_, T> {}
+impl<T: Float> ExponentChannel<T> for Exponents<'_, T> {
+    type Chunk = [T; LANES];
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.alpha.len()
+    }
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> [T; LANES] {
+        lanes::load(self.alpha, start, count)
+    }
+    #[inline(always)]
+    fn at(chunk: &[T; LANES], i: usize, _: Exponent<T>) -> Exponent<T> {
+        Exponent::saturating(chunk[i])
+    }
+}
+
+/// Every light fully visible (no shadow factors): nothing is loaded or multiplied. The
+/// default of a [`GBuffer`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct Lit;
+
+/// A visibility (shadow) factor per light and pixel, one plane per light, as a shadow pass
+/// writes them: light `k`'s factor at pixel `i` is `planes[k][i]`, limited to `[0, 1]` (NaN to
+/// 0; 0 in shadow, 1 lit). Lights beyond `planes.len()` are fully visible. The factor scales
+/// the light's direct part (diffuse and specular), not its ambient part, as in
+/// [`Shader::shade_point_visible`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shadowed<'a, T> {
+    /// One plane of factors per light, in light order.
+    pub planes: &'a [&'a [T]],
+}
+
+impl<'a, T> Shadowed<'a, T> {
+    /// The planes, one per light.
+    #[inline]
+    #[must_use]
+    pub const fn new(planes: &'a [&'a [T]]) -> Self {
+        Self { planes }
+    }
+}
+
+/// The visibility input of a pass: [`Lit`] or [`Shadowed`]. Sealed.
+pub trait Visibility<T: Float>: Copy + sealed::Sealed {
+    /// Whether there are factors (`false`: the plain sums, nothing multiplied).
+    const PRESENT: bool;
+    /// The number of pixels that have a factor for each of `lights` lights (`usize::MAX` for
+    /// [`Lit`]).
+    fn len(&self, lights: usize) -> usize;
+    /// Light `k`'s factors for pixels `start..start + count` (1 where there is none).
+    fn load(&self, k: usize, start: usize, count: usize) -> [T; LANES];
+}
+
+impl sealed::Sealed for Lit {}
+impl<T: Float> Visibility<T> for Lit {
+    const PRESENT: bool = false;
+    #[inline(always)]
+    fn len(&self, _: usize) -> usize {
+        usize::MAX
+    }
+    #[inline(always)]
+    fn load(&self, _: usize, _: usize, _: usize) -> [T; LANES] {
+        [T::ONE; LANES]
+    }
+}
+
+impl<T> sealed::Sealed for Shadowed<'_, T> {}
+impl<T: Float> Visibility<T> for Shadowed<'_, T> {
+    const PRESENT: bool = true;
+    #[inline(always)]
+    fn len(&self, lights: usize) -> usize {
+        self.planes
+            .iter()
+            .take(lights)
+            .map(|p| p.len())
+            .min()
+            .unwrap_or(usize::MAX)
+    }
+    #[inline(always)]
+    fn load(&self, k: usize, start: usize, count: usize) -> [T; LANES] {
+        match self.planes.get(k) {
+            Some(plane) => lanes::load(plane, start, count),
+            None => [T::ONE; LANES],
+        }
+    }
+}
+
+/// Factors laid out pixel by pixel (`vis[i·k + j]` for light `j` of `k`), as the
+/// `*_visible_slice` batch forms take them.
+#[derive(Clone, Copy)]
+pub(crate) struct PixelMajor<'a, T> {
+    pub(crate) vis: &'a [T],
+    pub(crate) k: usize,
+}
+
+impl<T> sealed::Sealed for PixelMajor<'_, T> {}
+impl<T: Float> Visibility<T> for PixelMajor<'_, T> {
+    const PRESENT: bool = true;
+    #[inline(always)]
+    fn len(&self, _: usize) -> usize {
+        self.vis.len().checked_div(self.k).unwrap_or(usize::MAX)
+    }
+    #[inline(always)]
+    fn load(&self, j: usize, start: usize, count: usize) -> [T; LANES] {
+        let mut a = [T::ONE; LANES];
+        for (i, o) in a.iter_mut().enumerate().take(count) {
+            *o = self
+                .vis
+                .get((start + i) * self.k + j)
+                .copied()
+                .unwrap_or(T::ONE);
+        }
+        a
+    }
+}
+
+/// A G-buffer: per-pixel positions and unit normals (struct of arrays), and the optional
+/// per-pixel material channels and shadow factors, each chosen by type (see the module docs).
+///
+/// Built with [`GBuffer::new`] and the `with_*` methods; a channel not given costs nothing.
+///
+/// ```
+/// use phong::batch::{Colours, Components, GBuffer};
+/// let (x, y, z) = ([0.0f32; 4], [0.0f32; 4], [1.0f32; 4]);
+/// let (r, g, b) = ([1.0f32; 4], [0.5f32; 4], [0.0f32; 4]);
+/// let g = GBuffer::new(Components::new(&x, &y, &x), Components::new(&x, &y, &z))
+///     .with_diffuse(Colours::new(&r, &g, &b));
+/// assert_eq!(g.len(), 4);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GBuffer<'a, T, Rd = Uniform, Rs = Uniform, Ex = Uniform, Vis = Lit> {
+    /// Surface positions.
+    pub positions: Components<'a, T>,
+    /// Unit normals (not checked).
+    pub normals: Components<'a, T>,
+    /// The diffuse reflectance `Rd` per pixel, or [`Uniform`].
+    pub diffuse: Rd,
+    /// The specular reflectance `Rs` per pixel, or [`Uniform`].
+    pub specular: Rs,
+    /// The exponent `α` per pixel, or [`Uniform`].
+    pub exponent: Ex,
+    /// Shadow factors per light and pixel, or [`Lit`].
+    pub visibility: Vis,
+}
+
+impl<'a, T> GBuffer<'a, T> {
+    /// Positions and normals only: the material's channels for every pixel, every light
+    /// visible.
+    #[inline]
+    #[must_use]
+    pub const fn new(positions: Components<'a, T>, normals: Components<'a, T>) -> Self {
+        Self {
+            positions,
+            normals,
+            diffuse: Uniform,
+            specular: Uniform,
+            exponent: Uniform,
+            visibility: Lit,
+        }
+    }
+}
+
+impl<'a, T, Rd, Rs, Ex, Vis> GBuffer<'a, T, Rd, Rs, Ex, Vis> {
+    /// The same buffer with a diffuse colour per pixel.
+    #[inline]
+    #[must_use]
+    pub fn with_diffuse(self, rd: Colours<'a, T>) -> GBuffer<'a, T, Colours<'a, T>, Rs, Ex, Vis> {
+        GBuffer {
+            positions: self.positions,
+            normals: self.normals,
+            diffuse: rd,
+            specular: self.specular,
+            exponent: self.exponent,
+            visibility: self.visibility,
+        }
+    }
+
+    /// The same buffer with a specular colour per pixel.
+    #[inline]
+    #[must_use]
+    pub fn with_specular(self, rs: Colours<'a, T>) -> GBuffer<'a, T, Rd, Colours<'a, T>, Ex, Vis> {
+        GBuffer {
+            positions: self.positions,
+            normals: self.normals,
+            diffuse: self.diffuse,
+            specular: rs,
+            exponent: self.exponent,
+            visibility: self.visibility,
+        }
+    }
+
+    /// The same buffer with an exponent per pixel.
+    #[inline]
+    #[must_use]
+    pub fn with_exponent(
+        self,
+        alpha: Exponents<'a, T>,
+    ) -> GBuffer<'a, T, Rd, Rs, Exponents<'a, T>, Vis> {
+        GBuffer {
+            positions: self.positions,
+            normals: self.normals,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            exponent: alpha,
+            visibility: self.visibility,
+        }
+    }
+
+    /// The same buffer with shadow factors, one plane per light.
+    #[inline]
+    #[must_use]
+    pub fn with_visibility(
+        self,
+        vis: Shadowed<'a, T>,
+    ) -> GBuffer<'a, T, Rd, Rs, Ex, Shadowed<'a, T>> {
+        GBuffer {
+            positions: self.positions,
+            normals: self.normals,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            exponent: self.exponent,
+            visibility: vis,
+        }
+    }
+}
+
+impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T>>
+    GBuffer<'_, T, Rd, Rs, Ex, Lit>
+{
+    /// The number of pixels every slice covers: the shortest of the positions, the normals
+    /// and the given material channels (a pass also limits it by its output and shadow
+    /// factors).
+    #[inline]
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.geometry_len()
+    }
+
+    /// Whether [`GBuffer::len`] is 0.
+    #[inline]
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T>, Vis>
+    GBuffer<'_, T, Rd, Rs, Ex, Vis>
+{
+    fn geometry_len(&self) -> usize {
+        self.positions
+            .len()
+            .min(self.normals.len())
+            .min(self.diffuse.len())
+            .min(self.specular.len())
+            .min(self.exponent.len())
+    }
+
+    /// Pixel `i`'s material: `m` with the given channels replaced.
+    #[inline(always)]
+    fn material(
+        m: &Material<T>,
+        rd: &Rd::Chunk,
+        rs: &Rs::Chunk,
+        ex: &Ex::Chunk,
+        i: usize,
+    ) -> Material<T> {
+        Material {
+            ambient: m.ambient,
+            diffuse: Rd::at(rd, i, m.diffuse),
+            specular: Rs::at(rs, i, m.specular),
+            exponent: Ex::at(ex, i, m.exponent),
+        }
+    }
+}
+
+/// The directional-light pass.
+pub(crate) struct Directional<'m, T, D, S, V, Rd, Rs, Ex, Vis> {
+    pub(crate) m: &'m Material<T>,
+    pub(crate) view: V,
+    pub(crate) rd: Rd,
+    pub(crate) rs: Rs,
+    pub(crate) ex: Ex,
+    pub(crate) vis: Vis,
+    pub(crate) model: PhantomData<(D, S)>,
+}
+
+impl<T, D, S, V, Rd, Rs, Ex, Vis> Kernel<T> for Directional<'_, T, D, S, V, Rd, Rs, Ex, Vis>
+where
+    T: Float,
+    D: Diffuse,
+    S: Specular,
+    V: View<T>,
+    Rd: ColourChannel<T>,
+    Rs: ColourChannel<T>,
+    Ex: ExponentChannel<T>,
+    Vis: Visibility<T>,
+{
+    type Light = DirectionalLight<T>;
+    type Prep = Incidence<T, S::Geometry>;
+
+    #[inline(always)]
+    fn prepare(&self, d: &DirectionalLight<T>) -> Self::Prep {
+        // Only read for a fixed viewer (`V::PER_PIXEL` false).
+        Shader::<D, S>::prepare(d.l(), self.view.v_at(Vec3::ZERO))
+    }
+
+    #[inline(always)]
+    fn chunk(
+        &self,
+        d: &DirectionalLight<T>,
+        prep: &Self::Prep,
+        k: usize,
+        start: usize,
+        count: usize,
+        n: &Lanes<T>,
+        p: &Lanes<T>,
+    ) -> Lanes<T> {
+        let (rd, rs, ex) = (
+            self.rd.load(start, count),
+            self.rs.load(start, count),
+            self.ex.load(start, count),
+        );
+        let vis = self.vis.load(k, start, count);
+        let mut out = [[T::ZERO; LANES]; 3];
+        for i in 0..LANES {
+            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(self.m, &rd, &rs, &ex, i);
+            let inc = if V::PER_PIXEL {
+                Shader::<D, S>::prepare(d.l(), self.view.v_at(lane(p, i)))
+            } else {
+                *prep
+            };
+            let c = if Vis::PRESENT {
+                Shader::<D, S>::shade_scaled(&m, &d.light, &inc, lane(n, i), vis[i].clamp01())
+            } else {
+                Shader::<D, S>::shade(&m, &d.light, &inc, lane(n, i))
+            };
+            set_lane(&mut out, i, c);
+        }
+        out
+    }
+}
+
+/// The point-light pass.
+pub(crate) struct Point<'m, T, D, S, V, Rd, Rs, Ex, Vis> {
+    pub(crate) m: &'m Material<T>,
+    pub(crate) view: V,
+    pub(crate) rd: Rd,
+    pub(crate) rs: Rs,
+    pub(crate) ex: Ex,
+    pub(crate) vis: Vis,
+    pub(crate) model: PhantomData<(D, S)>,
+}
+
+impl<T, A, D, S, V, Rd, Rs, Ex, Vis> Kernel<T>
+    for (Point<'_, T, D, S, V, Rd, Rs, Ex, Vis>, PhantomData<A>)
+where
+    T: Float,
+    A: Attenuation<T>,
+    D: Diffuse,
+    S: Specular,
+    V: View<T>,
+    Rd: ColourChannel<T>,
+    Rs: ColourChannel<T>,
+    Ex: ExponentChannel<T>,
+    Vis: Visibility<T>,
+{
+    type Light = PointLight<T, A>;
+    type Prep = ();
+
+    #[inline(always)]
+    fn prepare(&self, _: &PointLight<T, A>) {}
+
+    #[inline(always)]
+    fn chunk(
+        &self,
+        pl: &PointLight<T, A>,
+        (): &(),
+        k: usize,
+        start: usize,
+        count: usize,
+        n: &Lanes<T>,
+        p: &Lanes<T>,
+    ) -> Lanes<T> {
+        let pass = &self.0;
+        let (rd, rs, ex) = (
+            pass.rd.load(start, count),
+            pass.rs.load(start, count),
+            pass.ex.load(start, count),
+        );
+        let vis = pass.vis.load(k, start, count);
+        let mut out = [[T::ZERO; LANES]; 3];
+        for i in 0..LANES {
+            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(pass.m, &rd, &rs, &ex, i);
+            let (p, n) = (lane(p, i), lane(n, i));
+            let v = pass.view.v_at(p);
+            let c = if Vis::PRESENT {
+                Shader::<D, S>::point_part_visible(&m, pl, v, p, n, vis[i])
+            } else {
+                Shader::<D, S>::point_part(&m, pl, v, p, n)
+            };
+            set_lane(&mut out, i, c);
+        }
+        out
+    }
+}
+
+impl<D: Diffuse, S: Specular> Shader<D, S> {
+    /// The G-buffer pass under directional lights: `out[i]` is the sum over `lights` at pixel
+    /// `i` of `g`, seen from `view`.
+    ///
+    /// Per pixel `i` and light `k`: `Ia + w·(Id + Is)` with the pixel's material (the
+    /// [`Material`] `m` with the channels `g` gives per pixel in place of its own), `n =
+    /// g.normals[i]`, `v = view.v_at(g.positions[i])` and `w` light `k`'s shadow factor
+    /// limited to `[0, 1]` (1 with [`Lit`]); the lights' parts summed in order, saturating at
+    /// `T::MAX`. Bit-equal to [`Shader::shade_directional_visible`] per pixel with that
+    /// material, `v` and factors (so, with [`Lit`], to [`Shader::shade_directional`]), and so
+    /// within the scalar path's bounds: the lobe's tier bound ([`precision`](crate::precision))
+    /// plus the roundings of the dot products and sums. With an [`Orthographic`] view each
+    /// light's halfway vector is prepared once per light; with a [`Perspective`] one, `v` and
+    /// `h` are computed per pixel (the positions are read only then).
+    ///
+    /// Preconditions: unit normals and (orthographic) a unit `v`, not checked. Degenerate
+    /// input as for the scalar sums (see [`Shader`]); out-of-range texels are limited
+    /// ([`Reflectance::saturating`], [`Exponent::saturating`]); a pixel at the eye gets the
+    /// zero `v` ([`Perspective`]). Processes `len`, the shortest of the given slices (each
+    /// shadow plane of a light in `lights` included) and `out`, leaves the rest of `out`
+    /// untouched and returns `len`; never panics. With no lights the output is black.
+    ///
+    /// ```
+    /// use phong::batch::{Channels, Colours, Components, GBuffer, Perspective};
+    /// use phong::{DirectionalLight, Light, Material, Shader, Vec3};
+    /// type Model = Shader;
+    /// let m = Material::<f32>::new([0.0; 3], [0.5; 3], [0.3; 3], 64.0)?;
+    /// let sun = [DirectionalLight::new(Light::white(1.0)?, [0.0, 0.0, 1.0])?];
+    /// let (x, y, z) = ([0.0f32; 2], [0.0f32; 2], [1.0f32; 2]);
+    /// let (red, zero, one) = ([1.0f32, 0.0], [0.0f32; 2], [1.0f32; 2]);
+    /// let g = GBuffer::new(Components::new(&x, &y, &x), Components::new(&x, &y, &z))
+    ///     .with_diffuse(Colours::new(&one, &zero, &red));
+    /// let (mut r, mut gr, mut b) = ([0.0f32; 2], [0.0f32; 2], [0.0f32; 2]);
+    /// let eye = Perspective::new(Vec3::new(0.0, 0.0, 5.0));
+    /// let n = Model::shade_directional_gbuffer(&m, &sun, eye, &g, Channels::new(&mut r, &mut gr, &mut b));
+    /// assert_eq!(n, 2);
+    /// assert!(b[0] > b[1] && r[0] == r[1]); // per-pixel diffuse blue: 1, then 0
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_directional_gbuffer<T, V, Rd, Rs, Ex, Vis>(
+        m: &Material<T>,
+        lights: &[DirectionalLight<T>],
+        view: V,
+        g: &GBuffer<'_, T, Rd, Rs, Ex, Vis>,
+        out: Channels<'_, T>,
+    ) -> usize
+    where
+        T: Float,
+        V: View<T>,
+        Rd: ColourChannel<T>,
+        Rs: ColourChannel<T>,
+        Ex: ExponentChannel<T>,
+        Vis: Visibility<T>,
+    {
+        let mut out = out;
+        let len = g
+            .geometry_len()
+            .min(lanes::Sink::len(&out))
+            .min(g.visibility.len(lights.len()));
+        let kernel = Directional::<T, D, S, V, Rd, Rs, Ex, Vis> {
+            m,
+            view,
+            rd: g.diffuse,
+            rs: g.specular,
+            ex: g.exponent,
+            vis: g.visibility,
+            model: PhantomData,
+        };
+        if V::PER_PIXEL {
+            lanes::run(&kernel, lights, &g.normals, &g.positions, &mut out, len);
+        } else {
+            lanes::run(&kernel, lights, &g.normals, &Unread, &mut out, len);
+        }
+        len
+    }
+
+    /// The G-buffer pass under point lights (with their falloff `A`): `out[i]` is the sum over
+    /// `lights` at pixel `i` of `g`, seen from `view`.
+    ///
+    /// Per pixel `i` and light `k`: `Ia + w·A(d)·(Id + Is)` with `l` and `d` from
+    /// [`PointLight::incident_at`] at `p = g.positions[i]`, the pixel's material (as in
+    /// [`Shader::shade_directional_gbuffer`]), `n = g.normals[i]`, `v = view.v_at(p)` and `w`
+    /// the shadow factor limited to `[0, 1]` (1 with [`Lit`]). Bit-equal to
+    /// [`Shader::shade_point_visible`] per pixel with that material, `v` and factors (with
+    /// [`Lit`], to [`Shader::shade_point`]), so within the scalar path's bounds (the tier's,
+    /// plus the few ulps of `l`, `h` and the dot products).
+    ///
+    /// Preconditions, degenerate input and lengths as for
+    /// [`Shader::shade_directional_gbuffer`]; a pixel at a light's position gets that light's
+    /// ambient part only. Never panics.
+    ///
+    /// ```
+    /// use phong::batch::{Channels, Components, GBuffer, Orthographic, Shadowed};
+    /// use phong::{InverseSquare, Light, Material, PointLight, Shader, Vec3};
+    /// type Model = Shader;
+    /// let m = Material::<f32>::new([0.0; 3], [1.0; 3], [0.0; 3], 1.0)?;
+    /// let lamp = [PointLight::new(Light::white(4.0)?, [0.0, 0.0, 2.0])?.with_attenuation(InverseSquare)];
+    /// let (x, y, z) = ([0.0f32; 2], [0.0f32; 2], [1.0f32; 2]);
+    /// let shadow = [1.0f32, 0.0]; // the second pixel in shadow
+    /// let planes = [&shadow[..]];
+    /// let g = GBuffer::new(Components::new(&x, &y, &x), Components::new(&x, &y, &z))
+    ///     .with_visibility(Shadowed::new(&planes));
+    /// let (mut r, mut gr, mut b) = ([0.0f32; 2], [0.0f32; 2], [0.0f32; 2]);
+    /// let view = Orthographic::new(Vec3::Z);
+    /// Model::shade_point_gbuffer(&m, &lamp, view, &g, Channels::new(&mut r, &mut gr, &mut b));
+    /// assert_eq!(r, [1.0, 0.0]); // 4/2² and shadow
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn shade_point_gbuffer<T, A, V, Rd, Rs, Ex, Vis>(
+        m: &Material<T>,
+        lights: &[PointLight<T, A>],
+        view: V,
+        g: &GBuffer<'_, T, Rd, Rs, Ex, Vis>,
+        out: Channels<'_, T>,
+    ) -> usize
+    where
+        T: Float,
+        A: Attenuation<T>,
+        V: View<T>,
+        Rd: ColourChannel<T>,
+        Rs: ColourChannel<T>,
+        Ex: ExponentChannel<T>,
+        Vis: Visibility<T>,
+    {
+        let mut out = out;
+        let len = g
+            .geometry_len()
+            .min(lanes::Sink::len(&out))
+            .min(g.visibility.len(lights.len()));
+        let kernel = (
+            Point::<T, D, S, V, Rd, Rs, Ex, Vis> {
+                m,
+                view,
+                rd: g.diffuse,
+                rs: g.specular,
+                ex: g.exponent,
+                vis: g.visibility,
+                model: PhantomData,
+            },
+            PhantomData::<A>,
+        );
+        lanes::run(&kernel, lights, &g.normals, &g.positions, &mut out, len);
+        len
+    }
+}
+
+/// The pass every batch entry point of [`batch`](crate::batch) runs: the material's own
+/// channels, a fixed viewer, the given visibility.
+#[inline(always)]
+pub(crate) fn directional<T: Float, D: Diffuse, S: Specular, Vis: Visibility<T>>(
+    m: &Material<T>,
+    v: Vec3<T>,
+    vis: Vis,
+) -> Directional<'_, T, D, S, Orthographic<T>, Uniform, Uniform, Uniform, Vis> {
+    Directional {
+        m,
+        view: Orthographic::new(v),
+        rd: Uniform,
+        rs: Uniform,
+        ex: Uniform,
+        vis,
+        model: PhantomData,
+    }
+}
+
+/// As [`directional`], for point lights with falloff `A`.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+pub(crate) fn point<T: Float, A, D: Diffuse, S: Specular, Vis: Visibility<T>>(
+    m: &Material<T>,
+    v: Vec3<T>,
+    vis: Vis,
+) -> (
+    Point<'_, T, D, S, Orthographic<T>, Uniform, Uniform, Uniform, Vis>,
+    PhantomData<A>,
+) {
+    (
+        Point {
+            m,
+            view: Orthographic::new(v),
+            rd: Uniform,
+            rs: Uniform,
+            ex: Uniform,
+            vis,
+            model: PhantomData,
+        },
+        PhantomData,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::registry::{for_each_composition, CompositionVisitor};
+    use crate::{edge, invariants, Light};
+    use std::vec;
+    use std::vec::Vec;
+
+    fn bits<T: Float>(c: Rgb<T>) -> [u64; 3] {
+        c.to_array().map(Float::to_bits_u64)
+    }
+
+    /// Per-pixel inputs: normals over the whole sphere and every edge vector and configuration
+    /// vector; positions on a plane (one at a light, one at the eye) then the edge vectors;
+    /// texels from the edge scalars (out of range, NaN and infinite among them) and the edge
+    /// reflectances; exponents from the edge exponents and scalars; shadow factors from the
+    /// edge scalars. `len` is not a multiple of the lane width, so the padded tail runs too.
+    struct Inputs<T> {
+        n: Vec<Vec3<T>>,
+        p: Vec<Vec3<T>>,
+        texel: Vec<T>,
+        alpha: Vec<T>,
+        vis: Vec<T>,
+    }
+
+    fn inputs<T: Float>() -> Inputs<T> {
+        let f = T::from_f64;
+        let ring = (0..40).map(|i| {
+            let (t, p) = (i as f64 * 0.7, i as f64 * 0.31);
+            Vec3::new(f(t.cos() * p.sin()), f(t.sin() * p.sin()), f(p.cos()))
+        });
+        let mut n: Vec<Vec3<T>> = ring
+            .chain(edge::vectors())
+            .chain(edge::configs().flat_map(|c| [c.n, c.l, c.v]))
+            .collect();
+        if n.len() % LANES == 0 {
+            n.push(Vec3::Z);
+        }
+        let len = n.len();
+        let p: Vec<Vec3<T>> = [Vec3::ZERO, Vec3::new(f(0.0), f(0.0), f(4.0))]
+            .into_iter()
+            .chain((0..62).map(|i| {
+                let c = |x: usize| f(x as f64 * 0.25 - 1.0);
+                Vec3::new(c(i % 8), c(i / 8), f(0.1))
+            }))
+            .chain(edge::vectors().cycle())
+            .take(len)
+            .collect();
+        let texel = edge::reflectances()
+            .chain(edge::scalars())
+            .cycle()
+            .take(len + 7)
+            .collect();
+        let alpha = edge::exponents()
+            .chain(edge::scalars())
+            .cycle()
+            .take(len + 3)
+            .collect();
+        let vis = [T::ONE, T::ZERO, T::HALF]
+            .into_iter()
+            .chain(edge::scalars())
+            .cycle()
+            .take(len)
+            .collect();
+        Inputs {
+            n,
+            p,
+            texel,
+            alpha,
+            vis,
+        }
+    }
+
+    type Xyz<T> = (Vec<T>, Vec<T>, Vec<T>);
+    fn split<T: Float>(a: &[Vec3<T>]) -> Xyz<T> {
+        (
+            a.iter().map(|u| u.x).collect(),
+            a.iter().map(|u| u.y).collect(),
+            a.iter().map(|u| u.z).collect(),
+        )
+    }
+
+    /// Every G-buffer form (uniform and per-pixel materials, both views, lit and shadowed, 0,
+    /// 1 and 3 lights, with and without falloff) equals the scalar sums per pixel bit for bit,
+    /// and gives valid energies.
+    fn gbuffer_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
+        let f = T::from_f64;
+        let m = Material::new([f(0.1); 3], [0.7, 0.4, 0.2].map(f), [f(0.5); 3], f(40.0)).unwrap();
+        let light = |a: f64, d: f64| Light::new([f(a); 3], [f(d); 3], [f(d); 3]).unwrap();
+        let dirs = [
+            DirectionalLight::new(light(0.2, 1.0), [0.0, 0.3, 1.0].map(f)).unwrap(),
+            DirectionalLight::new(light(0.0, 0.5), [-1.0, 0.2, -0.1].map(f)).unwrap(),
+            DirectionalLight::new(light(0.1, 2.0), [0.6, -0.6, 0.5].map(f)).unwrap(),
+        ];
+        let points = [
+            PointLight::new(light(0.2, 1.0), [0.0, 0.0, 3.0].map(f)).unwrap(),
+            PointLight::new(light(0.0, 0.5), [-2.0, 1.0, 0.5].map(f)).unwrap(),
+            PointLight::new(light(0.1, 2.0), [0.0; 3].map(f)).unwrap(),
+        ];
+        let falloff = points.map(|p| p.with_attenuation(crate::InverseSquare));
+        let inp = inputs::<T>();
+        let len = inp.n.len();
+        let (nx, ny, nz) = split(&inp.n);
+        let (px, py, pz) = split(&inp.p);
+        let t = &inp.texel;
+        let rd = Colours::new(&t[..], &t[1..], &t[2..]);
+        let rs = Colours::new(&t[3..], &t[4..], &t[5..]);
+        let ex = Exponents::new(&inp.alpha[..]);
+        let (v1, v2): (Vec<T>, Vec<T>) = (inp.vis.iter().rev().copied().collect(), inp.vis.clone());
+        let planes = [&inp.vis[..], &v1[..], &v2[..]];
+        let base = GBuffer::new(
+            Components::new(&px, &py, &pz),
+            Components::new(&nx, &ny, &nz),
+        );
+        let full = base
+            .with_diffuse(rd)
+            .with_specular(rs)
+            .with_exponent(ex)
+            .with_visibility(Shadowed::new(&planes[..2]));
+        let ortho = Orthographic::new(Vec3::new(T::ZERO, f(0.6), f(0.8)));
+        let eye = Perspective::new(Vec3::new(f(0.0), f(0.0), f(4.0)));
+        let pixel_material = |i: usize| Material {
+            ambient: m.ambient,
+            diffuse: Reflectance::saturating(Rgb::new(t[i], t[i + 1], t[i + 2])),
+            specular: Reflectance::saturating(Rgb::new(t[i + 3], t[i + 4], t[i + 5])),
+            exponent: Exponent::saturating(inp.alpha[i]),
+        };
+        let shade_all = |k: usize, persp: bool, textured: bool, point: Option<bool>| {
+            let (mut r, mut g, mut b) = (vec![T::NAN; len], vec![T::NAN; len], vec![T::NAN; len]);
+            let out = Channels::new(&mut r, &mut g, &mut b);
+            type Sh<D, S> = Shader<D, S>;
+            let got = match (point, persp, textured) {
+                (None, false, false) => {
+                    Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], ortho, &base, out)
+                }
+                (None, true, false) => {
+                    Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], eye, &base, out)
+                }
+                (None, false, true) => {
+                    Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], ortho, &full, out)
+                }
+                (None, true, true) => {
+                    Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], eye, &full, out)
+                }
+                (Some(false), false, false) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], ortho, &base, out)
+                }
+                (Some(false), true, false) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], eye, &base, out)
+                }
+                (Some(false), false, true) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], ortho, &full, out)
+                }
+                (Some(false), true, true) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], eye, &full, out)
+                }
+                (Some(true), false, _) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &falloff[..k], ortho, &full, out)
+                }
+                (Some(true), true, _) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &falloff[..k], eye, &full, out)
+                }
+            };
+            assert_eq!(got, len);
+            (r, g, b)
+        };
+        for k in [0, 1, 3] {
+            for persp in [false, true] {
+                for textured in [false, true] {
+                    for point in [None, Some(false), Some(true)] {
+                        let textured = textured || point == Some(true);
+                        let (r, g, b) = shade_all(k, persp, textured, point);
+                        for i in 0..len {
+                            let (p, n) = (inp.p[i], inp.n[i]);
+                            let v = if persp { eye.v_at(p) } else { ortho.v };
+                            let mi = if textured { pixel_material(i) } else { m };
+                            let vis: Vec<T> = planes[..2].iter().map(|pl| pl[i]).collect();
+                            let vis = if textured { &vis[..] } else { &[][..] };
+                            let want = match point {
+                                None => Shader::<D, S>::shade_directional_visible(
+                                    &mi,
+                                    &dirs[..k],
+                                    v,
+                                    n,
+                                    vis,
+                                ),
+                                Some(false) => Shader::<D, S>::shade_point_visible(
+                                    &mi,
+                                    &points[..k],
+                                    v,
+                                    p,
+                                    n,
+                                    vis,
+                                ),
+                                Some(true) => Shader::<D, S>::shade_point_visible(
+                                    &mi,
+                                    &falloff[..k],
+                                    v,
+                                    p,
+                                    n,
+                                    vis,
+                                ),
+                            };
+                            if !textured {
+                                let plain = match point {
+                                    None => {
+                                        Shader::<D, S>::shade_directional(&mi, &dirs[..k], v, n)
+                                    }
+                                    _ => Shader::<D, S>::shade_point(&mi, &points[..k], v, p, n),
+                                };
+                                assert_eq!(bits(plain), bits(want));
+                            }
+                            let got = Rgb::new(r[i], g[i], b[i]);
+                            assert_eq!(
+                                bits(got),
+                                bits(want),
+                                "{k} lights, perspective {persp}, textured {textured}, {point:?}, pixel {i}"
+                            );
+                            invariants::energy_is_valid(got).unwrap();
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    struct GBufferEqualsScalar<T>(PhantomData<T>);
+    impl<T: Float> CompositionVisitor for GBufferEqualsScalar<T> {
+        fn visit<D: Diffuse, S: Specular>(&mut self) {
+            gbuffer_equals_scalar::<D, S, T>();
+        }
+    }
+
+    #[test]
+    #[cfg_attr(
+        miri,
+        ignore = "a sweep: interpreted it takes minutes; the native run covers it"
+    )]
+    fn gbuffer_is_bit_equal_to_scalar_f32() {
+        for_each_composition(&mut GBufferEqualsScalar::<f32>(PhantomData));
+    }
+
+    #[test]
+    #[cfg_attr(
+        miri,
+        ignore = "a sweep: interpreted it takes minutes; the native run covers it"
+    )]
+    fn gbuffer_is_bit_equal_to_scalar_f64() {
+        for_each_composition(&mut GBufferEqualsScalar::<f64>(PhantomData));
+    }
+
+    /// Lengths: the shortest of every given slice (a shadow plane of a light in the list
+    /// included, a plane beyond the lights not), the rest of the output untouched; every
+    /// length around the lane width and the tile.
+    #[test]
+    fn the_shortest_slice_decides_and_the_rest_is_untouched() {
+        type M = Shader;
+        let m = Material::<f32>::new([0.1; 3], [0.5; 3], [0.5; 3], 10.0).unwrap();
+        let sun = [DirectionalLight::new(Light::white(1.0).unwrap(), [0.0, 0.0, 1.0]).unwrap()];
+        let big = vec![0.5f32; 600];
+        let z = vec![1.0f32; 600];
+        let short = vec![1.0f32; 5];
+        let planes = [&big[..], &short[..]];
+        for len in [0, 1, 7, 8, 9, 15, 16, 17, 255, 256, 257, 513] {
+            let c = Components::new(&big[..len], &big, &z);
+            let g = GBuffer::new(c, Components::new(&big, &big, &z));
+            let (mut r, mut gr, mut b) = (vec![-1.0f32; 600], vec![-1.0f32; 600], vec![-1.0; 600]);
+            let out = Channels::new(&mut r, &mut gr, &mut b);
+            let ortho = Orthographic::new(Vec3::Z);
+            assert_eq!(M::shade_directional_gbuffer(&m, &sun, ortho, &g, out), len);
+            assert!(r[..len].iter().all(|&c| c >= 0.0) && r[len..].iter().all(|&c| c == -1.0));
+            // Only the first plane belongs to a light: the second is not a limit.
+            let gs = g.with_visibility(Shadowed::new(&planes));
+            let out = Channels::new(&mut r, &mut gr, &mut b);
+            assert_eq!(M::shade_directional_gbuffer(&m, &sun, ortho, &gs, out), len);
+            let two = [sun[0]; 2];
+            let out = Channels::new(&mut r, &mut gr, &mut b);
+            assert_eq!(
+                M::shade_directional_gbuffer(&m, &two, ortho, &gs, out),
+                len.min(5)
+            );
+            let gd = g.with_diffuse(Colours::new(&big, &short, &big));
+            let out = Channels::new(&mut r, &mut gr, &mut b);
+            assert_eq!(
+                M::shade_directional_gbuffer(&m, &sun, ortho, &gd, out),
+                len.min(5)
+            );
+        }
+    }
+}

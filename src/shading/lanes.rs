@@ -1,0 +1,248 @@
+//! The lane-parallel driver behind every batch entry point (private).
+//!
+//! Pixels are taken [`LANES`] at a time into arrays (one per component), each lane runs the
+//! same straight-line per-pixel code (the scalar path's own functions, always inlined: selects,
+//! no early exit), and the colours go back. Over a tile of [`TILE`] pixels the lights are the
+//! outer loop and the chunks the inner one: what depends only on the light (a directional
+//! light's halfway vector for a fixed viewer) is prepared once per light and tile, the first
+//! light writes the output and the others add to it while the tile is still in L1, so the
+//! buffers are read and written once whatever the number of lights. `LANES = 8` gives the
+//! vectoriser two independent 4-wide chains per iteration on SSE2 (one 8-wide on AVX).
+//!
+//! A chunk past the end (`len` not a multiple of [`LANES`]) is padded with zeros, computed in
+//! full, and only its first `count` lanes are stored. Each lane's result is exactly the scalar
+//! function's for that pixel, so every batch is bit-equal to the per-pixel loop.
+
+use crate::geometry::vec3::Vec3;
+use crate::math::Float;
+use crate::shading::model::saturate_channel;
+use crate::Rgb;
+
+/// Pixels per chunk.
+pub(crate) const LANES: usize = 8;
+/// Pixels per tile (the lights loop inside it).
+pub(crate) const TILE: usize = 32 * LANES;
+
+/// Three lane arrays: the components of a chunk's vectors or colours.
+pub(crate) type Lanes<T> = [[T; LANES]; 3];
+
+/// `count ≤ LANES` elements of `s` from `start` into a zero-padded array. A full chunk is one
+/// bounds check, then a fixed-size copy.
+#[inline(always)]
+pub(crate) fn load<T: Float>(s: &[T], start: usize, count: usize) -> [T; LANES] {
+    let mut a = [T::ZERO; LANES];
+    if count == LANES {
+        if let Some(c) = s.get(start..start + LANES) {
+            a.copy_from_slice(c);
+        }
+    } else {
+        for (o, &x) in a.iter_mut().zip(s.iter().skip(start).take(count)) {
+            *o = x;
+        }
+    }
+    a
+}
+
+/// The first `count` lanes of `a` into `s` from `start`.
+#[inline(always)]
+pub(crate) fn store<T: Float>(s: &mut [T], start: usize, count: usize, a: &[T; LANES]) {
+    if count == LANES {
+        if let Some(c) = s.get_mut(start..start + LANES) {
+            c.copy_from_slice(a);
+        }
+    } else {
+        for (o, &x) in s.iter_mut().skip(start).take(count).zip(a) {
+            *o = x;
+        }
+    }
+}
+
+/// Where a chunk's vectors come from.
+pub(crate) trait Source<T: Float> {
+    /// Elements `start..start + count` as lane arrays, zero-padded.
+    fn load(&self, start: usize, count: usize) -> Lanes<T>;
+}
+
+/// Struct of arrays.
+impl<T: Float> Source<T> for crate::batch::Components<'_, T> {
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> Lanes<T> {
+        [
+            load(self.x, start, count),
+            load(self.y, start, count),
+            load(self.z, start, count),
+        ]
+    }
+}
+
+/// Array of structs.
+impl<T: Float> Source<T> for &[Vec3<T>] {
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> Lanes<T> {
+        let mut a = [[T::ZERO; LANES]; 3];
+        for (i, u) in self.iter().skip(start).take(count.min(LANES)).enumerate() {
+            a[0][i] = u.x;
+            a[1][i] = u.y;
+            a[2][i] = u.z;
+        }
+        a
+    }
+}
+
+/// A source that is not read (directional lights with a fixed viewer need no positions).
+#[derive(Clone, Copy)]
+pub(crate) struct Unread;
+
+impl<T: Float> Source<T> for Unread {
+    #[inline(always)]
+    fn load(&self, _: usize, _: usize) -> Lanes<T> {
+        [[T::ZERO; LANES]; 3]
+    }
+}
+
+/// Where a chunk's colours go.
+pub(crate) trait Sink<T: Float> {
+    /// The number of elements.
+    fn len(&self) -> usize;
+    /// Elements `start..start + count` as lane arrays (to add to), zero-padded.
+    fn load(&self, start: usize, count: usize) -> Lanes<T>;
+    /// Writes the first `count` lanes to `start..start + count`.
+    fn store(&mut self, start: usize, count: usize, c: &Lanes<T>);
+}
+
+impl<T: Float> Sink<T> for crate::batch::Channels<'_, T> {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        crate::batch::Channels::len(self)
+    }
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> Lanes<T> {
+        [
+            load(self.r, start, count),
+            load(self.g, start, count),
+            load(self.b, start, count),
+        ]
+    }
+    #[inline(always)]
+    fn store(&mut self, start: usize, count: usize, c: &Lanes<T>) {
+        store(self.r, start, count, &c[0]);
+        store(self.g, start, count, &c[1]);
+        store(self.b, start, count, &c[2]);
+    }
+}
+
+impl<T: Float> Sink<T> for &mut [Rgb<T>] {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        <[Rgb<T>]>::len(self)
+    }
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> Lanes<T> {
+        let mut a = [[T::ZERO; LANES]; 3];
+        for (i, c) in self.iter().skip(start).take(count.min(LANES)).enumerate() {
+            a[0][i] = c.r;
+            a[1][i] = c.g;
+            a[2][i] = c.b;
+        }
+        a
+    }
+    #[inline(always)]
+    fn store(&mut self, start: usize, count: usize, c: &Lanes<T>) {
+        for (i, o) in self
+            .iter_mut()
+            .skip(start)
+            .take(count.min(LANES))
+            .enumerate()
+        {
+            *o = Rgb::new(c[0][i], c[1][i], c[2][i]);
+        }
+    }
+}
+
+/// What a pass computes: per light, something prepared once per tile, then a chunk's colours.
+pub(crate) trait Kernel<T: Float> {
+    /// The light type.
+    type Light;
+    /// What depends only on the light (and the pass), prepared once per light and tile.
+    type Prep;
+    /// Prepares light `light`.
+    fn prepare(&self, light: &Self::Light) -> Self::Prep;
+    /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
+    /// its normals `n` and positions `p`.
+    fn chunk(
+        &self,
+        light: &Self::Light,
+        prep: &Self::Prep,
+        k: usize,
+        start: usize,
+        count: usize,
+        n: &Lanes<T>,
+        p: &Lanes<T>,
+    ) -> Lanes<T>;
+}
+
+/// Runs `kernel` over the first `len` pixels (`len` at most every source's and the sink's
+/// length): the sum over `lights` of each light's part, as the scalar sums add them
+/// (`saturate(saturate(0 + I₀) + I₁) …`); black with no lights.
+#[inline(always)]
+pub(crate) fn run<T: Float, K: Kernel<T>>(
+    kernel: &K,
+    lights: &[K::Light],
+    n: &impl Source<T>,
+    p: &impl Source<T>,
+    out: &mut impl Sink<T>,
+    len: usize,
+) {
+    let mut tile = 0;
+    while tile < len {
+        let end = len.min(tile + TILE);
+        if lights.is_empty() {
+            let black = [[T::ZERO; LANES]; 3];
+            let mut start = tile;
+            while start < end {
+                let count = LANES.min(end - start);
+                out.store(start, count, &black);
+                start += count;
+            }
+        }
+        for (k, light) in lights.iter().enumerate() {
+            let prep = kernel.prepare(light);
+            let mut start = tile;
+            while start < end {
+                let count = LANES.min(end - start);
+                let c = kernel.chunk(light, &prep, k, start, count, &n.load(start, count), &{
+                    p.load(start, count)
+                });
+                // The first light writes `saturate(0 + I₀)`, the others add: the scalar fold.
+                let acc = if k == 0 {
+                    [[T::ZERO; LANES]; 3]
+                } else {
+                    out.load(start, count)
+                };
+                let mut sum = [[T::ZERO; LANES]; 3];
+                for ch in 0..3 {
+                    for i in 0..LANES {
+                        sum[ch][i] = saturate_channel(acc[ch][i] + c[ch][i]);
+                    }
+                }
+                out.store(start, count, &sum);
+                start += count;
+            }
+        }
+        tile = end;
+    }
+}
+
+/// A chunk's lane `i` of three lane arrays as a vector.
+#[inline(always)]
+pub(crate) fn lane<T: Float>(a: &Lanes<T>, i: usize) -> Vec3<T> {
+    Vec3::new(a[0][i], a[1][i], a[2][i])
+}
+
+/// Writes `c` into lane `i` of three lane arrays.
+#[inline(always)]
+pub(crate) fn set_lane<T: Float>(a: &mut Lanes<T>, i: usize, c: Rgb<T>) {
+    a[0][i] = c.r;
+    a[1][i] = c.g;
+    a[2][i] = c.b;
+}
