@@ -17,7 +17,10 @@ pub(crate) fn pow2_scale_f32(m: f32) -> (f32, f32) {
     let b = 254u32.wrapping_sub(e) as i32;
     let b = if b < 1 { 1 } else { b };
     let b = if b > 253 { 253 } else { b };
-    (f32::from_bits((b as u32) << 23), f32::from_bits(((254 - b) as u32) << 23))
+    (
+        f32::from_bits((b as u32) << 23),
+        f32::from_bits(((254 - b) as u32) << 23),
+    )
 }
 
 /// As [`pow2_scale_f32`], for `f64`.
@@ -27,7 +30,10 @@ pub(crate) fn pow2_scale_f64(m: f64) -> (f64, f64) {
     let b = 2046u64.wrapping_sub(e) as i64;
     let b = if b < 1 { 1 } else { b };
     let b = if b > 2045 { 2045 } else { b };
-    (f64::from_bits((b as u64) << 52), f64::from_bits(((2046 - b) as u64) << 52))
+    (
+        f64::from_bits((b as u64) << 52),
+        f64::from_bits(((2046 - b) as u64) << 52),
+    )
 }
 
 #[cfg(test)]
