@@ -207,3 +207,48 @@ fn every_light_kind_is_registered() {
     assert!(kinds.contains("directional"), "{kinds:?}");
     assert_eq!(kinds, registered);
 }
+
+#[test]
+fn every_batch_form_is_registered() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/shading");
+    let mut public = BTreeSet::new();
+    for file in ["batch.rs", "batch_visible.rs", "gbuffer.rs"] {
+        let src = std::fs::read_to_string(dir.join(file)).unwrap();
+        for l in src.lines() {
+            if let Some(r) = l.trim().strip_prefix("pub fn shade_") {
+                let rest: String = r
+                    .chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect();
+                public.insert(format!("shade_{rest}"));
+            }
+        }
+    }
+    assert!(
+        public.contains("shade_point_soa"),
+        "the scan is blind: {public:?}"
+    );
+    let registered: BTreeSet<String> = registry::BATCH_FORMS
+        .iter()
+        .map(|f| f.name.to_string())
+        .collect();
+    assert_eq!(
+        public, registered,
+        "registry::BATCH_FORMS against the batch modules"
+    );
+    // Every light kind has a batch form in every layout.
+    for kind in LIGHT_KINDS {
+        for layout in [
+            registry::Layout::ArrayOfStructs,
+            registry::Layout::StructOfArrays,
+            registry::Layout::GBuffer,
+        ] {
+            assert!(
+                registry::BATCH_FORMS
+                    .iter()
+                    .any(|f| f.kind == *kind && f.layout == layout),
+                "{kind:?} has no {layout:?} batch form"
+            );
+        }
+    }
+}

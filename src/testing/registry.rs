@@ -328,6 +328,67 @@ pub enum LightKind {
 /// Every light kind, once.
 pub const LIGHT_KINDS: &[LightKind] = &[LightKind::Directional, LightKind::Point];
 
+/// How a batch entry point lays out its per-pixel data.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// `&[Vec3<T>]` in, `&mut [Rgb<T>]` out.
+    ArrayOfStructs,
+    /// [`Components`](crate::batch::Components) in, [`Channels`](crate::batch::Channels) out.
+    StructOfArrays,
+    /// A [`GBuffer`](crate::batch::GBuffer) in (per-pixel positions, normals, optional
+    /// material channels and shadow planes), [`Channels`](crate::batch::Channels) out.
+    GBuffer,
+}
+
+/// A batch entry point of [`Shader`](crate::Shader): every one is bit-equal to the scalar sum
+/// of its light kind per pixel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BatchForm {
+    /// The method's name, e.g. `"shade_point_soa"`.
+    pub name: &'static str,
+    /// The light kind it sums.
+    pub kind: LightKind,
+    /// Its layout.
+    pub layout: Layout,
+    /// Whether it takes a shadow factor per light and pixel.
+    pub visibility: bool,
+}
+
+/// Every batch entry point, once (the coverage test checks the `pub fn shade_…` methods of the
+/// batch modules against it).
+pub const BATCH_FORMS: &[BatchForm] = {
+    use Layout::*;
+    use LightKind::*;
+    const fn f(name: &'static str, kind: LightKind, layout: Layout, visibility: bool) -> BatchForm {
+        BatchForm {
+            name,
+            kind,
+            layout,
+            visibility,
+        }
+    }
+    &[
+        f(
+            "shade_directional_slice",
+            Directional,
+            ArrayOfStructs,
+            false,
+        ),
+        f("shade_directional_soa", Directional, StructOfArrays, false),
+        f("shade_point_slice", Point, ArrayOfStructs, false),
+        f("shade_point_soa", Point, StructOfArrays, false),
+        f(
+            "shade_directional_visible_slice",
+            Directional,
+            ArrayOfStructs,
+            true,
+        ),
+        f("shade_point_visible_slice", Point, ArrayOfStructs, true),
+        f("shade_directional_gbuffer", Directional, GBuffer, true),
+        f("shade_point_gbuffer", Point, GBuffer, true),
+    ]
+};
+
 #[cfg(test)]
 mod tests {
     use super::*;
