@@ -14,7 +14,9 @@ use crate::Vec3;
 /// infinite or NaN, the result is the zero vector, so `n·h = 0` and the Blinn-Phong lobe is 0
 /// for every exponent; nearly opposite `l` and `v` give a unit `h` whose direction is dominated
 /// by rounding. Error: each component within 3 ulps (plus `4ε` of the larger of `|l|`, `|v|`)
-/// of the exact bisector of the given vectors, `h·l = h·v` to within a few ulps.
+/// of the exact bisector of the given vectors, `h·l = h·v` to within a few ulps. Each
+/// component is divided by the length by [`Float::mul_rsqrt`] (for `f32` no square-root
+/// instruction and one rounding), so loops that compute `h` per pixel vectorise.
 ///
 /// ```
 /// use phong::{halfway, Vec3};
@@ -29,8 +31,7 @@ pub fn halfway<T: Float>(l: Vec3<T>, v: Vec3<T>) -> Vec3<T> {
     let len2 = s.length_squared();
     // Selects, not branches, so batch loops vectorise; NaN compares false.
     let ok = len2 >= T::MIN_POSITIVE && len2 <= T::MAX;
-    let inv = if ok { T::ONE / len2.sqrt() } else { T::ZERO };
-    s.map(|c| if ok { c * inv } else { T::ZERO })
+    s.map(|c| if ok { c.mul_rsqrt(len2) } else { T::ZERO })
 }
 
 #[cfg(test)]

@@ -148,6 +148,12 @@ pub trait Float:
     /// normal powers of two with `s·(1/s) = 1`. Bit operations only, no branch.
     fn pow2_scale(self) -> (Self, Self);
 
+    /// `self/√x` for a positive normal `x`, by arithmetic that vectorises: `f32` by a
+    /// bit-trick estimate of `1/√x` and Newton steps (two in `f32`, one in `f64`), multiplied in
+    /// `f64` and rounded once (within `0.5 + 2⁻¹⁰` ulps); `f64` as `self/sqrt(x)` (`libm`,
+    /// within 1 ulp). Zero, subnormal, negative, infinite or NaN `x` give unspecified values.
+    fn mul_rsqrt(self, x: Self) -> Self;
+
     /// Whether the value is neither infinite nor NaN.
     fn is_finite(self) -> bool;
     /// Whether the value is NaN.
@@ -216,7 +222,8 @@ macro_rules! impl_float {
         fast_exp2_nonpos: $fexp2:path,
         faithful_pow01: $faithpow:path,
         faithful_pow_one_minus: $faithpom:path,
-        pow2_scale: $p2s:path $(,)?
+        pow2_scale: $p2s:path,
+        mul_rsqrt: $mulrsqrt:path $(,)?
     ) => {
         impl Float for $t {
             const ZERO: Self = 0.0;
@@ -319,6 +326,10 @@ macro_rules! impl_float {
                 $p2s(self)
             }
             #[inline]
+            fn mul_rsqrt(self, x: Self) -> Self {
+                $mulrsqrt(self, x)
+            }
+            #[inline]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
@@ -352,6 +363,7 @@ impl_float! {
     faithful_pow01: faithful::pow01_f32,
     faithful_pow_one_minus: faithful::pow_one_minus_f32,
     pow2_scale: scale::pow2_scale_f32,
+    mul_rsqrt: scale::mul_rsqrt_f32,
 }
 
 impl_float! {
@@ -376,6 +388,7 @@ impl_float! {
     faithful_pow01: faithful::pow01_f64,
     faithful_pow_one_minus: faithful::pow_one_minus_f64,
     pow2_scale: scale::pow2_scale_f64,
+    mul_rsqrt: scale::mul_rsqrt_f64,
 }
 
 #[cfg(test)]

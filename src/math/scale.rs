@@ -1,5 +1,7 @@
-//! Exact power-of-two scaling (private to the math backend): the scale that brings a magnitude
-//! near 1 by a multiplication, in place of a division by it.
+//! Exact power-of-two scaling and a vectorisable reciprocal square root (private to the math
+//! backend): the scale that brings a magnitude near 1 by a multiplication, in place of a
+//! division by it, and `1/√x` by arithmetic the compiler can run in lanes (`libm`'s square root
+//! is an inline `sqrtss`/`sqrtsd` on x86-64, which no loop around it can vectorise).
 //!
 //! For a positive finite `m` with biased exponent field `E`, `s = 2^(B − E)` (`B` the doubled
 //! bias, 254 for `f32`, 2046 for `f64`) has `s·m ∈ [1, 2)`; the biased exponent of `s` is
@@ -36,9 +38,59 @@ pub(crate) fn pow2_scale_f64(m: f64) -> (f64, f64) {
     )
 }
 
+/// `y/√x` for a positive normal `f32` `x`: `1/√x` by a bit-trick estimate (relative error
+/// below `0.035`), two Newton steps in `f32` (`e → 1.5e²`: below `5·10⁻⁶` with the roundings)
+/// and one in `f64` (below `4·10⁻¹¹`), multiplied by `y` in `f64` and rounded once: within
+/// `0.5 + 2⁻¹⁰` ulps of the real `y/√x` (faithful), so `y/√(y²)` is `±1` exactly. Zero,
+/// subnormal, negative, infinite and NaN `x` give unspecified values (callers select them
+/// away). No square-root instruction and no division, so loops vectorise.
+#[inline(always)]
+pub(crate) fn mul_rsqrt_f32(y: f32, x: f32) -> f32 {
+    let h = 0.5 * x;
+    let mut r = f32::from_bits(0x5f37_59dfu32.wrapping_sub(x.to_bits() >> 1));
+    // `h·r` first: `r²` alone would underflow for `x` near `f32::MAX`.
+    r = r * (1.5 - h * r * r);
+    r = r * (1.5 - h * r * r);
+    let (x, r) = (f64::from(x), f64::from(r));
+    (f64::from(y) * (r * (1.5 - 0.5 * x * r * r))) as f32
+}
+
+/// `y/√x` for `f64`: `libm`'s correctly rounded square root, then a division (within 1 ulp).
+#[inline(always)]
+pub(crate) fn mul_rsqrt_f64(y: f64, x: f64) -> f64 {
+    y / libm::sqrt(x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Against `1/√x` in `f64` from the correctly rounded square root (within `2⁻⁵²`): within
+    /// half an ulp plus the method's margin over every normal binade, 4096 samples per binade.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn mul_rsqrt_is_faithful_over_every_binade() {
+        let mut worst = 0.0f64;
+        for e in 0..=254u32 {
+            for k in 0..4096u32 {
+                if e == 0 {
+                    continue; // subnormal: outside the domain
+                }
+                let bits = (e << 23) | (k * 2047);
+                let x = f32::from_bits(bits);
+                let got = f64::from(mul_rsqrt_f32(1.0, x));
+                let want = 1.0 / libm::sqrt(f64::from(x));
+                let ulp = f64::from(f32::EPSILON) * libm::exp2(libm::floor(libm::log2(want)));
+                worst = worst.max((got - want).abs() / ulp);
+            }
+        }
+        assert!(worst <= 0.5 + 1.0 / 1024.0, "{worst}");
+        // `y/√(y²)` is exactly 1 wherever `y²` is normal.
+        for y in [1.0f32, 1.25, 3.0, 4.0 - 1.0 / 4_194_304.0, 1e-18, 1e18] {
+            assert_eq!(mul_rsqrt_f32(y, y * y), 1.0, "{y}");
+            assert_eq!(mul_rsqrt_f32(y * y, y * y), y, "{y}");
+        }
+    }
 
     /// Every binade: `s·m` in the documented range, `s·(1/s) = 1`, both normal powers of two.
     #[test]

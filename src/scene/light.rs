@@ -265,11 +265,12 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// (both near `±T::MAX`): the difference is then taken of the halved points.
     ///
     /// Method: the offset is scaled by the power of two that brings its largest
-    /// component into `[1, 4)` (exact: no division), then multiplied by the reciprocal of the
-    /// square root of its squared length; each component is within `3u` relative (`u = ε/2`)
-    /// of the exact direction's (the squared length carries `2.5u`, its root and reciprocal
-    /// `u`, the product `u/2`), and the result is within `3ε` of unit length. Branch-free, so
-    /// the batch loops run it in lanes.
+    /// component into `[1, 4)` (exact: no division), then divided by the root of its squared
+    /// length ([`Float::mul_rsqrt`]); each component is within `3u` relative (`u = ε/2`) of
+    /// the exact direction's (the squared length carries `2.5u`, halved by the root; then one
+    /// rounding for `f32`, two for `f64`), the result is within `3ε` of unit length, and an
+    /// axis-aligned offset gives the axis exactly. Branch-free, so the batch loops run it in
+    /// lanes.
     #[inline(always)]
     #[must_use]
     pub fn l_at(&self, p: impl Into<Vec3<T>>) -> Vec3<T> {
@@ -279,9 +280,10 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// What a shadow ray and a falloff need at surface point `p`: `(l, d)`, the unit direction
     /// towards the light (bit-equal to [`PointLight::l_at`]) and the distance `d = |position − p|`.
     ///
-    /// `d` is the square root of the exactly scaled offset's squared length, scaled back
-    /// exactly: within 2 ulps of the real distance (the `2.5u` of the squared length halved by
-    /// the root, plus the root's rounding; no overflow or underflow of the squares); where the
+    /// `d` is the root of the exactly scaled offset's squared length `s²` (as `s²/√s²`), scaled
+    /// back exactly: within 2 ulps of the real distance (the `2.5u` of `s²` halved by the root,
+    /// plus one rounding for `f32`, two for `f64`; no overflow or underflow of the squares);
+    /// where the
     /// offset itself overflows the true distance exceeds `T::MAX` and `d` is `+∞` (so
     /// [`InverseSquare`] and [`Gl`] give 0 there). At the light's own position `(0, 0)`: the zero `l` shades as
     /// no light. A non-finite `p` gives the zero `l` and a NaN or infinite `d`.
@@ -297,11 +299,12 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
 ///
 /// The offset `target − p` is taken of the halved points where it overflows (exact for the huge
 /// components that overflowed; `d` is doubled back). It is multiplied by the power of two
-/// [`Float::pow2_scale`] of its largest magnitude (exact), so the squared length lies in
-/// `[1, 48)` and neither overflows nor underflows; `u` is the scaled offset times
-/// `1/√(squared length)`, `d` the root times the inverse scale (exact). Where there is no
-/// direction (`target = p`, or a non-finite `p`) `u` is the zero vector and `d` is 0 (same
-/// point), NaN (a NaN component) or `+∞`. Selects only, no branch and one division.
+/// [`Float::pow2_scale`] of its largest magnitude (exact), so the squared length `s²` lies in
+/// `[1, 48)` and neither overflows nor underflows; `u` is the scaled offset over `√s²`
+/// ([`Float::mul_rsqrt`]), `d` is `s²/√s²` times the inverse scale (exact). Where there
+/// is no direction (`target = p`, or a non-finite `p`) `u` is the zero vector and `d` is 0
+/// (same point), NaN (a NaN component) or `+∞`. Selects only: no branch, no division and (for
+/// `f32`) no square-root instruction, so loops over it vectorise.
 #[inline(always)]
 pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
     let full = target - p;
@@ -313,10 +316,9 @@ pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
     let ok = d.x.is_finite() & d.y.is_finite() & d.z.is_finite() & (m > T::ZERO);
     let (s, inv_s) = m.pow2_scale();
     let u = d * s;
-    let root = u.length_squared().sqrt();
-    let r = T::ONE / root;
-    let unit = u.map(|c| if ok { c * r } else { T::ZERO });
-    let len = root * inv_s;
+    let len2 = u.length_squared();
+    let unit = u.map(|c| if ok { c.mul_rsqrt(len2) } else { T::ZERO });
+    let len = len2.mul_rsqrt(len2) * inv_s;
     let len = if fits { len } else { len * T::TWO };
     // No direction: 0 at the point itself, else the NaN or `+∞` of the non-finite offset.
     let bad = if m == T::ZERO {
