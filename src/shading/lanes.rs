@@ -26,8 +26,8 @@ pub(crate) const TILE: usize = 32 * LANES;
 /// Three lane arrays: the components of a chunk's vectors or colours.
 pub(crate) type Lanes<T> = [[T; LANES]; 3];
 
-/// `count ≤ LANES` elements of `s` from `start` into a zero-padded array. A full chunk is one
-/// bounds check, then a fixed-size copy.
+/// Elements `start..start + count` of `s` (`count ≤ LANES`) into a zero-padded array: for a
+/// full chunk one bounds check, then a fixed-size copy.
 #[inline(always)]
 pub(crate) fn load<T: Float>(s: &[T], start: usize, count: usize) -> [T; LANES] {
     let mut a = [T::ZERO; LANES];
@@ -36,11 +36,16 @@ pub(crate) fn load<T: Float>(s: &[T], start: usize, count: usize) -> [T; LANES] 
             a.copy_from_slice(c);
         }
     } else {
-        for (o, &x) in a.iter_mut().zip(s.iter().skip(start).take(count)) {
-            *o = x;
-        }
+        load_tail(s, start, count, &mut a);
     }
     a
+}
+
+#[inline(never)]
+fn load_tail<T: Float>(s: &[T], start: usize, count: usize, a: &mut [T; LANES]) {
+    for (o, &x) in a.iter_mut().zip(s.iter().skip(start).take(count)) {
+        *o = x;
+    }
 }
 
 /// The first `count` lanes of `a` into `s` from `start`.
@@ -51,9 +56,14 @@ pub(crate) fn store<T: Float>(s: &mut [T], start: usize, count: usize, a: &[T; L
             c.copy_from_slice(a);
         }
     } else {
-        for (o, &x) in s.iter_mut().skip(start).take(count).zip(a) {
-            *o = x;
-        }
+        store_tail(s, start, count, a);
+    }
+}
+
+#[inline(never)]
+fn store_tail<T: Float>(s: &mut [T], start: usize, count: usize, a: &[T; LANES]) {
+    for (o, &x) in s.iter_mut().skip(start).take(count).zip(a) {
+        *o = x;
     }
 }
 
@@ -80,10 +90,20 @@ impl<T: Float> Source<T> for &[Vec3<T>] {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
         let mut a = [[T::ZERO; LANES]; 3];
-        for (i, u) in self.iter().skip(start).take(count.min(LANES)).enumerate() {
-            a[0][i] = u.x;
-            a[1][i] = u.y;
-            a[2][i] = u.z;
+        if count == LANES {
+            if let Some(c) = self.get(start..start + LANES) {
+                for i in 0..LANES {
+                    a[0][i] = c[i].x;
+                    a[1][i] = c[i].y;
+                    a[2][i] = c[i].z;
+                }
+            }
+        } else {
+            for (i, u) in self.iter().skip(start).take(count).enumerate() {
+                a[0][i] = u.x;
+                a[1][i] = u.y;
+                a[2][i] = u.z;
+            }
         }
         a
     }
@@ -139,22 +159,35 @@ impl<T: Float> Sink<T> for &mut [Rgb<T>] {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
         let mut a = [[T::ZERO; LANES]; 3];
-        for (i, c) in self.iter().skip(start).take(count.min(LANES)).enumerate() {
-            a[0][i] = c.r;
-            a[1][i] = c.g;
-            a[2][i] = c.b;
+        if count == LANES {
+            if let Some(c) = self.get(start..start + LANES) {
+                for i in 0..LANES {
+                    a[0][i] = c[i].r;
+                    a[1][i] = c[i].g;
+                    a[2][i] = c[i].b;
+                }
+            }
+        } else {
+            for (i, c) in self.iter().skip(start).take(count).enumerate() {
+                a[0][i] = c.r;
+                a[1][i] = c.g;
+                a[2][i] = c.b;
+            }
         }
         a
     }
     #[inline(always)]
     fn store(&mut self, start: usize, count: usize, c: &Lanes<T>) {
-        for (i, o) in self
-            .iter_mut()
-            .skip(start)
-            .take(count.min(LANES))
-            .enumerate()
-        {
-            *o = Rgb::new(c[0][i], c[1][i], c[2][i]);
+        if count == LANES {
+            if let Some(o) = self.get_mut(start..start + LANES) {
+                for i in 0..LANES {
+                    o[i] = Rgb::new(c[0][i], c[1][i], c[2][i]);
+                }
+            }
+        } else {
+            for (i, o) in self.iter_mut().skip(start).take(count).enumerate() {
+                *o = Rgb::new(c[0][i], c[1][i], c[2][i]);
+            }
         }
     }
 }
@@ -183,7 +216,8 @@ pub(crate) trait Kernel<T: Float> {
 
 /// Runs `kernel` over the first `len` pixels (`len` at most every source's and the sink's
 /// length): the sum over `lights` of each light's part, as the scalar sums add them
-/// (`saturate(saturate(0 + I₀) + I₁) …`); black with no lights.
+/// (`saturate(saturate(0 + I₀) + I₁) …`); black with no lights. Full chunks first, tile by
+/// tile, then the one padded chunk of the last `len % LANES` pixels.
 #[inline(always)]
 pub(crate) fn run<T: Float, K: Kernel<T>>(
     kernel: &K,
@@ -193,43 +227,60 @@ pub(crate) fn run<T: Float, K: Kernel<T>>(
     out: &mut impl Sink<T>,
     len: usize,
 ) {
+    let full = len - len % LANES;
     let mut tile = 0;
-    while tile < len {
-        let end = len.min(tile + TILE);
-        if lights.is_empty() {
-            let black = [[T::ZERO; LANES]; 3];
-            let mut start = tile;
-            while start < end {
-                let count = LANES.min(end - start);
-                out.store(start, count, &black);
-                start += count;
-            }
-        }
-        for (k, light) in lights.iter().enumerate() {
-            let prep = kernel.prepare(light);
-            let mut start = tile;
-            while start < end {
-                let count = LANES.min(end - start);
-                let c = kernel.chunk(light, &prep, k, start, count, &n.load(start, count), &{
-                    p.load(start, count)
-                });
-                // The first light writes `saturate(0 + I₀)`, the others add: the scalar fold.
-                let acc = if k == 0 {
-                    [[T::ZERO; LANES]; 3]
-                } else {
-                    out.load(start, count)
-                };
-                let mut sum = [[T::ZERO; LANES]; 3];
-                for ch in 0..3 {
-                    for i in 0..LANES {
-                        sum[ch][i] = saturate_channel(acc[ch][i] + c[ch][i]);
-                    }
-                }
-                out.store(start, count, &sum);
-                start += count;
-            }
-        }
+    while tile < full {
+        let end = full.min(tile + TILE);
+        span(kernel, lights, n, p, out, tile, end, LANES);
         tile = end;
+    }
+    if full < len {
+        span(kernel, lights, n, p, out, full, len, len - full);
+    }
+}
+
+/// The pixels `from..to` in chunks of `count` (`LANES`, or the tail's length once).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn span<T: Float, K: Kernel<T>>(
+    kernel: &K,
+    lights: &[K::Light],
+    n: &impl Source<T>,
+    p: &impl Source<T>,
+    out: &mut impl Sink<T>,
+    from: usize,
+    to: usize,
+    count: usize,
+) {
+    if lights.is_empty() {
+        let mut start = from;
+        while start < to {
+            out.store(start, count, &[[T::ZERO; LANES]; 3]);
+            start += count;
+        }
+    }
+    for (k, light) in lights.iter().enumerate() {
+        let prep = kernel.prepare(light);
+        let mut start = from;
+        while start < to {
+            let c = kernel.chunk(light, &prep, k, start, count, &n.load(start, count), &{
+                p.load(start, count)
+            });
+            // The first light writes `saturate(0 + I₀)`, the others add: the scalar fold.
+            let acc = if k == 0 {
+                [[T::ZERO; LANES]; 3]
+            } else {
+                out.load(start, count)
+            };
+            let mut sum = [[T::ZERO; LANES]; 3];
+            for ch in 0..3 {
+                for i in 0..LANES {
+                    sum[ch][i] = saturate_channel(acc[ch][i] + c[ch][i]);
+                }
+            }
+            out.store(start, count, &sum);
+            start += count;
+        }
     }
 }
 
