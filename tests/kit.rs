@@ -589,9 +589,19 @@ fn unwrap_leads_with_the_invariant_and_the_numbers() {
 }
 
 /// A correct shader that does not clamp `n·h` to 1 exceeds `R·L` by a rounding; the report
-/// says so. Clamped, the same shader passes.
+/// says so. Clamped, the same shader passes. Its halfway vector is the usual hand-written one,
+/// `(l + v)·(1/|l + v|)` (three roundings, so `n·h` can round above 1).
 #[test]
 fn an_unclamped_cosine_gets_a_hint() {
+    fn halfway(l: Vec3<f32>, v: Vec3<f32>) -> Vec3<f32> {
+        let s = l + v;
+        let len2 = s.length_squared();
+        if len2 > 0.0 && len2.is_finite() {
+            s * (1.0 / len2.sqrt())
+        } else {
+            Vec3::ZERO
+        }
+    }
     fn shader<const CLAMP: bool>(
         m: &Material<f32>,
         light: &Light<f32>,

@@ -3,15 +3,19 @@
 //!
 //! Each entry point evaluates exactly what [`Shader::shade_directional`] or
 //! [`Shader::shade_point`] evaluates for every element, in the same order, so the results are
-//! bit-equal to the scalar loop. The loops are written for the compiler's auto-vectoriser: for
-//! directional lights the lights are the outer loop (each light's
-//! [`Incidence`](crate::Incidence) is prepared once per call, outside the per-pixel loop; the
-//! first light writes the output, the others add to it), for point lights the pixels are (their
-//! `l` and `h` are per pixel anyway); the per-pixel body is straight-line code
-//! with selects instead of branches, and no loop exits early. On the default x86-64 target
-//! (SSE2) the ambient-only and Lambert-only struct-of-arrays loops compile to packed
-//! `mulps`/`addps`/`maxps`; the exact tier's `pow` is a scalar `libm` call, so loops with a
-//! specular term at that tier stay scalar in it.
+//! bit-equal to the scalar loop. The loops are lane-parallel: pixels are taken 8 at a time
+//! into arrays (one per component), every lane runs the scalar path's own per-light body
+//! (straight-line code with selects, no early exit, no division where an exact power-of-two
+//! scaling serves, no square-root instruction for `f32`), and over tiles of 256 pixels the
+//! lights are the outer loop: what depends only on a light (a directional light's halfway
+//! vector for a fixed viewer) is prepared once per light and tile, the first light writes the
+//! output and the others add to it while the tile is in L1, so the buffers are read and
+//! written once whatever the number of lights. On the default x86-64 target (SSE2) both
+//! directional and point-light loops compile to packed arithmetic, the fast and faithful
+//! tiers' `pow` included; the exact tier's `pow` is a scalar `libm` call, so loops with a
+//! specular term at that tier stay scalar in it. The G-buffer pass
+//! ([`Shader::shade_directional_gbuffer`], [`Shader::shade_point_gbuffer`]) adds per-pixel
+//! viewers, material channels and shadow planes, each chosen by type.
 //!
 //! **Totality.** Slices of different lengths are not an error: every entry point processes the
 //! first `len` elements, `len` the shortest of its input and output slices, leaves the rest of
