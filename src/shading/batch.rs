@@ -3,8 +3,8 @@
 //!
 //! Each entry point evaluates exactly what [`Shader::shade_directional`] or
 //! [`Shader::shade_point`] evaluates for every element, in the same order, so the results are
-//! bit-equal to the scalar loop. The loops are lane-parallel: pixels are taken 8 at a time
-//! into arrays (one per component), every lane runs the scalar path's own per-light body
+//! bit-equal to the scalar loop. The loops are lane-parallel: pixels are taken 4 at a time
+//! (8 with AVX, 16 with AVX-512) into arrays (one per component), every lane runs the scalar path's own per-light body
 //! (straight-line code with selects, no early exit, no division where an exact power-of-two
 //! scaling serves, no square-root instruction for `f32`), and over tiles of 256 pixels the
 //! lights are the outer loop: what depends only on a light (a directional light's halfway

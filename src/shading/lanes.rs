@@ -6,8 +6,9 @@
 //! outer loop and the chunks the inner one: what depends only on the light (a directional
 //! light's halfway vector for a fixed viewer) is prepared once per light and tile, the first
 //! light writes the output and the others add to it while the tile is still in L1, so the
-//! buffers are read and written once whatever the number of lights. `LANES = 8` gives the
-//! vectoriser two independent 4-wide chains per iteration on SSE2 (one 8-wide on AVX).
+//! buffers are read and written once whatever the number of lights. A chunk is one vector
+//! register's width of `f32` lanes on the target ([`LANES`]: 4 with SSE2, 8 with AVX, 16
+//! with AVX-512).
 //!
 //! A chunk past the end (`len` not a multiple of [`LANES`]) is padded with zeros, computed in
 //! full, and only its first `count` lanes are stored. Each lane's result is exactly the scalar
@@ -18,10 +19,21 @@ use crate::math::Float;
 use crate::shading::model::saturate_channel;
 use crate::Rgb;
 
-/// Pixels per chunk.
+/// Pixels per chunk: one vector register of `f32` where the target has wide ones (16 with
+/// AVX-512, 8 with AVX), else 4 (SSE2, the default x86-64 target: 8 lanes there ran two
+/// chains but spilled registers, measured 10 % slower for directional and point lights).
+/// A compile-time choice by the target's features; each lane's arithmetic is the same, so
+/// results are the same bits whatever the width.
+#[cfg(target_feature = "avx512f")]
+pub(crate) const LANES: usize = 16;
+/// Pixels per chunk (see above).
+#[cfg(all(target_feature = "avx", not(target_feature = "avx512f")))]
 pub(crate) const LANES: usize = 8;
-/// Pixels per tile (the lights loop inside it).
-pub(crate) const TILE: usize = 32 * LANES;
+/// Pixels per chunk (see above).
+#[cfg(not(target_feature = "avx"))]
+pub(crate) const LANES: usize = 4;
+/// Pixels per tile (the lights loop inside it); a multiple of every `LANES`.
+pub(crate) const TILE: usize = 256;
 
 /// Three lane arrays: the components of a chunk's vectors or colours.
 pub(crate) type Lanes<T> = [[T; LANES]; 3];
