@@ -11,9 +11,16 @@
 //! Each workload runs its loop `ROUNDS` times over the same inputs as the table (4096 cosines at
 //! α = 100; the 1024² sphere-normal buffer); `none` only builds the inputs. (Ir of a workload −
 //! Ir of `none`) / evaluations is the figure in `doc/precision.md`.
+//!
+//! The frame loops of `benches/frame/mod.rs` (`loops()`: the roof, the glam loops, the crate's
+//! batches) are workloads too: `pow_count <loop>` shades the 1024² frame once with it, and
+//! `pow_count frame-none` only builds that frame. `bash tools/instr_per_pixel.sh` runs every
+//! one of them under callgrind and prints instructions per pixel.
 
 #[path = "../benches/tier_kernels/mod.rs"]
 mod common;
+#[path = "../benches/frame/mod.rs"]
+mod frame;
 
 use common::*;
 use phong::precision::{Faithful, Fast, Pow};
@@ -29,6 +36,16 @@ fn faithful_call(c: f32, a: Exponent<f32>) -> f32 {
 
 fn main() {
     let w = std::env::args().nth(1).unwrap_or_else(|| "none".into());
+    if w == "frame-none" || frame::loops().iter().any(|(name, _)| *name == w) {
+        let s = frame::scene();
+        let mut f = frame::frame(1024, 1024);
+        if let Some((_, run)) = frame::loops().into_iter().find(|(name, _)| *name == w) {
+            run(&s, &mut f);
+        }
+        black_box((&f.r, &f.out, &f.gout));
+        println!("{w}: {} pixels", f.len());
+        return;
+    }
     let alpha = 100.0f32;
     let a = Exponent::new(alpha).unwrap();
     let cos = cosines(alpha);
