@@ -145,6 +145,11 @@ pub trait ColourChannel<T: Float>: Copy + sealed::Sealed {
     fn load(&self, start: usize, count: usize) -> Self::Chunk;
     /// Pixel `i` of a loaded chunk, or `uniform` where the channel is not given.
     fn at(chunk: &Self::Chunk, i: usize, uniform: Reflectance<T>) -> Reflectance<T>;
+    /// Whether no pixel is given ([`Uniform`]: never).
+    #[inline]
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 impl sealed::Sealed for Uniform {}
@@ -193,6 +198,11 @@ pub trait ExponentChannel<T: Float>: Copy + sealed::Sealed {
     fn load(&self, start: usize, count: usize) -> Self::Chunk;
     /// Pixel `i` of a loaded chunk, or `uniform` where the channel is not given.
     fn at(chunk: &Self::Chunk, i: usize, uniform: Exponent<T>) -> Exponent<T>;
+    /// Whether no pixel is given ([`Uniform`]: never).
+    #[inline]
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
 }
 
 impl<T: Float> ExponentChannel<T> for Uniform {
@@ -516,6 +526,8 @@ where
         Shader::<D, S>::prepare(d.l(), self.view.v_at(Vec3::ZERO))
     }
 
+    // Lane `i` indexes every lane array at once: the form the vectoriser takes.
+    #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     #[inline(always)]
     fn chunk(
         &self,
@@ -582,6 +594,8 @@ where
     #[inline(always)]
     fn prepare(&self, _: &PointLight<T, A>) {}
 
+    // Lane `i` indexes every lane array at once: the form the vectoriser takes.
+    #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     #[inline(always)]
     fn chunk(
         &self,

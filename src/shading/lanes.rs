@@ -214,6 +214,7 @@ pub(crate) trait Kernel<T: Float> {
     fn prepare(&self, light: &Self::Light) -> Self::Prep;
     /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
     /// its normals `n` and positions `p`.
+    #[allow(clippy::too_many_arguments)]
     fn chunk(
         &self,
         light: &Self::Light,
