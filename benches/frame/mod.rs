@@ -102,7 +102,7 @@ pub struct Scene {
 }
 
 /// Ambient, diffuse and specular reflectances, Blinn-Phong `α = 100`; lights of ambient 0.02,
-/// diffuse and specular 1; the first sun and bulb up-left in front (the geometry).
+/// diffuse and specular 1; the first sun and bulb up-left in front.
 pub fn scene() -> Scene {
     let m = Material::new([0.05, 0.02, 0.02], [0.7, 0.1, 0.1], [0.5; 3], ALPHA).unwrap();
     let light = Light::new([0.02; 3], [1.0; 3], [1.0; 3]).unwrap();
