@@ -102,9 +102,13 @@ mod tests {
             assert_eq!(s * inv, 1.0);
             assert_eq!(s.to_bits() & 0x007f_ffff, 0);
             let u = f64::from(m) * f64::from(s);
-            let lo = if m.is_normal() { 1.0 } else { 2f64.powi(-23) };
+            let lo = if m.is_normal() {
+                1.0
+            } else {
+                1.0 / 8_388_608.0
+            }; // 2⁻²³ (exact; Miri perturbs powi)
             assert!(u >= lo && u < 4.0, "{m:e}: {u}");
-            if m.is_normal() && m < 2f32.powi(127) {
+            if m.is_normal() && m < f32::from_bits(254 << 23) {
                 assert!(u < 2.0, "{m:e}: {u}");
             }
             // Exact: the product scaled back is m.
@@ -117,7 +121,7 @@ mod tests {
             assert!(s.is_normal() && inv.is_normal(), "{m:e}");
             assert_eq!(s * inv, 1.0);
             let u = m * s;
-            let lo = if m.is_normal() { 1.0 } else { 2f64.powi(-52) };
+            let lo = if m.is_normal() { 1.0 } else { f64::EPSILON }; // 2⁻⁵²
             assert!(u >= lo && u < 4.0, "{m:e}: {u}");
             assert_eq!(m * s * inv, m);
             m *= 1.9;
