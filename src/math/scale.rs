@@ -1,0 +1,134 @@
+//! Exact power-of-two scaling and a vectorisable reciprocal square root (private to the math
+//! backend): the scale that brings a magnitude near 1 by a multiplication, in place of a
+//! division by it, and `1/√x` by arithmetic the compiler can run in lanes (`libm`'s square root
+//! is an inline `sqrtss`/`sqrtsd` on x86-64, which no loop around it can vectorise).
+//!
+//! For a positive finite `m` with biased exponent field `E`, `s = 2^(B − E)` (`B` the doubled
+//! bias, 254 for `f32`, 2046 for `f64`) has `s·m ∈ [1, 2)`; the biased exponent of `s` is
+//! clamped to `[1, 2B/2 − 1]` (`[1, 253]`, `[1, 2045]`) so that `s` and its inverse `1/s` are
+//! both normal powers of two, which makes `s·m ∈ [2, 4)` for the largest binade and
+//! `s·m ∈ [2^(−p+1), 1)` for a subnormal `m` (`p` the significand bits). Multiplying by `s`
+//! or `1/s` is exact unless the product is subnormal. Integer operations only (a shift, a
+//! subtraction, two selects), no branch, so loops over it vectorise.
+
+/// `(s, 1/s)` for `m` as in the module docs; for `m` zero, infinite or NaN, some pair of
+/// normal powers of two whose product is 1.
+#[inline(always)]
+pub(crate) fn pow2_scale_f32(m: f32) -> (f32, f32) {
+    let e = (m.to_bits() >> 23) & 0xff;
+    let b = 254u32.wrapping_sub(e) as i32;
+    let b = if b < 1 { 1 } else { b };
+    let b = if b > 253 { 253 } else { b };
+    (
+        f32::from_bits((b as u32) << 23),
+        f32::from_bits(((254 - b) as u32) << 23),
+    )
+}
+
+/// As [`pow2_scale_f32`], for `f64`.
+#[inline(always)]
+pub(crate) fn pow2_scale_f64(m: f64) -> (f64, f64) {
+    let e = (m.to_bits() >> 52) & 0x7ff;
+    let b = 2046u64.wrapping_sub(e) as i64;
+    let b = if b < 1 { 1 } else { b };
+    let b = if b > 2045 { 2045 } else { b };
+    (
+        f64::from_bits((b as u64) << 52),
+        f64::from_bits(((2046 - b) as u64) << 52),
+    )
+}
+
+/// `y/√x` for a positive normal `f32` `x`: `1/√x` by a bit-trick estimate (relative error
+/// below `0.035`), two Newton steps in `f32` (`e → 1.5e²`: below `5·10⁻⁶` with the roundings)
+/// and one in `f64` (below `4·10⁻¹¹`), multiplied by `y` in `f64` and rounded once: within
+/// `0.5 + 2⁻¹⁰` ulps of the real `y/√x` (faithful), so `y/√(y²)` is `±1` exactly. Zero,
+/// subnormal, negative, infinite and NaN `x` give unspecified values (callers select them
+/// away). No square-root instruction and no division, so loops vectorise.
+#[inline(always)]
+pub(crate) fn mul_rsqrt_f32(y: f32, x: f32) -> f32 {
+    let h = 0.5 * x;
+    let mut r = f32::from_bits(0x5f37_59dfu32.wrapping_sub(x.to_bits() >> 1));
+    // `h·r` first: `r²` alone would underflow for `x` near `f32::MAX`.
+    r = r * (1.5 - h * r * r);
+    r = r * (1.5 - h * r * r);
+    let (x, r) = (f64::from(x), f64::from(r));
+    (f64::from(y) * (r * (1.5 - 0.5 * x * r * r))) as f32
+}
+
+/// `y/√x` for `f64`: `libm`'s correctly rounded square root, then a division (within 1 ulp).
+#[inline(always)]
+pub(crate) fn mul_rsqrt_f64(y: f64, x: f64) -> f64 {
+    y / libm::sqrt(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Against `1/√x` in `f64` from the correctly rounded square root (within `2⁻⁵²`): within
+    /// half an ulp plus the method's margin over every normal binade, 4096 samples per binade.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn mul_rsqrt_is_faithful_over_every_binade() {
+        let mut worst = 0.0f64;
+        for e in 0..=254u32 {
+            for k in 0..4096u32 {
+                if e == 0 {
+                    continue; // subnormal: outside the domain
+                }
+                let bits = (e << 23) | (k * 2047);
+                let x = f32::from_bits(bits);
+                let got = f64::from(mul_rsqrt_f32(1.0, x));
+                let want = 1.0 / libm::sqrt(f64::from(x));
+                let ulp = f64::from(f32::EPSILON) * libm::exp2(libm::floor(libm::log2(want)));
+                worst = worst.max((got - want).abs() / ulp);
+            }
+        }
+        assert!(worst <= 0.5 + 1.0 / 1024.0, "{worst}");
+        // `y/√(y²)` is exactly 1 wherever `y²` is normal.
+        for y in [1.0f32, 1.25, 3.0, 4.0 - 1.0 / 4_194_304.0, 1e-18, 1e18] {
+            assert_eq!(mul_rsqrt_f32(y, y * y), 1.0, "{y}");
+            assert_eq!(mul_rsqrt_f32(y * y, y * y), y, "{y}");
+        }
+    }
+
+    /// Every binade: `s·m` in the documented range, `s·(1/s) = 1`, both normal powers of two.
+    #[test]
+    fn scale_brings_every_binade_near_one() {
+        let mut m = f32::from_bits(1);
+        while m.is_finite() {
+            let (s, inv) = pow2_scale_f32(m);
+            assert!(s.is_normal() && inv.is_normal(), "{m:e}");
+            assert_eq!(s * inv, 1.0);
+            assert_eq!(s.to_bits() & 0x007f_ffff, 0);
+            let u = f64::from(m) * f64::from(s);
+            let lo = if m.is_normal() {
+                1.0
+            } else {
+                1.0 / 8_388_608.0
+            }; // 2⁻²³ (exact; Miri perturbs powi)
+            assert!(u >= lo && u < 4.0, "{m:e}: {u}");
+            if m.is_normal() && m < f32::from_bits(254 << 23) {
+                assert!(u < 2.0, "{m:e}: {u}");
+            }
+            // Exact: the product scaled back is m.
+            assert_eq!(m * s * inv, m);
+            m *= 1.7;
+        }
+        let mut m = f64::from_bits(1);
+        while m.is_finite() {
+            let (s, inv) = pow2_scale_f64(m);
+            assert!(s.is_normal() && inv.is_normal(), "{m:e}");
+            assert_eq!(s * inv, 1.0);
+            let u = m * s;
+            let lo = if m.is_normal() { 1.0 } else { f64::EPSILON }; // 2⁻⁵²
+            assert!(u >= lo && u < 4.0, "{m:e}: {u}");
+            assert_eq!(m * s * inv, m);
+            m *= 1.9;
+        }
+        for x in [0.0f32, f32::INFINITY, f32::NAN] {
+            let (s, inv) = pow2_scale_f32(x);
+            assert_eq!(s * inv, 1.0);
+        }
+    }
+}
