@@ -44,14 +44,16 @@ fn inputs_f32() -> Vec<f32> {
     v
 }
 
-/// Uniform, log-uniform and near-1 `f64` in `[0, 1]` from the shared generator, and specials.
+/// Uniform, log-uniform and near-1 `f64` in `[0, 1]` from the shared generator, and specials
+/// (`exp2`, not `powf(2, y)`: optimised builds turn the one into the other, whose last bits
+/// differ, and the inputs must not depend on the build).
 fn inputs_f64() -> Vec<f64> {
     let mut rng = Rng::new(0x6b65_726e_656c);
     let mut v: Vec<f64> = (0..60_000)
         .map(|k| match k % 3 {
             0 => rng.unit(),
-            1 => 2f64.powf(-1074.0 * rng.unit()),
-            _ => 1.0 - 2f64.powf(-53.0 * rng.unit()),
+            1 => (-1074.0 * rng.unit()).exp2(),
+            _ => 1.0 - (-53.0 * rng.unit()).exp2(),
         })
         .collect();
     v.extend([
@@ -112,10 +114,10 @@ const F32_DIGESTS: [u64; 6] = [
     0xae47_b67f_5ef6_b639,
 ];
 const F64_DIGESTS: [u64; 6] = [
-    0xa890_b586_6e8e_ddc4,
-    0xc17d_22fc_5b1b_3767,
-    0x06e1_5560_6af5_a94d,
-    0x5d58_1e76_8cc3_ae53,
-    0x0383_581e_63ea_9c64,
-    0x2054_1cf9_0735_7c52,
+    0x2064_892c_afb5_4616,
+    0x92e1_615c_cb22_0540,
+    0x555a_0850_c3ce_4e43,
+    0xa83e_bddc_3785_9b69,
+    0x7721_a7bf_5802_702d,
+    0x83c3_bd16_a02c_dea4,
 ];
