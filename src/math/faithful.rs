@@ -2,27 +2,25 @@
 //! the math backend).
 //!
 //! `c^α = 2^(α·log2 c)` for an `f32` cosine `c ∈ (0, 1]` and `α ≥ 0`, evaluated in `f64` and
-//! rounded once to `f32`: the `f64` value is within 5·10⁻¹⁰ relative of the exact `c^α`
-//! (0.009 `f32` ulps, see the budget below), so the one final rounding gives a result within
-//! `0.5 + 0.009` ulps: the correctly rounded result except where the exact value lies within
-//! 0.009 ulps of a rounding boundary.
+//! rounded once to `f32`: the `f64` value is within 2.5·10⁻⁹ relative of the exact `c^α`
+//! (0.042 `f32` ulps, see the budget below), so the one final rounding gives a result within
+//! `0.5 + 0.042` ulps: the correctly rounded result except where the exact value lies within
+//! 0.042 ulps of a rounding boundary.
 //!
-//! Method: `c` widened to `f64` (exact; every `f32`, subnormals included, is a normal `f64`),
-//! split by bit operations into `c = 2^e·(1 + t)` with `1 + t ∈ [√½, √2)`; `log2(1 + t) =
+//! Method: `c` split by bit operations in `f32` (`c·2^23`, exact and normal for every positive
+//! `c ≤ 1`, so subnormals need no test; four lanes to an SSE2 register) into `c = 2^e·(1 + t)`
+//! with `1 + t ∈ [√½, √2)`, `e` and `t` exact and widened exactly to `f64`; `log2(1 + t) =
 //! s·L(s²)` with `s = t/(2 + t)` (one division), `|s| ≤ 3 − 2√2`, `L` of degree 4; `y = α·log2
 //! c`; `y = n + f` with `n` the nearest integer (the `1.5·2^52` rounding trick) and `2^f = 1 +
-//! f·Q(f)` on `f ∈ [−½, ½]`, `Q` of degree 6; `2^n` built from its exponent bits. Polynomials
-//! evaluated by Estrin's scheme (short dependency chains). The exponent `e` is converted to
-//! `f64` by the `2^52` bit trick, not by an integer-to-float instruction (on x86-64 that one
-//! writes only the low lane of its register and so carries a false dependency from one call to
-//! the next, which halved the speed of a scalar loop).
+//! f·Q(f)` on `f ∈ [−½, ½]`, `Q` of degree 5; `2^n` built from its exponent bits. Polynomials
+//! evaluated by Estrin's scheme (short dependency chains).
 //!
 //! `L` and `Q` are minimax fits of the relative error by Lawson's algorithm in 50-digit
 //! `mpmath`, rounded to `f64` (`python3 tools/fit.py log64s 4` and `python3 tools/fit.py exp64
-//! 7`). Error budget, relative to `c^α` before the final rounding: `L`'s fit error
+//! 6`). Error budget, relative to `c^α` before the final rounding: `L`'s fit error
 //! (4.2·10⁻¹² relative in `log2 c`) times `|y|·ln 2` (at most 104 for the `|y| ≤ 150` whose
-//! result does not round to 0: 4.4·10⁻¹⁰), `Q`'s fit error (4.7·10⁻¹¹), and the `f64`
-//! roundings (about `(|y| + 10)·2⁻⁵³`): at most 5·10⁻¹⁰ relative, 0.009 `f32` ulps.
+//! result does not round to 0: 4.4·10⁻¹⁰), `Q`'s fit error (2.0·10⁻⁹), and the `f64`
+//! roundings (about `(|y| + 10)·2⁻⁵³`): at most 2.5·10⁻⁹ relative, 0.042 `f32` ulps.
 //!
 //! No branches (value selects only), no tables, no FMA: the same bits on every target, and
 //! slice loops vectorise with SSE2 (two `f64` lanes per register).
@@ -46,17 +44,16 @@ const L64: [f64; 5] = [
     0.3407322047192488,  // 0x3fd5ce8e72fda442
 ];
 
-/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`: `Q(f) = Σ Q64[k]·f^k`. Fit error 4.7·10⁻¹¹ relative
-/// after rounding to `f64` (`python3 tools/fit.py exp64 7`). Bit patterns beside.
+/// `2^f = 1 + f·Q(f)` for `f ∈ [−½, ½]`: `Q(f) = Σ Q64[k]·f^k`. Fit error 2.0·10⁻⁹ relative
+/// after rounding to `f64` (`python3 tools/fit.py exp64 6`). Bit patterns beside.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
-const Q64: [f64; 7] = [
-    0.6931471807047677,     // 0x3fe62e42ff0e216b
-    0.24022651067008605,    // 0x3fcebfbe077ae850
-    0.05550410365379155,    // 0x3fac6b08abf941a0
-    0.009618038058986486,   // 0x3f83b29f3751fb65
-    0.0013333935365635893,  // 0x3f55d8a868769809
-    0.00015466781695069843, // 0x3f2445ca6e5c2bf4
-    1.5196132081697076e-05, // 0x3eefde5c7d793524
+const Q64: [f64; 6] = [
+    0.6931472028810532,     // 0x3fe62e430af6041a
+    0.24022647910278289,    // 0x3fcebfbdc3b0995a
+    0.05550332409476806,    // 0x3fac6aee839cd5aa
+    0.009618437606627905,   // 0x3f83b2d4d7ac33e6
+    0.001339890023884633,   // 0x3f55f3e7f54cf11d
+    0.00015353341036460267, // 0x3f241fb9f3e55e46
 ];
 
 /// `e + log2(1 + t)` for integer-valued `e` and `t ∈ [√½ − 1, √2 − 1]` (Estrin in `z = s²`).
@@ -80,9 +77,7 @@ fn exp2_to_f32(y: f64) -> f32 {
     let f = yc - n; // exact
     let f2 = f * f;
     let f4 = f2 * f2;
-    let q = (Q64[0] + Q64[1] * f)
-        + f2 * (Q64[2] + Q64[3] * f)
-        + f4 * ((Q64[4] + Q64[5] * f) + f2 * Q64[6]);
+    let q = (Q64[0] + Q64[1] * f) + f2 * (Q64[2] + Q64[3] * f) + f4 * (Q64[4] + Q64[5] * f);
     let p = 1.0 + f * q;
     let r = (p * f64::two_to(z)) as f32;
     if r < 1.0 {
@@ -99,9 +94,12 @@ fn exp2_to_f32(y: f64) -> f32 {
 #[inline(always)]
 pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
     let b = c.clamp01();
+    // The split in `f32` (four lanes to a register where `f64` has two): `b·2^23` is exact
+    // and normal for every positive `b ≤ 1`, `e` and `t` are exact and widen exactly.
     // b = +0 needs no special input: its split gives finite garbage, masked below.
-    let (e, t) = f64::decompose(f64::from(b));
-    let r = exp2_to_f32(f64::from(alpha) * log2_parts(e, t));
+    let (e, t) = <f32 as Kernel>::decompose(b * <f32 as Kernel>::TO_NORMAL);
+    let e = f64::from(e - <f32 as Kernel>::TO_NORMAL_EXPONENT);
+    let r = exp2_to_f32(f64::from(alpha) * log2_parts(e, f64::from(t)));
     if b > 0.0 {
         r
     } else {
@@ -115,10 +113,10 @@ pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
 /// `x ≤ 0` gives 1, `x ≥ 1` and NaN give 0, for every `α`.
 #[inline(always)]
 pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
-    // The fast kernels' reduction, in f64: `1 − x` is exact for x ∈ [½, 1] (and for every
-    // f32 x above 2^−29).
-    let (e, t) = one_minus_parts(f64::from(x));
-    let r = exp2_to_f32(f64::from(alpha) * log2_parts(e, t));
+    // The fast kernels' reduction, in f32: every part is exact (`−x`; `1 − 2x` for
+    // `2x ∈ [½, 1]`; `1 − x` for `x ∈ [½, 1]`, at least 2^−24, so normal), and widens exactly.
+    let (e, t) = one_minus_parts(x);
+    let r = exp2_to_f32(f64::from(alpha) * log2_parts(f64::from(e), f64::from(t)));
     one_minus_select(x, r)
 }
 

@@ -7,16 +7,16 @@ use crate::Exponent;
 /// The faithful tier, the default of [`Phong`](crate::Phong) and
 /// [`BlinnPhong`](crate::BlinnPhong): `f32` `c^α` within [`Faithful::MAX_ULPS_F32`] ulps of the
 /// exact value (faithfully rounded: never more than one rounding step away, and the correctly
-/// rounded result except where the exact value lies within 0.01 ulps of a rounding boundary),
+/// rounded result except where the exact value lies within 0.042 ulps of a rounding boundary),
 /// branch-free, and in slice loops about as fast as `f32::powf` (fewer instructions; figures in
 /// `doc/precision.md`).
 ///
 /// Method (`f32`): `c^α = 2^(α·log2 c)` evaluated in `f64` and rounded once to `f32`. `c` is
-/// widened (exactly) and split by bit operations into `2^e·(1 + t)`, `1 + t ∈ [√½, √2)`;
+/// split by bit operations (in `f32`, exactly) into `2^e·(1 + t)`, `1 + t ∈ [√½, √2)`;
 /// `log2(1 + t) = s·L(s²)` with `s = t/(2 + t)` (one division) and `L` of degree 4; `2^f` for
-/// `f ∈ [−½, ½]` as `1 + f·Q(f)`, `Q` of degree 6; Estrin evaluation; `2^n` from its exponent
+/// `f ∈ [−½, ½]` as `1 + f·Q(f)`, `Q` of degree 5; Estrin evaluation; `2^n` from its exponent
 /// bits. The polynomials are minimax fits of the relative error (Lawson's algorithm in 50-digit
-/// `mpmath`, `tools/fit.py`), so the `f64` value is within about `10⁻¹⁰` relative of `c^α`
+/// `mpmath`, `tools/fit.py`), so the `f64` value is within `2.5·10⁻⁹` relative of `c^α`
 /// wherever the result does not round to 0. No branches, no tables, no FMA: the same bits on
 /// every target (checked bit for bit against wasm32 by the `wasm/` harness), and slice loops
 /// vectorise with SSE2. On targets without a double-precision FPU (Cortex-M4F) `f64` is
@@ -67,9 +67,9 @@ pub struct Faithful;
 impl Faithful {
     /// Maximum error of the `f32` result, in ulps of `f32` at the real value `c^α` (see the
     /// type's docs for the measure), for `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`, both for [`Pow::pow`] and
-    /// for [`Pow::pow_one_minus`] (against the exact `(1 − x)^α`). Measured 0.5059 by the
+    /// for [`Pow::pow_one_minus`] (against the exact `(1 − x)^α`). Measured 0.5361 by the
     /// exhaustive sweep (`examples/faithful_sweep.rs`, 2.5·10⁹ points against the reference;
-    /// see `doc/precision.md`); the error budget of the method is 0.509.
+    /// see `doc/precision.md`); the error budget of the method is 0.542.
     pub const MAX_ULPS_F32: f64 = 0.55;
 }
 
