@@ -70,8 +70,10 @@ fn log2_parts(e: f64, t: f64) -> f64 {
 /// `f64` value, and anything below `2^−150` gives `+0`); at most 1.
 #[inline(always)]
 fn exp2_to_f32(y: f64) -> f32 {
+    // No upper clamp: every caller's `y` is at most 0 where its result is used (see `pow01_f32`
+    // and `pow_one_minus_f32`), and then so is `f` for `n = 0` (`p = 1 + f·q ≤ 1`, `q > 0`) or
+    // `2^n ≤ ½`: the result is at most 1 without a select.
     let yc = if y > -Y_MIN { y } else { -Y_MIN }; // also catches −∞
-    let yc = if yc < 0.0 { yc } else { 0.0 };
     let z = yc + f64::ROUND_TO_INTEGER;
     let n = z - f64::ROUND_TO_INTEGER;
     let f = yc - n; // exact
@@ -79,12 +81,7 @@ fn exp2_to_f32(y: f64) -> f32 {
     let f4 = f2 * f2;
     let q = (Q64[0] + Q64[1] * f) + f2 * (Q64[2] + Q64[3] * f) + f4 * (Q64[4] + Q64[5] * f);
     let p = 1.0 + f * q;
-    let r = (p * f64::two_to(z)) as f32;
-    if r < 1.0 {
-        r
-    } else {
-        1.0
-    }
+    (p * f64::two_to(z)) as f32
 }
 
 /// `c^α` for the clamped cosine: `c` is clamped to `[0, 1]` first (NaN gives 0); `c = 0` gives
@@ -94,6 +91,7 @@ fn exp2_to_f32(y: f64) -> f32 {
 #[inline(always)]
 pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
     let b = c.clamp01();
+    // `log2 b ≤ 0` for `b ∈ (0, 1]` (`e ≤ −1`, or `e = 0` and `t ≤ 0`), so `y ≤ 0`.
     // The split in `f32` (four lanes to a register where `f64` has two): `b·2^23` is exact
     // and normal for every positive `b ≤ 1`, `e` and `t` are exact and widen exactly.
     // b = +0 needs no special input: its split gives finite garbage, masked below.
@@ -115,6 +113,7 @@ pub(crate) fn pow01_f32(c: f32, alpha: f32) -> f32 {
 pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
     // The fast kernels' reduction, in f32: every part is exact (`−x`; `1 − 2x` for
     // `2x ∈ [½, 1]`; `1 − x` for `x ∈ [½, 1]`, at least 2^−24, so normal), and widens exactly.
+    // `log2(1 − x) ≤ 0` for `x ∈ [0, 1)`, so `y ≤ 0` wherever `one_minus_select` keeps `r`.
     let (e, t) = one_minus_parts(x);
     let r = exp2_to_f32(f64::from(alpha) * log2_parts(f64::from(e), f64::from(t)));
     one_minus_select(x, r)
