@@ -367,13 +367,15 @@ mod tests {
         assert_eq!(exp2_nonpos(-f64::FLUSH_Y - 0.01), 0.0);
     }
 
-    /// The constants the trait gives each type are what their docs say.
+    /// The constants the trait gives each type are what their docs say (powers of two from
+    /// integer shifts, not `powi`, whose result Miri perturbs).
     #[test]
     fn kernel_constants() {
-        assert_eq!(f32::ROUND_TO_INTEGER, 1.5 * 2f32.powi(23));
-        assert_eq!(f64::ROUND_TO_INTEGER, 1.5 * 2f64.powi(52));
-        assert_eq!(f32::TO_NORMAL, 2f32.powi(23));
-        assert_eq!(f64::TO_NORMAL, 2f64.powi(52));
+        let (two23, two52) = ((1u32 << 23) as f32, (1u64 << 52) as f64);
+        assert_eq!(f32::ROUND_TO_INTEGER, 1.5 * two23);
+        assert_eq!(f64::ROUND_TO_INTEGER, 1.5 * two52);
+        assert_eq!(f32::TO_NORMAL, two23);
+        assert_eq!(f64::TO_NORMAL, two52);
         assert_eq!(f32::TO_NORMAL_EXPONENT, (f32::MANTISSA_DIGITS - 1) as f32);
         assert_eq!(f64::TO_NORMAL_EXPONENT, f64::from(f64::MANTISSA_DIGITS - 1));
         assert_eq!(

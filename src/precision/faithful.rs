@@ -8,8 +8,8 @@ use crate::Exponent;
 /// [`BlinnPhong`](crate::BlinnPhong): `f32` `c^α` within [`Faithful::MAX_ULPS_F32`] ulps of the
 /// exact value (faithfully rounded: never more than one rounding step away, and the correctly
 /// rounded result except where the exact value lies within 0.042 ulps of a rounding boundary),
-/// branch-free, and in slice loops about as fast as `f32::powf` (fewer instructions; figures in
-/// `doc/precision.md`).
+/// branch-free, and in slice loops faster than `f32::powf` (1.2× with SSE2, 2.25× with AVX2,
+/// measured on x86-64; figures in `doc/precision.md`).
 ///
 /// Method (`f32`): `c^α = 2^(α·log2 c)` evaluated in `f64` and rounded once to `f32`. `c` is
 /// split by bit operations (in `f32`, exactly) into `2^e·(1 + t)`, `1 + t ∈ [√½, √2)`;
