@@ -20,7 +20,9 @@
 //! `Vec3` + `f32::powf` loop, the crate's struct-of-arrays batch at the default tier
 //! (`Shader<Clamped, BlinnPhong>::shade_directional_soa`) and a plain copy of the buffer. The machine is shared and loaded,
 //! so every figure is the best of many rounds, and the candidates are interleaved within each
-//! round (a burst of load hits all of them alike).
+//! round (a burst of load hits all of them alike). A last pair of rows times the glam loop and
+//! the default-tier batch on normals that all lie in the highlight, where the batch finds no
+//! chunk of pixels whose lobes are all `+0` to leave out: its worst case.
 
 #[path = "../benches/tier_kernels/mod.rs"]
 mod common;
@@ -319,4 +321,51 @@ fn main() {
             glam_ns / bbest[i]
         );
     }
+
+    // The worst case for the batch: every pixel in the highlight, so no chunk of pixels is
+    // dark (the sphere's normals pulled to within 19.5° of h: n' = (n + 3h)/|n + 3h|, where
+    // (n'·h)^100 ≥ 0.0029, far above the default tier's cut) and every pixel raises its `pow`.
+    let h = glam::Vec3::from(s.h);
+    let lit: Vec<glam::Vec3> = gnormals
+        .iter()
+        .map(|&n| (n + 3.0 * h).normalize())
+        .collect();
+    let (lx, ly, lz): (Vec<f32>, Vec<f32>, Vec<f32>) = (
+        lit.iter().map(|n| n.x).collect(),
+        lit.iter().map(|n| n.y).collect(),
+        lit.iter().map(|n| n.z).collect(),
+    );
+    let mut wbest = [f64::INFINITY; 2];
+    for round in 0..BUF_ROUNDS {
+        for k in 0..2 {
+            let i = (k + round) % 2;
+            let t = Instant::now();
+            if i == 0 {
+                shade_glam(&s, black_box(&lit), &mut gout);
+                black_box(&gout);
+            } else {
+                shade_soa_default(
+                    &m,
+                    &dl,
+                    [black_box(&lx), &ly, &lz],
+                    [&mut or, &mut og, &mut ob],
+                );
+                black_box(&or);
+            }
+            wbest[i] = wbest[i].min(t.elapsed().as_secs_f64() * 1e9 / px);
+        }
+    }
+    println!();
+    println!(
+        "The same, every pixel in the highlight (normals within 19.5 degrees of h: no dark chunk)"
+    );
+    println!();
+    println!("| loop | ns/pixel | vs glam + f32::powf |");
+    println!("|---|---|---|");
+    println!("| glam Vec3 + f32::powf | {:.2} | 1.00x faster |", wbest[0]);
+    println!(
+        "| Shader<Clamped, BlinnPhong> (default) shade_directional_soa | {:.2} | {:.2}x faster |",
+        wbest[1],
+        wbest[0] / wbest[1]
+    );
 }

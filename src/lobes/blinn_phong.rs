@@ -93,4 +93,12 @@ impl<P: Pow> Specular for BlinnPhong<P> {
     fn finish_exponent<T: Float>(finish: Finish) -> Exponent<T> {
         finish.blinn_phong_exponent()
     }
+    #[inline]
+    fn zero_cut<T: Float>(alpha: Exponent<T>) -> T {
+        crate::precision::zero_cut::<P, T>(alpha)
+    }
+    #[inline(always)]
+    fn lobe_cosine<T: Float>(inc: &Incidence<T, WithHalfway>, n: Vec3<T>) -> T {
+        n.dot(inc.h()).clamp01()
+    }
 }

@@ -87,4 +87,12 @@ impl<P: Pow> Specular for Phong<P> {
     fn normalization<T: Float>(alpha: Exponent<T>) -> T {
         crate::normalized::phong_normalization(alpha)
     }
+    #[inline]
+    fn zero_cut<T: Float>(alpha: Exponent<T>) -> T {
+        crate::precision::zero_cut::<P, T>(alpha)
+    }
+    #[inline(always)]
+    fn lobe_cosine<T: Float>(inc: &Incidence<T, WithoutHalfway>, n: Vec3<T>) -> T {
+        inc.v().dot(reflect(inc.l(), n)).clamp01()
+    }
 }

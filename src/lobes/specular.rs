@@ -116,6 +116,24 @@ impl<T: Float, G: Geometry> Incidence<T, G> {
         }
     }
 
+    /// An incidence from its parts as [`Incidence::for_lobe`] computed them (for the batch
+    /// kernels, which keep a chunk's parts in lane arrays).
+    #[inline(always)]
+    pub(crate) fn from_parts(l: Vec3<T>, v: Vec3<T>, h: Vec3<T>) -> Self {
+        Self {
+            l,
+            v,
+            h,
+            geometry: PhantomData,
+        }
+    }
+
+    /// `h` as stored (the zero vector where the lobe does not read it).
+    #[inline(always)]
+    pub(crate) fn h_stored(&self) -> Vec3<T> {
+        self.h
+    }
+
     /// `l`, towards the light.
     #[inline]
     #[must_use]
@@ -159,6 +177,28 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     #[must_use]
     fn finish_exponent<T: Float>(finish: Finish) -> Exponent<T> {
         finish.exponent()
+    }
+
+    /// The cosine below which the lobe is exactly `+0` at exponent `alpha`, for the batch
+    /// kernels' test of a dark chunk ([`Specular::lobe_cosine`] below it in every pixel): 0
+    /// (never) by default, and for lobes not raised from one cosine. Computed once per call.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    fn zero_cut<T: Float>(alpha: Exponent<T>) -> T {
+        let _ = alpha;
+        T::ZERO
+    }
+
+    /// The clamped cosine the lobe raises ([`Specular::lobe_at`] is the tier's `c^α` of it),
+    /// where [`Specular::zero_cut`] is not 0: `n·h` (Blinn-Phong) or `v·r` (Phong), the
+    /// same value `lobe_at` computes. 1 by default.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    fn lobe_cosine<T: Float>(inc: &Incidence<T, Self::Geometry>, n: Vec3<T>) -> T {
+        let _ = (inc, n);
+        T::ONE
     }
 }
 

@@ -112,6 +112,45 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     }
 }
 
+/// The cosine below which tier `P` raises to exactly `+0` at exponent `alpha`, or 0 where there
+/// is no such cosine worth testing (`α = 0`, a tier that never returns 0, the near-mirror form).
+///
+/// For every `c` in `[0, cut)`, `P::pow(c, alpha)` is `+0`: `cut` is at most
+/// `2^(−(k + 1)/α')` (α' the effective exponent), where every result below `2^−k` is `+0` (`k`
+/// from the tier's flush threshold, else the type's: a result below half the smallest
+/// subnormal rounds to 0), so the exact `c^α'` there is below `2^−(k+1)`, a binade under the
+/// threshold, far more than any tier's error; and `P::pow(cut, alpha)` itself is checked to be
+/// `+0` (else 0 is returned). The batch kernels use it to leave out a chunk's lobe when every
+/// pixel of the chunk is below it, bit-equal to evaluating it (a `+0` lobe adds `+0`). One
+/// `exp2` and one `P::pow`: computed once per call, not per pixel.
+#[must_use]
+pub(crate) fn zero_cut<P: Pow, T: Float>(alpha: Exponent<T>) -> T {
+    let a = P::effective_exponent(alpha.get().to_f64());
+    let flush = if T::BITS == 32 {
+        P::FACTS.flush_below_f32
+    } else {
+        P::FACTS.flush_below_f64
+    };
+    // Half the smallest subnormal: 2^-150 (f32), 2^-1075 (f64).
+    let k = if flush > 0.0 {
+        -Float::log2(flush)
+    } else if T::BITS == 32 {
+        150.0
+    } else {
+        1075.0
+    };
+    if P::NEAR_MIRROR || a.is_nan() || a <= 0.0 {
+        return T::ZERO;
+    }
+    // Lowered by two ulps of `T`: more than the error of `exp2` and of the rounding to `T`.
+    let t = T::from_f64(Float::exp2(-(k + 1.0) / a) * (1.0 - 2.0 * T::EPSILON.to_f64()));
+    if t > T::ZERO && P::pow(t, alpha) == T::ZERO {
+        t
+    } else {
+        T::ZERO
+    }
+}
+
 /// The exact tier: `libm`'s `pow`, within 1 ulp of the correctly rounded `c^α` (measured in the
 /// crate's reference tests against an `f64` evaluation for `f32`).
 ///
@@ -638,6 +677,78 @@ const MIN_POSITIVE_F32: f64 = 1.175_494_350_822_287_5e-38;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::registry::{for_each_tier, TierVisitor};
+
+    /// `zero_cut`: below it every tier's `c^α` is `+0` (at the cut's predecessor and at 4096
+    /// cosines spread geometrically over `(0, cut)`), and it is not needlessly low: for the
+    /// tiers that reach 0, at least `2^(−(k + 2)/α')`, one binade under the threshold it aims
+    /// for (`k` as in its docs).
+    fn cut_holds<P: Pow, T: Float>() {
+        for a in [1.0, 5.0, 10.0, 40.0, 100.0, 1e3, 1e4, 1e6, 1e10, 1e30] {
+            let alpha = Exponent::new(T::from_f64(a)).unwrap();
+            let cut = zero_cut::<P, T>(alpha);
+            if cut == T::ZERO {
+                continue;
+            }
+            assert!(cut < T::ONE, "{} at {a}", P::NAME);
+            let below = T::from_f64(cut.to_f64() * (1.0 - T::EPSILON.to_f64()));
+            assert_eq!(P::pow(below, alpha).to_bits_u64(), 0, "{} at {a}", P::NAME);
+            for i in 1..4096 {
+                let c = T::from_f64(cut.to_f64() * Float::exp2(-(i as f64) / 64.0));
+                assert_eq!(
+                    P::pow(c, alpha).to_bits_u64(),
+                    0,
+                    "{} at {a}, c {c:?}",
+                    P::NAME
+                );
+            }
+            let flush = if T::BITS == 32 {
+                P::FACTS.flush_below_f32
+            } else {
+                P::FACTS.flush_below_f64
+            };
+            let k = if flush > 0.0 {
+                -Float::log2(flush)
+            } else if T::BITS == 32 {
+                150.0
+            } else {
+                1075.0
+            };
+            let a = P::effective_exponent(a);
+            // Less the cut's own lowering by two ulps (and one of rounding).
+            let slack = 1.0 + 4.0 * T::EPSILON.to_f64();
+            assert!(
+                cut.to_f64() * slack >= Float::exp2(-(k + 2.0) / a),
+                "{} at {a}",
+                P::NAME
+            );
+        }
+    }
+
+    struct CutHolds;
+    impl TierVisitor for CutHolds {
+        fn visit<P: Pow>(&mut self) {
+            cut_holds::<P, f32>();
+            cut_holds::<P, f64>();
+        }
+    }
+
+    #[test]
+    fn zero_cut_is_below_every_nonzero_result() {
+        for_each_tier(&mut CutHolds);
+    }
+
+    /// The tiers the batch kernels skip dark chunks for have a cut at the usual exponents, and
+    /// the others none (the near-mirror form, which does not raise a cosine).
+    #[test]
+    fn zero_cut_where_expected() {
+        let a = Exponent::new(100.0f32).unwrap();
+        assert!(zero_cut::<Faithful, f32>(a) > 0.35);
+        assert!(zero_cut::<Fast, f32>(a) > 0.79);
+        assert!(zero_cut::<Exact, f32>(a) > 0.35);
+        assert_eq!(zero_cut::<NearMirror<Faithful>, f32>(a), 0.0);
+        assert_eq!(zero_cut::<Faithful, f32>(Exponent::new(0.0).unwrap()), 0.0);
+    }
 
     #[test]
     fn exact_edge_values() {

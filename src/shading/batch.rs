@@ -243,16 +243,64 @@ mod tests {
 
     /// Normals: a ring of unit vectors over the whole sphere (both hemispheres, so every branch
     /// of the clamps is taken), then every edge-case vector and every edge configuration's
-    /// `n`, `l` and `v` (the whole lists, whatever their length).
+    /// `n`, `l` and `v` (the whole lists, whatever their length), then a sphere's normals in
+    /// raster order (a 32 × 32 image: neighbours alike, so the kernels meet whole chunks where
+    /// every lobe is `+0`, chunks where none is, and chunks across the edge of a highlight).
     fn normals<T: Float>() -> Vec<Vec3<T>> {
         let ring = (0..40).map(|i| {
             let (t, p) = (i as f64 * 0.7, i as f64 * 0.31);
             let u = Vec3::new(t.cos() * p.sin(), t.sin() * p.sin(), p.cos());
             Vec3::new(T::from_f64(u.x), T::from_f64(u.y), T::from_f64(u.z))
         });
+        let sphere = (0..32 * 32).map(|i| {
+            let x = ((i % 32) as f64 + 0.5) / 16.0 - 1.0;
+            let y = 1.0 - ((i / 32) as f64 + 0.5) / 16.0;
+            let r2 = x * x + y * y;
+            let u = if r2 < 1.0 {
+                [x, y, (1.0 - r2).sqrt()]
+            } else {
+                [x / r2.sqrt(), y / r2.sqrt(), 0.0]
+            };
+            Vec3::new(T::from_f64(u[0]), T::from_f64(u[1]), T::from_f64(u[2]))
+        });
         ring.chain(edge::vectors())
             .chain(edge::configs().flat_map(|c| [c.n, c.l, c.v]))
+            .chain(sphere)
             .collect()
+    }
+
+    /// The inputs of the bit-equality tests meet both kinds of chunk for the tiers that have a
+    /// cut: whole chunks where every lobe is `+0` (so the kernel leaves it out) and chunks where
+    /// some lobe is not, under the first light and the viewer of `batch_equals_scalar`.
+    #[test]
+    fn batch_inputs_hold_dark_and_lit_chunks() {
+        fn count<S: Specular>() -> (usize, usize) {
+            let (m, dirs, _) = scene::<f32>();
+            let v = Vec3::new(0.0, 0.6, 0.8);
+            let inc = Shader::<Clamped, S>::prepare(dirs[0].l(), v);
+            let cut = S::zero_cut(m.exponent);
+            assert!(cut > 0.0);
+            let ns = normals::<f32>();
+            let mut kinds = (0, 0);
+            for c in ns.chunks_exact(crate::shading::lanes::LANES) {
+                let dark = c
+                    .iter()
+                    .all(|&n| !crate::shading::gbuffer::lobe_may_be_lit::<f32, S>(&inc, n, cut));
+                if dark {
+                    kinds.0 += 1;
+                } else {
+                    kinds.1 += 1;
+                }
+            }
+            kinds
+        }
+        for (dark, lit) in [
+            count::<BlinnPhong>(),
+            count::<BlinnPhong<crate::precision::Fast>>(),
+            count::<crate::Phong>(),
+        ] {
+            assert!(dark >= 10 && lit >= 10, "{dark} dark, {lit} lit");
+        }
     }
 
     fn same_bits<T: Float>(a: Vec3<T>, b: Vec3<T>) -> bool {

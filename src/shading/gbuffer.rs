@@ -190,6 +190,8 @@ impl<T: Float> ColourChannel<T> for Colours<'_, T> {
 
 /// The exponent channel of a [`GBuffer`]: [`Uniform`] or [`Exponents`]. Sealed.
 pub trait ExponentChannel<T: Float>: Copy + sealed::Sealed {
+    /// Whether every pixel has the material's exponent ([`Uniform`]).
+    const UNIFORM: bool;
     /// What one chunk of pixels loads (nothing for [`Uniform`]).
     type Chunk: Copy;
     /// The number of pixels given (`usize::MAX` for [`Uniform`]).
@@ -206,6 +208,7 @@ pub trait ExponentChannel<T: Float>: Copy + sealed::Sealed {
 }
 
 impl<T: Float> ExponentChannel<T> for Uniform {
+    const UNIFORM: bool = true;
     type Chunk = ();
     #[inline(always)]
     fn len(&self) -> usize {
@@ -221,6 +224,7 @@ impl<T: Float> ExponentChannel<T> for Uniform {
 
 impl<T> sealed::Sealed for Exponents<'_, T> {}
 impl<T: Float> ExponentChannel<T> for Exponents<'_, T> {
+    const UNIFORM: bool = false;
     type Chunk = [T; LANES];
     #[inline(always)]
     fn len(&self) -> usize {
@@ -495,9 +499,34 @@ impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T
     }
 }
 
+/// The cosine below which the lobe of `m` is `+0` in every pixel ([`Specular::zero_cut`]), or
+/// 0 where there is none to test (no lobe, an exponent per pixel).
+#[inline]
+fn cut<T: Float, S: Specular, Ex: ExponentChannel<T>>(m: &Material<T>) -> T {
+    if S::PRESENT && Ex::UNIFORM {
+        S::zero_cut(m.exponent)
+    } else {
+        T::ZERO
+    }
+}
+
+/// Whether a pixel's lobe may be other than `+0`: the light above the surface (`n·l > 0`) and
+/// the lobe's cosine at least `cut` ([`Specular::zero_cut`]). `&`, not `&&`: no branch. A
+/// chunk where no pixel may be lit is dark: its colours are the same without the lobe.
+#[inline(always)]
+pub(crate) fn lobe_may_be_lit<T: Float, S: Specular>(
+    inc: &Incidence<T, S::Geometry>,
+    n: Vec3<T>,
+    cut: T,
+) -> bool {
+    (n.dot(inc.l()) > T::ZERO) & (S::lobe_cosine(inc, n) >= cut)
+}
+
 /// The directional-light pass.
 pub(crate) struct Directional<'m, T, D, S, V, Rd, Rs, Ex, Vis> {
     pub(crate) m: &'m Material<T>,
+    /// [`Specular::zero_cut`] of the material's exponent (0 with an exponent per pixel).
+    pub(crate) cut: T,
     pub(crate) view: V,
     pub(crate) rd: Rd,
     pub(crate) rs: Rs,
@@ -518,12 +547,19 @@ where
     Vis: Visibility<T>,
 {
     type Light = DirectionalLight<T>;
-    type Prep = Incidence<T, S::Geometry>;
+    /// The light's geometry for a fixed viewer, and copies of the material and the light:
+    /// locals of the tile loop, so their products stay in registers (read through the
+    /// references, they were reloaded and multiplied again in every chunk).
+    type Prep = (Incidence<T, S::Geometry>, Material<T>, DirectionalLight<T>);
 
     #[inline(always)]
     fn prepare(&self, d: &DirectionalLight<T>) -> Self::Prep {
-        // Only read for a fixed viewer (`V::PER_PIXEL` false).
-        Shader::<D, S>::prepare(d.l(), self.view.v_at(Vec3::ZERO))
+        // The incidence is only read for a fixed viewer (`V::PER_PIXEL` false).
+        (
+            Shader::<D, S>::prepare(d.l(), self.view.v_at(Vec3::ZERO)),
+            *self.m,
+            *d,
+        )
     }
 
     // Lane `i` indexes every lane array at once: the form the vectoriser takes.
@@ -531,8 +567,8 @@ where
     #[inline(always)]
     fn chunk(
         &self,
-        d: &DirectionalLight<T>,
-        prep: &Self::Prep,
+        _: &DirectionalLight<T>,
+        (prep, material, d): &Self::Prep,
         k: usize,
         start: usize,
         count: usize,
@@ -546,8 +582,34 @@ where
         );
         let vis = self.vis.load(k, start, count);
         let mut out = [[T::ZERO; LANES]; 3];
+        // A dark chunk: in every pixel the light is below the surface or the lobe's cosine
+        // below the cut, so every lobe is `+0`: the same colours without evaluating it.
+        if !V::PER_PIXEL && self.cut > T::ZERO {
+            let mut lit = 0u32;
+            for i in 0..LANES {
+                lit |= u32::from(lobe_may_be_lit::<T, S>(prep, lane(n, i), self.cut));
+            }
+            if lit == 0 {
+                for i in 0..LANES {
+                    let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+                    let c = if Vis::PRESENT {
+                        Shader::<D, S>::shade_scaled_dark(
+                            &m,
+                            &d.light,
+                            prep,
+                            lane(n, i),
+                            vis[i].clamp01(),
+                        )
+                    } else {
+                        Shader::<D, S>::shade_dark(&m, &d.light, prep, lane(n, i))
+                    };
+                    set_lane(&mut out, i, c);
+                }
+                return out;
+            }
+        }
         for i in 0..LANES {
-            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(self.m, &rd, &rs, &ex, i);
+            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
             let inc = if V::PER_PIXEL {
                 Shader::<D, S>::prepare(d.l(), self.view.v_at(lane(p, i)))
             } else {
@@ -564,9 +626,19 @@ where
     }
 }
 
+/// Writes `u` into lane `i` of three lane arrays.
+#[inline(always)]
+fn set_vec<T: Float>(a: &mut Lanes<T>, i: usize, u: Vec3<T>) {
+    a[0][i] = u.x;
+    a[1][i] = u.y;
+    a[2][i] = u.z;
+}
+
 /// The point-light pass.
 pub(crate) struct Point<'m, T, D, S, V, Rd, Rs, Ex, Vis> {
     pub(crate) m: &'m Material<T>,
+    /// [`Specular::zero_cut`] of the material's exponent (0 with an exponent per pixel).
+    pub(crate) cut: T,
     pub(crate) view: V,
     pub(crate) rd: Rd,
     pub(crate) rs: Rs,
@@ -589,18 +661,21 @@ where
     Vis: Visibility<T>,
 {
     type Light = PointLight<T, A>;
-    type Prep = ();
+    /// Copies of the material and the light (see the directional pass).
+    type Prep = (Material<T>, PointLight<T, A>);
 
     #[inline(always)]
-    fn prepare(&self, _: &PointLight<T, A>) {}
+    fn prepare(&self, pl: &PointLight<T, A>) -> Self::Prep {
+        (*self.0.m, *pl)
+    }
 
     // Lane `i` indexes every lane array at once: the form the vectoriser takes.
     #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     #[inline(always)]
     fn chunk(
         &self,
-        pl: &PointLight<T, A>,
-        (): &(),
+        _: &PointLight<T, A>,
+        (material, pl): &Self::Prep,
         k: usize,
         start: usize,
         count: usize,
@@ -615,16 +690,66 @@ where
         );
         let vis = pass.vis.load(k, start, count);
         let mut out = [[T::ZERO; LANES]; 3];
+        // Each lane's geometry first, then (as in the directional pass) whether the chunk is
+        // dark, then the colours.
+        // In lane arrays, one per component (an array of incidences was not vectorised).
+        let zero = [[T::ZERO; LANES]; 3];
+        let (mut l, mut v, mut h, mut falloff) = (zero, zero, zero, [T::ZERO; LANES]);
         for i in 0..LANES {
-            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(pass.m, &rd, &rs, &ex, i);
-            let (p, n) = (lane(p, i), lane(n, i));
-            let v = pass.view.v_at(p);
-            let c = if Vis::PRESENT {
-                Shader::<D, S>::point_part_visible(&m, pl, v, p, n, vis[i])
+            let p = lane(p, i);
+            let (inc, a) = Shader::<D, S>::point_geometry(pl, pass.view.v_at(p), p);
+            set_vec(&mut l, i, inc.l());
+            set_vec(&mut v, i, inc.v());
+            set_vec(&mut h, i, inc.h_stored());
+            falloff[i] = a;
+        }
+        let at = |i: usize| {
+            Incidence::<T, S::Geometry>::from_parts(lane(&l, i), lane(&v, i), lane(&h, i))
+        };
+        // Whether the chunk is dark, without branches (a bool `&=` became an early exit).
+        let mut lit = 0u32;
+        for i in 0..LANES {
+            lit |= u32::from(lobe_may_be_lit::<T, S>(&at(i), lane(n, i), pass.cut));
+        }
+        let dark = pass.cut > T::ZERO && lit == 0;
+        // One loop per case, so that each is straight-line code in lanes.
+        let weight = |i: usize| {
+            if Vis::PRESENT {
+                Shader::<D, S>::point_weight::<T, A>(vis[i], falloff[i])
             } else {
-                Shader::<D, S>::point_part(&m, pl, v, p, n)
-            };
-            set_lane(&mut out, i, c);
+                falloff[i]
+            }
+        };
+        if dark {
+            for i in 0..LANES {
+                let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+                let (inc, w) = (at(i), weight(i));
+                let c = Shader::<D, S>::point_shade::<T, A>(
+                    &m,
+                    &pl.light,
+                    &inc,
+                    lane(n, i),
+                    w,
+                    Vis::PRESENT,
+                    true,
+                );
+                set_lane(&mut out, i, c);
+            }
+        } else {
+            for i in 0..LANES {
+                let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+                let (inc, w) = (at(i), weight(i));
+                let c = Shader::<D, S>::point_shade::<T, A>(
+                    &m,
+                    &pl.light,
+                    &inc,
+                    lane(n, i),
+                    w,
+                    Vis::PRESENT,
+                    false,
+                );
+                set_lane(&mut out, i, c);
+            }
         }
         out
     }
@@ -691,6 +816,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
             .min(g.visibility.len(lights.len()));
         let kernel = Directional::<T, D, S, V, Rd, Rs, Ex, Vis> {
             m,
+            cut: cut::<T, S, Ex>(m),
             view,
             rd: g.diffuse,
             rs: g.specular,
@@ -762,6 +888,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         let kernel = (
             Point::<T, D, S, V, Rd, Rs, Ex, Vis> {
                 m,
+                cut: cut::<T, S, Ex>(m),
                 view,
                 rd: g.diffuse,
                 rs: g.specular,
@@ -786,6 +913,7 @@ pub(crate) fn directional<T: Float, D: Diffuse, S: Specular, Vis: Visibility<T>>
 ) -> Directional<'_, T, D, S, Orthographic<T>, Uniform, Uniform, Uniform, Vis> {
     Directional {
         m,
+        cut: cut::<T, S, Uniform>(m),
         view: Orthographic::new(v),
         rd: Uniform,
         rs: Uniform,
@@ -809,6 +937,7 @@ pub(crate) fn point<T: Float, A, D: Diffuse, S: Specular, Vis: Visibility<T>>(
     (
         Point {
             m,
+            cut: cut::<T, S, Uniform>(m),
             view: Orthographic::new(v),
             rd: Uniform,
             rs: Uniform,
@@ -851,9 +980,23 @@ mod tests {
             let (t, p) = (i as f64 * 0.7, i as f64 * 0.31);
             Vec3::new(f(t.cos() * p.sin()), f(t.sin() * p.sin()), f(p.cos()))
         });
+        // A sphere's normals in raster order (16 × 16): whole chunks where every lobe is `+0`
+        // and chunks where none is, as in a frame.
+        let sphere = (0..16 * 16).map(|i| {
+            let x = ((i % 16) as f64 + 0.5) / 8.0 - 1.0;
+            let y = 1.0 - ((i / 16) as f64 + 0.5) / 8.0;
+            let r2: f64 = x * x + y * y;
+            let (x, y, z) = if r2 < 1.0 {
+                (x, y, (1.0 - r2).sqrt())
+            } else {
+                (x / r2.sqrt(), y / r2.sqrt(), 0.0)
+            };
+            Vec3::new(f(x), f(y), f(z))
+        });
         let mut n: Vec<Vec3<T>> = ring
             .chain(edge::vectors())
             .chain(edge::configs().flat_map(|c| [c.n, c.l, c.v]))
+            .chain(sphere)
             .collect();
         if n.len() % LANES == 0 {
             n.push(Vec3::Z);
@@ -902,6 +1045,15 @@ mod tests {
         )
     }
 
+    /// The G-buffer a test pass reads: geometry only, with shadow planes, or with every
+    /// per-pixel channel (and the shadow planes).
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    enum Mode {
+        Plain,
+        Shadowed,
+        Textured,
+    }
+
     /// Every G-buffer form (uniform and per-pixel materials, both views, lit and shadowed, 0,
     /// 1 and 3 lights, with and without falloff) equals the scalar sums per pixel bit for bit,
     /// and gives valid energies.
@@ -947,33 +1099,47 @@ mod tests {
             specular: Reflectance::saturating(Rgb::new(t[i + 3], t[i + 4], t[i + 5])),
             exponent: Exponent::saturating(inp.alpha[i]),
         };
-        let shade_all = |k: usize, persp: bool, textured: bool, point: Option<bool>| {
+        // `shadowed`: the uniform material with shadow planes (what `full` has but its channels).
+        let shadowed = base.with_visibility(Shadowed::new(&planes[..2]));
+        let shade_all = |k: usize, persp: bool, mode: Mode, point: Option<bool>| {
             let (mut r, mut g, mut b) = (vec![T::NAN; len], vec![T::NAN; len], vec![T::NAN; len]);
             let out = Channels::new(&mut r, &mut g, &mut b);
             type Sh<D, S> = Shader<D, S>;
-            let got = match (point, persp, textured) {
-                (None, false, false) => {
+            let got = match (point, persp, mode) {
+                (None, false, Mode::Shadowed) => {
+                    Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], ortho, &shadowed, out)
+                }
+                (None, true, Mode::Shadowed) => {
+                    Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], eye, &shadowed, out)
+                }
+                (Some(false), false, Mode::Shadowed) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], ortho, &shadowed, out)
+                }
+                (Some(false), true, Mode::Shadowed) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], eye, &shadowed, out)
+                }
+                (None, false, Mode::Plain) => {
                     Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], ortho, &base, out)
                 }
-                (None, true, false) => {
+                (None, true, Mode::Plain) => {
                     Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], eye, &base, out)
                 }
-                (None, false, true) => {
+                (None, false, Mode::Textured) => {
                     Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], ortho, &full, out)
                 }
-                (None, true, true) => {
+                (None, true, Mode::Textured) => {
                     Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], eye, &full, out)
                 }
-                (Some(false), false, false) => {
+                (Some(false), false, Mode::Plain) => {
                     Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], ortho, &base, out)
                 }
-                (Some(false), true, false) => {
+                (Some(false), true, Mode::Plain) => {
                     Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], eye, &base, out)
                 }
-                (Some(false), false, true) => {
+                (Some(false), false, Mode::Textured) => {
                     Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], ortho, &full, out)
                 }
-                (Some(false), true, true) => {
+                (Some(false), true, Mode::Textured) => {
                     Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], eye, &full, out)
                 }
                 (Some(true), false, _) => {
@@ -988,16 +1154,25 @@ mod tests {
         };
         for k in [0, 1, 3] {
             for persp in [false, true] {
-                for textured in [false, true] {
+                for mode in [Mode::Plain, Mode::Shadowed, Mode::Textured] {
                     for point in [None, Some(false), Some(true)] {
-                        let textured = textured || point == Some(true);
-                        let (r, g, b) = shade_all(k, persp, textured, point);
+                        let mode = if point == Some(true) {
+                            Mode::Textured
+                        } else {
+                            mode
+                        };
+                        let textured = mode == Mode::Textured;
+                        let (r, g, b) = shade_all(k, persp, mode, point);
                         for i in 0..len {
                             let (p, n) = (inp.p[i], inp.n[i]);
                             let v = if persp { eye.v_at(p) } else { ortho.v };
                             let mi = if textured { pixel_material(i) } else { m };
                             let vis: Vec<T> = planes[..2].iter().map(|pl| pl[i]).collect();
-                            let vis = if textured { &vis[..] } else { &[][..] };
+                            let vis = if mode == Mode::Plain {
+                                &[][..]
+                            } else {
+                                &vis[..]
+                            };
                             let want = match point {
                                 None => Shader::<D, S>::shade_directional_visible(
                                     &mi,
@@ -1023,7 +1198,7 @@ mod tests {
                                     vis,
                                 ),
                             };
-                            if !textured {
+                            if mode == Mode::Plain {
                                 let plain = match point {
                                     None => {
                                         Shader::<D, S>::shade_directional(&mi, &dirs[..k], v, n)
@@ -1036,7 +1211,7 @@ mod tests {
                             assert_eq!(
                                 bits(got),
                                 bits(want),
-                                "{k} lights, perspective {persp}, textured {textured}, {point:?}, pixel {i}"
+                                "{k} lights, perspective {persp}, {mode:?}, {point:?}, pixel {i}"
                             );
                             invariants::energy_is_valid(got).unwrap();
                         }

@@ -13,6 +13,15 @@
 //! A chunk past the end (`len` not a multiple of [`LANES`]) is padded with zeros, computed in
 //! full, and only its first `count` lanes are stored. Each lane's result is exactly the scalar
 //! function's for that pixel, so every batch is bit-equal to the per-pixel loop.
+//!
+//! One test per chunk and light is a branch: a chunk is *dark* when in every lane the light is
+//! below the surface or the lobe's cosine is below the cut under which the tier's `c^α` is
+//! exactly `+0` ([`Specular::zero_cut`](crate::Specular::zero_cut), computed once per call
+//! from the material's exponent). A dark chunk's colours are computed without the lobe, which
+//! gives the same bits (the lobe would add `+0`); around a highlight of exponent 100 about a
+//! third of a sphere's pixels are in dark chunks at the default tier, about 70 % at the fast
+//! tier (whose results below `2⁻³²` are `+0`). Where every pixel is lit, the test costs a few
+//! instructions per chunk.
 
 use crate::geometry::vec3::Vec3;
 use crate::math::Float;

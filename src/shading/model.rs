@@ -124,6 +124,40 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         m.specular.rgb() * light.specular.rgb() * lobe
     }
 
+    /// [`Shader::shade`] where the lobe is known to be `+0` or the light below the surface:
+    /// `saturate(Ia + Id)`, bit-equal to `shade` there (its specular part is then `Rs·Ls·0 =
+    /// +0`, `Rs·Ls` being finite, and `Ia + Id` is never `−0`). For the batch kernels' dark
+    /// chunks.
+    #[inline(always)]
+    pub(crate) fn shade_dark<T: Float>(
+        m: &Material<T>,
+        light: &Light<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+    ) -> Rgb<T> {
+        let n_dot_l = n.dot(inc.l());
+        saturate(
+            m.ambient.rgb() * light.ambient.rgb() + D::diffuse(m.diffuse, light.diffuse, n_dot_l),
+        )
+    }
+
+    /// [`Shader::shade_scaled`] where the lobe is known to be `+0`, as [`Shader::shade_dark`]
+    /// (`+0·w = +0` for the limited `w`).
+    #[inline(always)]
+    pub(crate) fn shade_scaled_dark<T: Float>(
+        m: &Material<T>,
+        light: &Light<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+        w: T,
+    ) -> Rgb<T> {
+        let w = if w >= T::ZERO { w } else { T::ZERO };
+        let w = if w <= T::MAX { w } else { T::MAX };
+        let n_dot_l = n.dot(inc.l());
+        let ia = m.ambient.rgb() * light.ambient.rgb();
+        saturate(ia + D::diffuse(m.diffuse, light.diffuse, n_dot_l) * w)
+    }
+
     /// The sum over directional lights seen from a fixed viewer `v`, at unit normal `n`.
     ///
     /// Argument order, shared with the [`batch`](crate::batch) forms: material, lights, the
@@ -188,13 +222,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         p: Vec3<T>,
         n: Vec3<T>,
     ) -> Rgb<T> {
-        if A::NEEDS_DISTANCE {
-            // Falloff scales the direct part only (`Ia + w·Id + w·Is`).
-            let (l, d) = pl.incident_at(p);
-            Self::shade_scaled(m, &pl.light, &Self::prepare(l, v), n, pl.attenuation_at(d))
-        } else {
-            Self::shade(m, &pl.light, &Self::prepare(pl.l_at(p), v), n)
-        }
+        let (inc, w) = Self::point_geometry(pl, v, p);
+        Self::point_shade::<T, A>(m, &pl.light, &inc, n, w, false, false)
     }
 
     /// One point light's part of [`Shader::shade_point_visible`] with the (unclamped)
@@ -208,14 +237,65 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         n: Vec3<T>,
         vis: T,
     ) -> Rgb<T> {
-        let vis = vis.clamp01();
-        let (l, w) = if A::NEEDS_DISTANCE {
+        let (inc, w) = Self::point_geometry(pl, v, p);
+        Self::point_shade::<T, A>(
+            m,
+            &pl.light,
+            &inc,
+            n,
+            Self::point_weight::<T, A>(vis, w),
+            true,
+            false,
+        )
+    }
+
+    /// A point light's geometry at `p` seen from `v`: the incidence (from
+    /// [`PointLight::incident_at`], or [`PointLight::l_at`] where the falloff needs no
+    /// distance) and the falloff `A(d)` (1 without one).
+    #[inline(always)]
+    pub(crate) fn point_geometry<T: Float, A: Attenuation<T>>(
+        pl: &PointLight<T, A>,
+        v: Vec3<T>,
+        p: Vec3<T>,
+    ) -> (Incidence<T, S::Geometry>, T) {
+        if A::NEEDS_DISTANCE {
             let (l, d) = pl.incident_at(p);
-            (l, vis * pl.attenuation_at(d))
+            (Self::prepare(l, v), pl.attenuation_at(d))
         } else {
-            (pl.l_at(p), vis)
-        };
-        Self::shade_scaled(m, &pl.light, &Self::prepare(l, v), n, w)
+            (Self::prepare(pl.l_at(p), v), T::ONE)
+        }
+    }
+
+    /// The factor a visible point light's direct part is scaled by: `clamp01(vis)·A(d)`.
+    #[inline(always)]
+    pub(crate) fn point_weight<T: Float, A: Attenuation<T>>(vis: T, falloff: T) -> T {
+        let vis = vis.clamp01();
+        if A::NEEDS_DISTANCE {
+            vis * falloff
+        } else {
+            vis
+        }
+    }
+
+    /// A point light's part from its geometry: [`Shader::shade_scaled`] by `w` where the
+    /// light is `visible`-weighted or has a falloff, else [`Shader::shade`]; with `dark` (every
+    /// lobe known to be `+0`) the same without the lobe.
+    #[inline(always)]
+    pub(crate) fn point_shade<T: Float, A: Attenuation<T>>(
+        m: &Material<T>,
+        light: &Light<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+        w: T,
+        visible: bool,
+        dark: bool,
+    ) -> Rgb<T> {
+        match (visible || A::NEEDS_DISTANCE, dark) {
+            (true, false) => Self::shade_scaled(m, light, inc, n, w),
+            (true, true) => Self::shade_scaled_dark(m, light, inc, n, w),
+            (false, false) => Self::shade(m, light, inc, n),
+            (false, true) => Self::shade_dark(m, light, inc, n),
+        }
     }
 }
 
