@@ -159,8 +159,9 @@ fn classic<S: Specular>(scene: &Scene, hit: &Hit, v: G) -> Rgb<f32> {
         ambient: base,
         diffuse: Reflectance::saturating(base.rgb() * 0.8),
         specular: reflectance!(0.5),
-        exponent: M::<S>::finish(hit.finish),
-    };
+        lobe: M::<S>::finish(hit.finish),
+    }
+    .for_lobe::<S>();
     let (n, v) = (hit.n.into(), v.into());
     let mut c = M::<S>::ambient(&m, scene.sky);
     let l = scene.sun.l();
@@ -187,7 +188,7 @@ fn physical(scene: &Scene, hit: &Hit, v: G) -> Result<Rgb<f32>, Box<dyn Error>> 
         ambient: base,
         diffuse: base,
         specular: reflectance!(KS),
-        exponent: M::finish(hit.finish),
+        lobe: M::finish(hit.finish),
     }
     .energy_conserving()?;
     let pi = core::f32::consts::PI;

@@ -211,7 +211,7 @@ impl<T: Float> Scene<T> {
 
     /// The same scene with the specular exponent replaced.
     fn with_exponent(mut self, alpha: phong::Exponent<T>) -> Self {
-        self.material.exponent = alpha;
+        self.material.lobe = alpha;
         self
     }
 
@@ -234,13 +234,9 @@ fn rgb_f64<T: Float>(c: Rgb<T>) -> [f64; 3] {
 /// A panel shaded with `Shader<D, S>`: `Incidence` once for the panel, `shade` per sample.
 fn shaded<D: Diffuse, S: Specular>(px: usize, scene: &Scene<f32>) -> Image {
     let inc = Shader::<D, S>::prepare(scene.sun.l(), scene.v);
+    let m = scene.material.for_lobe::<S>();
     sphere(px, |n| {
-        rgb_f64(Shader::<D, S>::shade(
-            &scene.material,
-            &scene.sun.light,
-            &inc,
-            n,
-        ))
+        rgb_f64(Shader::<D, S>::shade(&m, &scene.sun.light, &inc, n))
     })
 }
 
@@ -278,7 +274,7 @@ fn tiers(px: usize, alpha: Finish) -> Result<(Image, Vec<String>), Box<dyn Error
         exponent,
     } in panels.0
     {
-        let power = exponent(s64.material.exponent.get());
+        let power = exponent(s64.material.lobe.get());
         let s64 = s64.with_exponent(Exponent::new(power)?);
         let reference = |n: Vec3<f32>| {
             let n = Vec3::new(f64::from(n.x), f64::from(n.y), f64::from(n.z));

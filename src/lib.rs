@@ -96,7 +96,7 @@ pub use crate::geometry::vec3::Vec3;
 pub use crate::lobes::blinn_phong::{blinn_phong_lobe, blinn_phong_specular, BlinnPhong};
 pub use crate::lobes::phong::{phong_lobe, phong_specular, Phong};
 pub use crate::lobes::specular::{
-    Geometry, Incidence, NoSpecular, Specular, WithHalfway, WithoutHalfway,
+    Geometry, Incidence, LobeParams, NoSpecular, Specular, WithHalfway, WithoutHalfway,
 };
 pub use crate::math::Float;
 pub use crate::precision::{

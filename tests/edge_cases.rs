@@ -817,9 +817,9 @@ fn grazing_step<T: Float>() {
         let s = T::from_f64((1.0 - c * c).sqrt());
         let l = Vec3::new(s, T::ZERO, T::from_f64(c));
         let v = Vec3::new(-s, T::ZERO, T::from_f64(c));
-        let bare = phong_lobe(n, l, v, m.exponent);
+        let bare = phong_lobe(n, l, v, m.lobe);
         let h = halfway(l, v);
-        let bare_b = blinn_phong_lobe(n, h, m.exponent);
+        let bare_b = blinn_phong_lobe(n, h, m.lobe);
         let (p, b) = (phong(&m, &light, n, l, v), blinn_phong(&m, &light, n, l, v));
         if c > 0.0 {
             assert_eq!(p, Rgb::splat(bare));

@@ -64,7 +64,7 @@ fn shader_tol<T: Float>() -> Tolerance {
 /// (its slope is at most `α`) and by at most `δ^α` for `α < 1` (Hölder); times the largest
 /// value `K + 1/π`; plus `4ε` relative for the factor and the sum.
 fn brdf_tol<T: Float>(c: &Case<T>, factor: fn(Exponent<f64>) -> f64) -> Tolerance {
-    let a = c.material.exponent.get().to_f64();
+    let a = c.material.lobe.get().to_f64();
     let k = factor(Exponent::new(a).unwrap()) + core::f64::consts::FRAC_1_PI;
     let d = 16.0 * eps::<T>();
     let moved = if a >= 1.0 { a * d } else { Float::powf(d, a) };
@@ -89,11 +89,11 @@ fn halfway_tol<T: Float>(c: &Case<T>) -> Tolerance {
 }
 
 fn phong_full<T: Float>(m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) -> Rgb<T> {
-    lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, l, v, m.exponent)
+    lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, l, v, m.lobe)
 }
 
 fn blinn_phong_full<T: Float>(m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) -> Rgb<T> {
-    lambert_brdf(m.diffuse) + m.specular.rgb() * blinn_phong_brdf(n, l, v, m.exponent)
+    lambert_brdf(m.diffuse) + m.specular.rgb() * blinn_phong_brdf(n, l, v, m.lobe)
 }
 
 fn pass<C: Clone + std::fmt::Debug>(what: &str, r: Result<(), Failure<C>>) {
@@ -247,7 +247,7 @@ fn wrong_shaders_are_caught<T: Float>() {
 
     // Specular on back faces: the bare lobe without the n·l > 0 cut.
     let back = |m: &Material<T>, light: &Light<T>, n, l, v| {
-        diffuse(m, light, n, l) + rs_ls(m, light) * phong_lobe(n, l, v, m.exponent)
+        diffuse(m, light, n, l) + rs_ls(m, light) * phong_lobe(n, l, v, m.lobe)
     };
     caught("specular on back faces", "below the surface", run(&back));
 
@@ -265,7 +265,7 @@ fn wrong_shaders_are_caught<T: Float>() {
     // An over-bright specular: twice the lobe (still cut below the surface).
     let bright = |m: &Material<T>, light: &Light<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
         let lobe = if n.dot(l) > T::ZERO {
-            phong_lobe(n, l, v, m.exponent)
+            phong_lobe(n, l, v, m.lobe)
         } else {
             T::ZERO
         };
@@ -307,14 +307,14 @@ fn wrong_brdfs_are_caught<T: Float>() {
 
     // A non-reciprocal lobe: the Phong BRDF weighted by n·l (the classic model's radiance, not a BRDF).
     let skewed = |m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
-        m.specular.rgb() * (n.dot(l).clamp01() * phong_brdf(n, l, v, m.exponent))
+        m.specular.rgb() * (n.dot(l).clamp01() * phong_brdf(n, l, v, m.lobe))
     };
     caught("a non-reciprocal lobe", "reciprocity", run(&skewed));
 
     // A reciprocal lobe centred on n instead of the mirror direction.
     let on_n = |m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
         let c = n.dot(l).clamp01() * n.dot(v).clamp01();
-        m.specular.rgb() * (phong_normalization(m.exponent) * c.powf(m.exponent.get()))
+        m.specular.rgb() * (phong_normalization(m.lobe) * c.powf(m.lobe.get()))
     };
     caught("a lobe centred on n", "mirror direction", run(&on_n));
 }
@@ -332,7 +332,7 @@ fn brdfs_that_do_not_conserve_energy_are_caught() {
     // The classic Phong lobe read as a BRDF: albedo 2π/(α + 2) at normal incidence, above 1 for
     // α < 2π − 2.
     let classic = |m: &Material<f64>, n, l, v| {
-        lambert_brdf(m.diffuse) + m.specular.rgb() * phong_lobe(n, l, v, m.exponent)
+        lambert_brdf(m.diffuse) + m.specular.rgb() * phong_lobe(n, l, v, m.lobe)
     };
     let r = kit::run(fixed(32), cases(), |c| {
         kit::check_energy(&gl, mirror, classic, c, GL_TOL)
@@ -340,9 +340,9 @@ fn brdfs_that_do_not_conserve_energy_are_caught() {
     caught("the un-normalised classic lobe", "energy is conserved", r);
     // The (α + 8)/(8π) Blinn-Phong factor: up to 7.5 % too bright near normal incidence.
     let approx = |m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>| {
-        let k = blinn_phong_normalization_approx(m.exponent);
+        let k = blinn_phong_normalization_approx(m.lobe);
         lambert_brdf(m.diffuse)
-            + m.specular.rgb() * (k * blinn_phong_lobe(n, halfway(l, v), m.exponent))
+            + m.specular.rgb() * (k * blinn_phong_lobe(n, halfway(l, v), m.lobe))
     };
     let r = kit::run(fixed(64), cases(), |c| {
         kit::check_energy(&gl, halfway_frame, approx, c, GL_TOL)
@@ -372,7 +372,7 @@ fn energy_cases_sweep_incidence_with_conserving_materials() {
             let sum = f64::from(rd.to_array()[k]) + f64::from(rs.to_array()[k]);
             assert!(sum <= 1.0 + f64::from(f32::EPSILON), "{sum}");
         }
-        assert!(c.material.exponent.get() <= MAX_ALPHA as f32);
+        assert!(c.material.lobe.get() <= MAX_ALPHA as f32);
     }
     assert!(lo < 0.1 && hi > 88.9, "{lo}..{hi}");
 }
@@ -412,22 +412,19 @@ fn turned<T: Float>(u: Vec3<T>, k: Vec3<T>, angle: f64) -> Vec3<T> {
 /// incidence, towards `n` (as a reflection about a slightly wrong normal).
 fn tilted_about_x<T: Float>(m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) -> Rgb<T> {
     let r = turned(reflect(l, n), Vec3::X, 1e-3);
-    let lobe = v.dot(r).clamp01().powf(m.exponent.get());
-    lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.exponent) * lobe)
+    let lobe = v.dot(r).clamp01().powf(m.lobe.get());
+    lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.lobe) * lobe)
 }
 
 fn tilted_towards_n<T: Float>(m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>) -> Rgb<T> {
     let r = reflect(l, n);
     let axis = r.cross(n).normalize_or(Vec3::X);
-    let lobe = v
-        .dot(turned(r, axis, 1e-3))
-        .clamp01()
-        .powf(m.exponent.get());
-    lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.exponent) * lobe)
+    let lobe = v.dot(turned(r, axis, 1e-3)).clamp01().powf(m.lobe.get());
+    lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.lobe) * lobe)
 }
 
 fn phong_tol<T: Float>(c: &Case<T>) -> Tolerance {
-    let a = Exponent::new(c.material.exponent.get().to_f64()).unwrap();
+    let a = Exponent::new(c.material.lobe.get().to_f64()).unwrap();
     kit::lobe_tolerance(c, phong_normalization(a) + core::f64::consts::FRAC_1_PI)
 }
 
@@ -464,13 +461,13 @@ fn exp_ln_is_caught<T: Float>() {
         if n.dot(l) <= T::ZERO {
             return Rgb::BLACK;
         }
-        let lobe = exp_ln_lobe(v.dot(reflect(l, n)).clamp01(), m.exponent.get());
+        let lobe = exp_ln_lobe(v.dot(reflect(l, n)).clamp01(), m.lobe.get());
         m.diffuse.rgb() * light.diffuse.rgb() * n.dot(l).clamp01()
             + m.specular.rgb() * light.specular.rgb() * lobe
     };
     let brdf = |m: &Material<T>, n: Vec3<T>, l: Vec3<T>, v: Vec3<T>| {
-        let lobe = exp_ln_lobe(v.dot(reflect(l, n)).clamp01(), m.exponent.get());
-        lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.exponent) * lobe)
+        let lobe = exp_ln_lobe(v.dot(reflect(l, n)).clamp01(), m.lobe.get());
+        lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.lobe) * lobe)
     };
     for seed in 0..20 {
         let r = kit::run_with_edges(seeded(seed, 64), kit::edge_cases(), kit::cases(), |c| {
@@ -502,8 +499,8 @@ fn nan_from_exp_ln_at_alpha_zero_is_caught_for_every_seed() {
 fn the_worst_violation_is_reported() {
     let gl = GaussLegendre::<32>::new();
     let wrong = |m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>| {
-        let lobe = blinn_phong_lobe(n, halfway(l, v), m.exponent);
-        lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.exponent) * lobe)
+        let lobe = blinn_phong_lobe(n, halfway(l, v), m.lobe);
+        lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.lobe) * lobe)
     };
     let check = |c: &Case<f64>| kit::check_energy(&gl, halfway_frame, wrong, c, GL_TOL);
     let r = kit::run_with_edges(
@@ -515,7 +512,7 @@ fn the_worst_violation_is_reported() {
     let e = r.expect_err("a Phong factor on a Blinn-Phong lobe");
     let (case, worst) = e.worst().unwrap();
     assert!(worst.found / worst.required > 3.5, "{e}");
-    assert!(case.material.exponent.get() >= 1000.0, "{e}");
+    assert!(case.material.lobe.get() >= 1000.0, "{e}");
     let text = e.to_string();
     assert!(text.contains("worst of "), "{text}");
     // Random cases alone, shrunk: the worst is still reported beside the smallest.
@@ -532,7 +529,7 @@ fn the_worst_violation_is_reported() {
 fn reports_are_deterministic() {
     let two_bugs = |m: &Material<f32>, light: &Light<f32>, n, l, v| {
         phong(m, light, n, l, v)
-            + m.specular.rgb() * light.specular.rgb() * phong_lobe(n, l, v, m.exponent)
+            + m.specular.rgb() * light.specular.rgb() * phong_lobe(n, l, v, m.lobe)
     };
     let report = |config: Config| {
         kit::run_with_edges(config, kit::edge_cases(), kit::cases(), |c| {
@@ -561,7 +558,7 @@ fn reports_are_deterministic() {
 #[test]
 fn unwrap_leads_with_the_invariant_and_the_numbers() {
     let back = |m: &Material<f32>, light: &Light<f32>, n, l, v| {
-        m.specular.rgb() * light.specular.rgb() * phong_lobe(n, l, v, m.exponent)
+        m.specular.rgb() * light.specular.rgb() * phong_lobe(n, l, v, m.lobe)
     };
     let e = kit::run_with_edges(kit::config(64), kit::edge_cases(), kit::cases(), |c| {
         kit::check_shader(back, c, shader_tol::<f32>())
@@ -606,7 +603,7 @@ fn an_unclamped_cosine_gets_a_hint() {
         let c = n.dot(halfway(l, v)).max(0.0);
         let c = if CLAMP { c.min(1.0) } else { c };
         m.diffuse.rgb() * light.diffuse.rgb() * n.dot(l).min(1.0)
-            + m.specular.rgb() * light.specular.rgb() * c.powf(m.exponent.get())
+            + m.specular.rgb() * light.specular.rgb() * c.powf(m.lobe.get())
     }
     let t = shader_tol::<f32>();
     let run = |clamp: bool, edges: Vec<Case<f32>>| -> Result<(), String> {
@@ -633,9 +630,7 @@ fn an_unclamped_cosine_gets_a_hint() {
     // A genuinely over-bright term (twice the specular) gets no such hint.
     let bright = |m: &Material<f32>, light: &Light<f32>, n, l, v| {
         blinn_phong(m, light, n, l, v)
-            + m.specular.rgb()
-                * light.specular.rgb()
-                * blinn_phong_lobe(n, halfway(l, v), m.exponent)
+            + m.specular.rgb() * light.specular.rgb() * blinn_phong_lobe(n, halfway(l, v), m.lobe)
     };
     let e = kit::run_with_edges(kit::config(64), kit::edge_cases(), kit::cases(), |c| {
         kit::check_shader(bright, c, t)
@@ -659,7 +654,7 @@ fn check_matches_catches_a_wrong_exponent() {
             r(m.ambient),
             r(m.diffuse),
             r(m.specular),
-            f64::from(m.exponent.get()),
+            f64::from(m.lobe.get()),
         )
         .unwrap()
     };
@@ -696,8 +691,8 @@ fn check_matches_catches_a_wrong_exponent() {
         });
         pass(name, r);
         let sixteen = |m: &Material<f32>, light: &Light<f32>, n, l, v| {
-            let a = Exponent::new(16.0 * m.exponent.get()).unwrap();
-            mine(&Material { exponent: a, ..*m }, light, n, l, v)
+            let a = Exponent::new(16.0 * m.lobe.get()).unwrap();
+            mine(&Material { lobe: a, ..*m }, light, n, l, v)
         };
         for seed in 0..20 {
             let r = kit::run_with_edges(seeded(seed, 64), kit::edge_cases(), kit::cases(), |c| {

@@ -93,7 +93,7 @@ fn all_colour_outputs<T: Float>(
     v: Vec3<T>,
 ) -> [(&'static str, Rgb<T>); 9] {
     let h = halfway(l, v);
-    let (rs, ls, a) = (m.specular, light.specular, m.exponent);
+    let (rs, ls, a) = (m.specular, light.specular, m.lobe);
     [
         ("ambient", ambient(m.ambient, light.ambient)),
         ("diffuse", diffuse(m.diffuse, light.diffuse, n, l)),
@@ -139,10 +139,7 @@ fn energy_and_bounds<T: Float>(
     alpha: Exponent<T>,
     (n, l, v): (Vec3<T>, Vec3<T>, Vec3<T>),
 ) -> Result<(), TestCaseError> {
-    let m = Material {
-        exponent: alpha,
-        ..*m
-    };
+    let m = Material { lobe: alpha, ..*m };
     let outputs = all_colour_outputs(&m, light, n, l, v);
     for ((name, out), bound) in outputs.into_iter().zip(bounds_of(&m, light)) {
         holds(energy_is_valid(out)).map_err(|e| TestCaseError::fail(format!("{name}: {e}")))?;
@@ -288,7 +285,7 @@ macro_rules! properties {
                     light in s::light::<T>(),
                     nlv in any_triple::<T>(),
                 ) {
-                    energy_and_bounds(&m, &light, m.exponent, nlv)?;
+                    energy_and_bounds(&m, &light, m.lobe, nlv)?;
                 }
 
                 /// Angle of incidence equals angle of reflection, `|r| = |l|`, `r` in the
@@ -348,8 +345,8 @@ macro_rules! properties {
                         ))?;
                         holds(same_rgb(
                             "one h serves every normal (specular term)",
-                            blinn_phong_specular(m.specular, light.specular, m.exponent, n, inc.h()),
-                            blinn_phong_specular(m.specular, light.specular, m.exponent, n, halfway(l, v)),
+                            blinn_phong_specular(m.specular, light.specular, m.lobe, n, inc.h()),
+                            blinn_phong_specular(m.specular, light.specular, m.lobe, n, halfway(l, v)),
                             Tolerance::EXACT,
                         ))?;
                     }

@@ -380,7 +380,7 @@ fn f32_against_f64() {
             ambient: reflectance(&mut rng),
             diffuse: reflectance(&mut rng),
             specular: reflectance(&mut rng),
-            exponent: a,
+            lobe: a,
         };
         let light = Light {
             ambient: intensity(&mut rng),
@@ -391,7 +391,7 @@ fn f32_against_f64() {
             ambient: to64r(m.ambient),
             diffuse: to64r(m.diffuse),
             specular: to64r(m.specular),
-            exponent: a6,
+            lobe: a6,
         };
         let light6 = Light {
             ambient: to64i(light.ambient),

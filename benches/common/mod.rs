@@ -64,7 +64,7 @@ pub fn scene() -> Scene {
         ia: g3(m.ambient.rgb() * li.ambient.rgb()),
         kd: g3(m.diffuse.rgb() * li.diffuse.rgb()),
         ks: g3(m.specular.rgb() * li.specular.rgb()),
-        alpha: m.exponent.get(),
+        alpha: m.lobe.get(),
     };
     Scene {
         m,
@@ -188,11 +188,12 @@ fn point<D: Diffuse, S: Specular, const K: usize>(name: &'static str) -> Case {
 /// The scalar loop: prepare each light once, then shade pixel by pixel.
 #[inline(never)]
 pub fn dir_scalar<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bufs) {
+    let m = s.m.for_lobe::<S>();
     let lights = black_box(&s.suns[..K]);
     let incs: [_; K] = core::array::from_fn(|k| Shader::<D, S>::prepare(lights[k].l(), s.v));
     for (o, &n) in b.out.iter_mut().zip(black_box(&b.n)) {
         *o = lights.iter().zip(&incs).fold(Rgb::BLACK, |acc, (d, inc)| {
-            acc + Shader::<D, S>::shade(&s.m, &d.light, inc, n)
+            acc + Shader::<D, S>::shade(&m, &d.light, inc, n)
         });
     }
     black_box(&mut b.out);
@@ -200,43 +201,48 @@ pub fn dir_scalar<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bu
 
 #[inline(never)]
 pub fn dir_aos<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bufs) {
+    let m = s.m.for_lobe::<S>();
     let lights = black_box(&s.suns[..K]);
-    Shader::<D, S>::shade_directional_slice(&s.m, lights, s.v, black_box(&b.n), &mut b.out);
+    Shader::<D, S>::shade_directional_slice(&m, lights, s.v, black_box(&b.n), &mut b.out);
     black_box(&mut b.out);
 }
 
 #[inline(never)]
 pub fn dir_soa<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bufs) {
+    let m = s.m.for_lobe::<S>();
     let lights = black_box(&s.suns[..K]);
     let n = Components::new(black_box(&b.nx), &b.ny, &b.nz);
     let out = Channels::new(&mut b.r, &mut b.g, &mut b.b);
-    Shader::<D, S>::shade_directional_soa(&s.m, lights, s.v, n, out);
+    Shader::<D, S>::shade_directional_soa(&m, lights, s.v, n, out);
     black_box(&mut b.r);
 }
 
 #[inline(never)]
 pub fn point_scalar<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bufs) {
+    let m = s.m.for_lobe::<S>();
     let lights = black_box(&s.bulbs[..K]);
     for ((o, &p), &n) in b.out.iter_mut().zip(black_box(&b.p)).zip(&b.n) {
-        *o = Shader::<D, S>::shade_point(&s.m, lights, s.v, p, n);
+        *o = Shader::<D, S>::shade_point(&m, lights, s.v, p, n);
     }
     black_box(&mut b.out);
 }
 
 #[inline(never)]
 pub fn point_aos<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bufs) {
+    let m = s.m.for_lobe::<S>();
     let lights = black_box(&s.bulbs[..K]);
-    Shader::<D, S>::shade_point_slice(&s.m, lights, s.v, black_box(&b.p), &b.n, &mut b.out);
+    Shader::<D, S>::shade_point_slice(&m, lights, s.v, black_box(&b.p), &b.n, &mut b.out);
     black_box(&mut b.out);
 }
 
 #[inline(never)]
 pub fn point_soa<D: Diffuse, S: Specular, const K: usize>(s: &Scene, b: &mut Bufs) {
+    let m = s.m.for_lobe::<S>();
     let lights = black_box(&s.bulbs[..K]);
     let p = Components::new(black_box(&b.px), &b.py, &b.pz);
     let n = Components::new(&b.nx, &b.ny, &b.nz);
     let out = Channels::new(&mut b.r, &mut b.g, &mut b.b);
-    Shader::<D, S>::shade_point_soa(&s.m, lights, s.v, p, n, out);
+    Shader::<D, S>::shade_point_soa(&m, lights, s.v, p, n, out);
     black_box(&mut b.r);
 }
 

@@ -168,7 +168,7 @@ fn invariants<T: Float>(k: &mut Kit, ty: &str) {
     let exponents = black_box(edge::exponents::<T>());
     for a in exponents.clone() {
         let m = Material::new(ra, rd, rs, a).expect("valid");
-        let alpha = m.exponent;
+        let alpha = m.lobe;
         for n in vectors.clone() {
             for l in vectors.clone() {
                 let d = lambert(n, l);

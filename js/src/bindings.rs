@@ -60,7 +60,7 @@ impl Material {
         let exponent = phong::Exponent::new(exponent).map_err(|e| js(e.into()))?;
         Ok(Self {
             inner: phong::Material {
-                exponent,
+                lobe: exponent,
                 ..self.inner
             },
         })
@@ -69,7 +69,7 @@ impl Material {
     /// `α`.
     #[wasm_bindgen(getter)]
     pub fn exponent(&self) -> f32 {
-        self.inner.exponent.get()
+        self.inner.lobe.get()
     }
 
     /// `Ra` as `[r, g, b]`.

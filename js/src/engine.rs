@@ -352,7 +352,7 @@ impl PointLight {
     /// `PointLight<f32, InverseSquare>`.
     fn shade_slice<S: Specular>(
         &self,
-        m: &Material<f32>,
+        m: &Material<f32, S::Params<f32>>,
         v: Vec3<f32>,
         positions: &[Vec3<f32>],
         normals: &[Vec3<f32>],
@@ -395,6 +395,9 @@ fn chunk<S: Specular>(
     one: &mut [Rgb<f32>],
 ) {
     type M<S> = Shader<Clamped, S>;
+    // The material's exponent as the lobe's parameters (the exponent itself for every lobe
+    // offered).
+    let m = &m.for_lobe::<S>();
     if !dir.is_empty() || points.is_empty() {
         M::<S>::shade_directional_slice(m, dir, v, n, c);
     }
@@ -937,10 +940,11 @@ mod tests {
             type Out = Rgb<f32>;
             fn visit<S: Specular>(self) -> Rgb<f32> {
                 type M<S> = Shader<Clamped, S>;
+                let m = &self.m.for_lobe::<S>();
                 match self.lights[0].falloff {
                     Falloff::None => {
                         let ls: Vec<_> = self.lights.iter().map(|l| l.point).collect();
-                        M::<S>::shade_point(self.m, &ls, self.v, self.p, self.n)
+                        M::<S>::shade_point(m, &ls, self.v, self.p, self.n)
                     }
                     Falloff::InverseSquare => {
                         let ls: Vec<_> = self
@@ -948,7 +952,7 @@ mod tests {
                             .iter()
                             .map(|l| l.point.with_attenuation(InverseSquare))
                             .collect();
-                        M::<S>::shade_point(self.m, &ls, self.v, self.p, self.n)
+                        M::<S>::shade_point(m, &ls, self.v, self.p, self.n)
                     }
                     Falloff::Gl(g) => {
                         let ls: Vec<_> = self
@@ -956,7 +960,7 @@ mod tests {
                             .iter()
                             .map(|l| l.point.with_attenuation(g))
                             .collect();
-                        M::<S>::shade_point(self.m, &ls, self.v, self.p, self.n)
+                        M::<S>::shade_point(m, &ls, self.v, self.p, self.n)
                     }
                 }
             }

@@ -23,6 +23,7 @@ pub fn run<D: Diffuse, S: Specular>() {
     )
     .and_then(|light| DirectionalLight::new(light, black_box([0.0f32, 0.6, 0.8])));
     let (Ok(m), Ok(sun)) = (m, sun) else { return };
+    let m = m.for_lobe::<S>();
     let inc = Shader::<D, S>::prepare(sun.l(), black_box(Vec3::Z));
     for _ in 0..16 {
         let n: Vec3<f32> = black_box(Vec3::Z);

@@ -51,7 +51,7 @@
 //! }
 //! // Viewer at the mirror direction: diffuse Rd·cos θ plus the lobe's peak, π·Rs·N·cos θ.
 //! let cos = sun.l().z;
-//! let peak = phong::normalized::blinn_phong_normalization(m.exponent);
+//! let peak = phong::normalized::blinn_phong_normalization(m.lobe);
 //! let want = (0.5 + core::f64::consts::PI * 0.4 * peak) * cos;
 //! assert!((radiance.r - want).abs() < 1e-12 * want);
 //! # Ok::<(), phong::Error>(())

@@ -82,7 +82,7 @@ componentwise!(Material, |a, b| [
     (a.ambient, b.ambient),
     (a.diffuse, b.diffuse),
     (a.specular, b.specular),
-    (a.exponent, b.exponent),
+    (a.lobe, b.lobe),
 ]);
 componentwise!(Light, |a, b| [
     (a.ambient, b.ambient),
@@ -127,7 +127,7 @@ mod tests {
     fn value_types_compare_every_field() {
         let m = Material::<f64>::new([0.1; 3], [0.5; 3], [0.4; 3], 10.0).unwrap();
         let mut other = m;
-        other.exponent = Exponent::new(10.0 + 1e-3).unwrap();
+        other.lobe = Exponent::new(10.0 + 1e-3).unwrap();
         assert!(!relative_eq!(m, other) && relative_eq!(m, other, epsilon = 1e-2));
         let mut other = m;
         other.ambient = Reflectance::new([0.1, 0.1, 0.1 + 1e-3]).unwrap();

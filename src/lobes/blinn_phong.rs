@@ -1,5 +1,6 @@
 //! Blinn-Phong's specular term, `Rs·Ls·max(0, n·h)^α`.
 
+use crate::albedo::Frame;
 use crate::lobes::specular::{Incidence, Specular, WithHalfway};
 use crate::math::Float;
 use crate::precision::{Faithful, Pow};
@@ -71,6 +72,8 @@ impl<P: Pow> BlinnPhong<P> {
 
 impl<P: Pow> Specular for BlinnPhong<P> {
     const PRESENT: bool = true;
+    /// The exponent `α`.
+    type Params<T: Float> = Exponent<T>;
     type Geometry = WithHalfway;
     #[inline]
     fn lobe_at<T: Float>(inc: &Incidence<T, WithHalfway>, n: Vec3<T>, alpha: Exponent<T>) -> T {
@@ -87,6 +90,13 @@ impl<P: Pow> Specular for BlinnPhong<P> {
     #[inline]
     fn normalization<T: Float>(alpha: Exponent<T>) -> T {
         crate::normalized::blinn_phong_normalization(alpha)
+    }
+    /// `Frame::Halfway { exponent: α }`.
+    #[inline]
+    fn albedo_frame(alpha: Exponent<f64>) -> Frame {
+        Frame::Halfway {
+            exponent: alpha.get(),
+        }
     }
     /// [`Finish::blinn_phong_exponent`]: four times the Phong exponent.
     #[inline]

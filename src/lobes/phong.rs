@@ -1,5 +1,6 @@
 //! Phong's specular term, `Rs·Ls·max(0, v·r)^α`.
 
+use crate::albedo::Frame;
 use crate::lobes::specular::{Incidence, Specular, WithoutHalfway};
 use crate::math::Float;
 use crate::precision::{Faithful, Pow};
@@ -77,6 +78,8 @@ impl<P: Pow> Phong<P> {
 
 impl<P: Pow> Specular for Phong<P> {
     const PRESENT: bool = true;
+    /// The exponent `α`.
+    type Params<T: Float> = Exponent<T>;
     type Geometry = WithoutHalfway;
     #[inline]
     fn lobe_at<T: Float>(inc: &Incidence<T, WithoutHalfway>, n: Vec3<T>, alpha: Exponent<T>) -> T {
@@ -86,5 +89,12 @@ impl<P: Pow> Specular for Phong<P> {
     #[inline]
     fn normalization<T: Float>(alpha: Exponent<T>) -> T {
         crate::normalized::phong_normalization(alpha)
+    }
+    /// `Frame::Mirror { exponent: α }`.
+    #[inline]
+    fn albedo_frame(alpha: Exponent<f64>) -> Frame {
+        Frame::Mirror {
+            exponent: alpha.get(),
+        }
     }
 }

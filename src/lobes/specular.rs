@@ -1,5 +1,6 @@
 //! The choice of specular lobe, by type, and the per-light geometry it needs.
 
+use crate::albedo::Frame;
 use crate::math::Float;
 use crate::{halfway, Exponent, Finish, Vec3};
 use core::fmt::Debug;
@@ -131,8 +132,55 @@ impl<T: Float, G: Geometry> Incidence<T, G> {
     }
 }
 
+/// A lobe's parameters (the exponent `α` of [`Phong`](crate::Phong) and
+/// [`BlinnPhong`](crate::BlinnPhong), or a struct of a lobe's own), as the crate's
+/// exponent-driven code needs them: the registry-driven tests and harnesses, the G-buffer's
+/// per-pixel exponent channel ([`Exponents`](crate::batch::Exponents)) and
+/// [`Material::for_lobe`](crate::Material::for_lobe) build any lobe's parameters from one
+/// sharpness exponent.
+///
+/// A lobe with more parameters keeps them at their [`Default`] in
+/// [`LobeParams::from_exponent`], so its `Default` should be the lobe's usual shape (a scale of
+/// 1, say), not zeros that switch it off. A lobe without an exponent of its own maps `α` to its
+/// sharpness (a roughness, say) or ignores it, and documents which.
+///
+/// ```
+/// use phong::{Exponent, LobeParams};
+/// let a = Exponent::new(64.0f32).unwrap();
+/// assert_eq!(Exponent::from_exponent(a), a);
+/// assert_eq!(Exponent::new(8.0f32).unwrap().with_exponent(a), a);
+/// ```
+pub trait LobeParams<T: Float>: Copy + Debug + PartialEq + Default + Send + Sync {
+    /// These parameters with their sharpness exponent replaced by `alpha` (a validated
+    /// exponent: finite, `≥ 0`), the others unchanged. For [`Exponent`]: `alpha`, bit for bit.
+    #[must_use]
+    fn with_exponent(self, alpha: Exponent<T>) -> Self;
+
+    /// The parameters at the sharpness exponent `alpha`, the others at their [`Default`]:
+    /// `Self::default().with_exponent(alpha)`. For [`Exponent`]: `alpha`, bit for bit.
+    #[inline]
+    #[must_use]
+    fn from_exponent(alpha: Exponent<T>) -> Self {
+        Self::default().with_exponent(alpha)
+    }
+}
+
+impl<T: Float> LobeParams<T> for Exponent<T> {
+    /// `alpha` itself.
+    #[inline(always)]
+    fn with_exponent(self, alpha: Exponent<T>) -> Self {
+        alpha
+    }
+}
+
 /// A choice of specular lobe, made by type: [`Phong`](crate::Phong),
 /// [`BlinnPhong`](crate::BlinnPhong) (each at a precision tier) or [`NoSpecular`].
+///
+/// Each lobe carries its own parameters ([`Specular::Params`], as each BxDF of pbrt-v4 has
+/// its own parameter struct): a [`Material`](crate::Material) for lobe `S` is a
+/// `Material<T, S::Params<T>>`, and every [`Shader<D, S>`](crate::Shader) function takes one.
+/// For the exponent lobes ([`Phong`](crate::Phong), [`BlinnPhong`](crate::BlinnPhong) and
+/// [`NoSpecular`]) that is `Material<T>`, with the exponent `α`.
 pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// Whether the term is present; a scene with `PRESENT = false` evaluates and links no
     /// `pow` and no halfway vector.
@@ -141,20 +189,43 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     type Geometry: Geometry;
     /// Whether [`Specular::lobe_at`] reads [`Incidence::h`] (from [`Specular::Geometry`]).
     const NEEDS_HALFWAY: bool = <Self::Geometry as Geometry>::HALFWAY;
+    /// The lobe's parameters, validated when built: [`Exponent`] for [`Phong`](crate::Phong),
+    /// [`BlinnPhong`](crate::BlinnPhong) and [`NoSpecular`] (which does not read it, so a
+    /// material made for a lobe shades matte unchanged).
+    type Params<T: Float>: LobeParams<T>;
 
-    /// The scalar lobe (`max(0, v·r)^α` or `max(0, n·h)^α`), in `[0, 1]` for every input.
-    /// This is the bare lobe: it does not check which side of the surface the light is on.
-    fn lobe_at<T: Float>(inc: &Incidence<T, Self::Geometry>, n: Vec3<T>, alpha: Exponent<T>) -> T;
+    /// The scalar lobe (`max(0, v·r)^α` or `max(0, n·h)^α`), in `[0, 1]` for every input and
+    /// every valid `params`. This is the bare lobe: it does not check which side of the surface
+    /// the light is on.
+    fn lobe_at<T: Float>(
+        inc: &Incidence<T, Self::Geometry>,
+        n: Vec3<T>,
+        params: Self::Params<T>,
+    ) -> T;
 
-    /// The factor `N(α)` that makes the lobe an energy-normalised BRDF `N·lobe` (directional
+    /// The factor `N` that makes the lobe an energy-normalised BRDF `N·lobe` (directional
     /// albedo 1 at normal incidence, below 1 elsewhere): see [`normalized`](crate::normalized).
-    /// [`NoSpecular`]: 0.
-    fn normalization<T: Float>(alpha: Exponent<T>) -> T;
+    /// Finite and `≥ 0` for every valid `params`. [`NoSpecular`]: 0.
+    fn normalization<T: Float>(params: Self::Params<T>) -> T;
+
+    /// The quadrature [`Frame`] centred on the lobe, for its directional albedo
+    /// ([`directional_albedo`](crate::albedo::directional_albedo)): cones around the mirror
+    /// direction for [`Phong`](crate::Phong), halfway vectors around `n` for
+    /// [`BlinnPhong`](crate::BlinnPhong), each with its exponent. The default,
+    /// `Frame::Mirror { exponent: 0.0 }` (the frame of Lambert, and of [`NoSpecular`]), is
+    /// correct for any lobe but converges slowly for a narrow one.
+    #[inline]
+    #[must_use]
+    fn albedo_frame(params: Self::Params<f64>) -> Frame {
+        let _ = params;
+        Frame::Mirror { exponent: 0.0 }
+    }
 
     /// The exponent of a [`Finish`] preset for this lobe: the lobe chooses, so the same finish
     /// gives about the same highlight under Phong and Blinn-Phong. The default (Phong's, and
     /// [`NoSpecular`]'s, where it is unused) is [`Finish::exponent`]; Blinn-Phong's is
-    /// [`Finish::blinn_phong_exponent`], four times it.
+    /// [`Finish::blinn_phong_exponent`], four times it. For a lobe with more parameters,
+    /// [`LobeParams::from_exponent`] of it gives them all.
     #[inline]
     #[must_use]
     fn finish_exponent<T: Float>(finish: Finish) -> Exponent<T> {
@@ -169,6 +240,8 @@ pub struct NoSpecular;
 impl Specular for NoSpecular {
     const PRESENT: bool = false;
     type Geometry = WithoutHalfway;
+    /// An exponent, not read: a material made for an exponent lobe shades matte unchanged.
+    type Params<T: Float> = Exponent<T>;
     #[inline]
     fn lobe_at<T: Float>(_: &Incidence<T, WithoutHalfway>, _: Vec3<T>, _: Exponent<T>) -> T {
         T::ZERO

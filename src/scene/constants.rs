@@ -11,7 +11,7 @@
 //!     ambient: reflectance!(0.1, 0.0, 0.0),
 //!     diffuse: reflectance!(0.8, 0.1, 0.1),
 //!     specular: reflectance!(0.4),
-//!     exponent: exponent!(30.0),
+//!     lobe: exponent!(30.0),
 //! };
 //! const SUN: Light<f64> = Light {
 //!     ambient: intensity!(0.0),
@@ -130,7 +130,7 @@ mod tests {
         ambient: reflectance!(0.0),
         diffuse: reflectance!(1.0, 0.5, F),
         specular: reflectance!(F * 2.0, 0.0, 1.0),
-        exponent: exponent!(0.0),
+        lobe: exponent!(0.0),
     };
 
     /// The macros build exactly what the checking constructors build.
@@ -138,7 +138,7 @@ mod tests {
     fn same_values_as_the_checking_constructors() {
         assert_eq!(M.diffuse, Reflectance::new([1.0f32, 0.5, 0.25]).unwrap());
         assert_eq!(M.specular, Reflectance::new([0.5f32, 0.0, 1.0]).unwrap());
-        assert_eq!(M.exponent, Exponent::new(0.0f32).unwrap());
+        assert_eq!(M.lobe, Exponent::new(0.0f32).unwrap());
         let l: Light<f64> = Light {
             ambient: intensity!(0.0),
             diffuse: intensity!(3.402_823_5e38, 1.0, 1e-300),

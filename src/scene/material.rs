@@ -1,7 +1,8 @@
-//! Validated material values: reflectances, the specular exponent, and the material itself.
+//! Validated material values: reflectances, the specular exponent, and the material itself
+//! (with its lobe's parameters).
 
 use crate::math::Float;
-use crate::{Error, ErrorValue, Rgb};
+use crate::{Error, ErrorValue, LobeParams, Rgb, Specular};
 
 use crate::scene::channels::{channel_names, check_channels, validated_rgb};
 
@@ -224,25 +225,33 @@ impl Finish {
 }
 
 /// A material: ambient, diffuse and specular reflectances (`Ra`, `Rd`, `Rs`, each channel in
-/// `[0, 1]`) and the specular exponent `α`.
+/// `[0, 1]`) and the parameters of the specular lobe, `lobe: L`.
+///
+/// `L` is the lobe's [`Specular::Params`](crate::Specular::Params): a
+/// [`Shader<D, S>`](crate::Shader) takes a `Material<T, S::Params<T>>`. The default,
+/// `Material<T>`, carries the exponent `α` of [`Phong`](crate::Phong),
+/// [`BlinnPhong`](crate::BlinnPhong) and [`NoSpecular`](crate::NoSpecular), and is built by
+/// [`Material::new`]; a material for a lobe with parameters of its own is built by
+/// [`Material::with_lobe`].
 ///
 /// ```
 /// use phong::{Finish, Material};
 /// let m = Material::<f32>::new([0.1, 0.1, 0.1], [0.7, 0.2, 0.2], [0.3; 3], 100.0).unwrap();
-/// assert_eq!(m.exponent.get(), 100.0);
+/// assert_eq!(m.lobe.get(), 100.0);
 /// let plastic = Material::<f32>::with_finish([0.1; 3], [0.6, 0.1, 0.1], [0.4; 3], Finish::Plastic);
 /// assert!(plastic.is_ok());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Material<T> {
+pub struct Material<T, L = Exponent<T>> {
     /// `Ra`.
     pub ambient: Reflectance<T>,
     /// `Rd`.
     pub diffuse: Reflectance<T>,
     /// `Rs`.
     pub specular: Reflectance<T>,
-    /// `α`.
-    pub exponent: Exponent<T>,
+    /// The specular lobe's parameters (validated when they were built): for `Material<T>`,
+    /// the exponent `α`.
+    pub lobe: L,
 }
 
 impl<T: Float> Material<T> {
@@ -261,8 +270,84 @@ impl<T: Float> Material<T> {
             ambient: Reflectance::named(ambient.into(), &AMBIENT)?,
             diffuse: Reflectance::named(diffuse.into(), &DIFFUSE)?,
             specular: Reflectance::named(specular.into(), &SPECULAR)?,
-            exponent: Exponent::new(exponent)?,
+            lobe: Exponent::new(exponent)?,
         })
+    }
+
+    /// [`Material::new`] with the exponent of a [`Finish`] preset: its **Phong** exponent.
+    ///
+    /// For a Blinn-Phong shader (the default lobe of [`Shader`](crate::Shader)) that gives a
+    /// highlight about 4× too wide; let the lobe choose instead, with
+    /// [`Shader::finish`](crate::Shader::finish) in a named-field construction:
+    /// `Material { lobe: Model::finish(Finish::Plastic), .. }`.
+    ///
+    /// # Errors
+    /// As [`Material::new`], for the reflectances.
+    pub fn with_finish(
+        ambient: impl Into<Rgb<T>>,
+        diffuse: impl Into<Rgb<T>>,
+        specular: impl Into<Rgb<T>>,
+        finish: Finish,
+    ) -> Result<Self, Error> {
+        Self::new(ambient, diffuse, specular, finish.exponent::<T>().get())
+    }
+
+    /// This material for the lobe `S`: the same reflectances, and the exponent as `S`'s
+    /// parameters ([`LobeParams::from_exponent`]: the exponent itself for the exponent lobes,
+    /// bit for bit; a lobe with more parameters takes the others at their defaults). What code
+    /// generic over the lobe (the [`registry`](crate::registry)'s visitors) shades with.
+    ///
+    /// ```
+    /// use phong::{BlinnPhong, Material};
+    /// let m = Material::<f32>::new([0.0; 3], [0.5; 3], [0.5; 3], 10.0).unwrap();
+    /// assert_eq!(m.for_lobe::<BlinnPhong>(), m);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn for_lobe<S: Specular>(self) -> Material<T, S::Params<T>> {
+        self.map_lobe(S::Params::<T>::from_exponent)
+    }
+}
+
+impl<T: Float, L> Material<T, L> {
+    /// Checks and builds a material from `Ra`, `Rd`, `Rs` and the lobe's parameters `lobe`
+    /// (which its own type validated when built, as [`Exponent::new`] does).
+    ///
+    /// # Errors
+    /// [`Error::ReflectanceOutOfRange`] naming the reflectance and channel.
+    ///
+    /// ```
+    /// use phong::{Exponent, Material};
+    /// let alpha = Exponent::new(64.0f32)?;
+    /// let m = Material::with_lobe([0.0; 3], [0.5; 3], [0.5; 3], alpha)?;
+    /// assert_eq!(m, Material::new([0.0; 3], [0.5; 3], [0.5; 3], 64.0)?);
+    /// # Ok::<(), phong::Error>(())
+    /// ```
+    pub fn with_lobe(
+        ambient: impl Into<Rgb<T>>,
+        diffuse: impl Into<Rgb<T>>,
+        specular: impl Into<Rgb<T>>,
+        lobe: L,
+    ) -> Result<Self, Error> {
+        Ok(Self {
+            ambient: Reflectance::named(ambient.into(), &AMBIENT)?,
+            diffuse: Reflectance::named(diffuse.into(), &DIFFUSE)?,
+            specular: Reflectance::named(specular.into(), &SPECULAR)?,
+            lobe,
+        })
+    }
+
+    /// The same reflectances with the lobe's parameters mapped by `f` (for another lobe's
+    /// parameters, or changed ones).
+    #[inline]
+    #[must_use]
+    pub fn map_lobe<M>(self, f: impl FnOnce(L) -> M) -> Material<T, M> {
+        Material {
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            lobe: f(self.lobe),
+        }
     }
 
     /// This material if `Rd + Rs ≤ 1` in every channel (the rule under which the normalised
@@ -293,24 +378,6 @@ impl<T: Float> Material<T> {
             }
         })?;
         Ok(self)
-    }
-
-    /// [`Material::new`] with the exponent of a [`Finish`] preset: its **Phong** exponent.
-    ///
-    /// For a Blinn-Phong shader (the default lobe of [`Shader`](crate::Shader)) that gives a
-    /// highlight about 4× too wide; let the lobe choose instead, with
-    /// [`Shader::finish`](crate::Shader::finish) in a named-field construction:
-    /// `Material { exponent: Model::finish(Finish::Plastic), .. }`.
-    ///
-    /// # Errors
-    /// As [`Material::new`], for the reflectances.
-    pub fn with_finish(
-        ambient: impl Into<Rgb<T>>,
-        diffuse: impl Into<Rgb<T>>,
-        specular: impl Into<Rgb<T>>,
-        finish: Finish,
-    ) -> Result<Self, Error> {
-        Self::new(ambient, diffuse, specular, finish.exponent::<T>().get())
     }
 }
 

@@ -130,7 +130,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn shade_directional_slice<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         v: Vec3<T>,
         normals: &[Vec3<T>],
@@ -165,7 +165,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn shade_directional_soa<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         v: Vec3<T>,
         normals: Components<'_, T>,
@@ -199,7 +199,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn shade_point_slice<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         v: Vec3<T>,
         positions: &[Vec3<T>],
@@ -218,7 +218,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// Processes `len`, the shortest of the nine slices, leaves the rest of `out` untouched and
     /// returns `len`; never panics. Bit-equal to [`Shader::shade_point`] per point.
     pub fn shade_point_soa<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         v: Vec3<T>,
         positions: Components<'_, T>,
@@ -336,6 +336,7 @@ mod tests {
     /// 0, 1 and 3 lights, and the outputs are valid energies.
     fn batch_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
         let (m, dirs, points) = scene::<T>();
+        let m = m.for_lobe::<S>();
         let ns = normals::<T>();
         let len = ns.len();
         let v = Vec3::new(T::ZERO, T::from_f64(0.6), T::from_f64(0.8));

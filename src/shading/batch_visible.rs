@@ -30,7 +30,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn shade_directional_visible_slice<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         v: Vec3<T>,
         normals: &[Vec3<T>],
@@ -55,7 +55,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// untouched, returns `len`; never panics. Bit-equal to [`Shader::shade_point_visible`]
     /// per point.
     pub fn shade_point_visible_slice<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         v: Vec3<T>,
         positions: &[Vec3<T>],

@@ -11,7 +11,7 @@
 //! scalar sum it stands for.
 
 use crate::batch::{Channels, Components};
-use crate::lobes::specular::{Incidence, Specular};
+use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
 use crate::scene::light::towards;
@@ -119,7 +119,9 @@ impl<'a, T> Colours<'a, T> {
 }
 
 /// An exponent per pixel, used through [`Exponent::saturating`] (limited to `[0, T::MAX]`,
-/// NaN to 0).
+/// NaN to 0) as the sharpness exponent of the lobe's parameters
+/// ([`LobeParams::with_exponent`]: the exponent itself for [`Phong`](crate::Phong) and
+/// [`BlinnPhong`](crate::BlinnPhong); a lobe with more parameters keeps the material's others).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Exponents<'a, T> {
     /// The exponents `α`, one per pixel.
@@ -196,8 +198,10 @@ pub trait ExponentChannel<T: Float>: Copy + sealed::Sealed {
     fn len(&self) -> usize;
     /// Loads pixels `start..start + count`.
     fn load(&self, start: usize, count: usize) -> Self::Chunk;
-    /// Pixel `i` of a loaded chunk, or `uniform` where the channel is not given.
-    fn at(chunk: &Self::Chunk, i: usize, uniform: Exponent<T>) -> Exponent<T>;
+    /// Pixel `i`'s lobe parameters: `uniform` (the material's) with pixel `i`'s exponent from
+    /// a loaded chunk ([`LobeParams::with_exponent`]), or `uniform` itself where the channel is
+    /// not given.
+    fn at<L: LobeParams<T>>(chunk: &Self::Chunk, i: usize, uniform: L) -> L;
     /// Whether no pixel is given ([`Uniform`]: never).
     #[inline]
     fn is_empty(&self) -> bool {
@@ -214,7 +218,7 @@ impl<T: Float> ExponentChannel<T> for Uniform {
     #[inline(always)]
     fn load(&self, _: usize, _: usize) {}
     #[inline(always)]
-    fn at(_: &(), _: usize, uniform: Exponent<T>) -> Exponent<T> {
+    fn at<L: LobeParams<T>>(_: &(), _: usize, uniform: L) -> L {
         uniform
     }
 }
@@ -231,8 +235,8 @@ impl<T: Float> ExponentChannel<T> for Exponents<'_, T> {
         lanes::load(self.alpha, start, count)
     }
     #[inline(always)]
-    fn at(chunk: &[T; LANES], i: usize, _: Exponent<T>) -> Exponent<T> {
-        Exponent::saturating(chunk[i])
+    fn at<L: LobeParams<T>>(chunk: &[T; LANES], i: usize, uniform: L) -> L {
+        uniform.with_exponent(Exponent::saturating(chunk[i]))
     }
 }
 
@@ -479,25 +483,25 @@ impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T
 
     /// Pixel `i`'s material: `m` with the given channels replaced.
     #[inline(always)]
-    fn material(
-        m: &Material<T>,
+    fn material<L: LobeParams<T>>(
+        m: &Material<T, L>,
         rd: &Rd::Chunk,
         rs: &Rs::Chunk,
         ex: &Ex::Chunk,
         i: usize,
-    ) -> Material<T> {
+    ) -> Material<T, L> {
         Material {
             ambient: m.ambient,
             diffuse: Rd::at(rd, i, m.diffuse),
             specular: Rs::at(rs, i, m.specular),
-            exponent: Ex::at(ex, i, m.exponent),
+            lobe: Ex::at(ex, i, m.lobe),
         }
     }
 }
 
 /// The directional-light pass.
-pub(crate) struct Directional<'m, T, D, S, V, Rd, Rs, Ex, Vis> {
-    pub(crate) m: &'m Material<T>,
+pub(crate) struct Directional<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
+    pub(crate) m: &'m Material<T, S::Params<T>>,
     pub(crate) view: V,
     pub(crate) rd: Rd,
     pub(crate) rs: Rs,
@@ -565,8 +569,8 @@ where
 }
 
 /// The point-light pass.
-pub(crate) struct Point<'m, T, D, S, V, Rd, Rs, Ex, Vis> {
-    pub(crate) m: &'m Material<T>,
+pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
+    pub(crate) m: &'m Material<T, S::Params<T>>,
     pub(crate) view: V,
     pub(crate) rd: Rd,
     pub(crate) rs: Rs,
@@ -670,7 +674,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn shade_directional_gbuffer<T, V, Rd, Rs, Ex, Vis>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         view: V,
         g: &GBuffer<'_, T, Rd, Rs, Ex, Vis>,
@@ -739,7 +743,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn shade_point_gbuffer<T, A, V, Rd, Rs, Ex, Vis>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         view: V,
         g: &GBuffer<'_, T, Rd, Rs, Ex, Vis>,
@@ -780,7 +784,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 /// channels, a fixed viewer, the given visibility.
 #[inline(always)]
 pub(crate) fn directional<T: Float, D: Diffuse, S: Specular, Vis: Visibility<T>>(
-    m: &Material<T>,
+    m: &Material<T, S::Params<T>>,
     v: Vec3<T>,
     vis: Vis,
 ) -> Directional<'_, T, D, S, Orthographic<T>, Uniform, Uniform, Uniform, Vis> {
@@ -799,7 +803,7 @@ pub(crate) fn directional<T: Float, D: Diffuse, S: Specular, Vis: Visibility<T>>
 #[inline(always)]
 #[allow(clippy::type_complexity)]
 pub(crate) fn point<T: Float, A, D: Diffuse, S: Specular, Vis: Visibility<T>>(
-    m: &Material<T>,
+    m: &Material<T, S::Params<T>>,
     v: Vec3<T>,
     vis: Vis,
 ) -> (
@@ -908,6 +912,7 @@ mod tests {
     fn gbuffer_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
         let f = T::from_f64;
         let m = Material::new([f(0.1); 3], [0.7, 0.4, 0.2].map(f), [f(0.5); 3], f(40.0)).unwrap();
+        let m = m.for_lobe::<S>();
         let light = |a: f64, d: f64| Light::new([f(a); 3], [f(d); 3], [f(d); 3]).unwrap();
         let dirs = [
             DirectionalLight::new(light(0.2, 1.0), [0.0, 0.3, 1.0].map(f)).unwrap(),
@@ -945,7 +950,7 @@ mod tests {
             ambient: m.ambient,
             diffuse: Reflectance::saturating(Rgb::new(t[i], t[i + 1], t[i + 2])),
             specular: Reflectance::saturating(Rgb::new(t[i + 3], t[i + 4], t[i + 5])),
-            exponent: Exponent::saturating(inp.alpha[i]),
+            lobe: m.lobe.with_exponent(Exponent::saturating(inp.alpha[i])),
         };
         let shade_all = |k: usize, persp: bool, textured: bool, point: Option<bool>| {
             let (mut r, mut g, mut b) = (vec![T::NAN; len], vec![T::NAN; len], vec![T::NAN; len]);

@@ -50,7 +50,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// surface point, not per light. Exact per channel up to one rounding (half an ulp).
     #[inline]
     #[must_use]
-    pub fn ambient<T: Float>(m: &Material<T>, la: Intensity<T>) -> Rgb<T> {
+    pub fn ambient<T: Float>(m: &Material<T, S::Params<T>>, la: Intensity<T>) -> Rgb<T> {
         m.ambient.rgb() * la.rgb()
     }
 
@@ -65,7 +65,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn direct<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
@@ -86,7 +86,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_scaled<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
@@ -112,7 +112,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_directional_visible<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         v: Vec3<T>,
         n: Vec3<T>,
@@ -133,7 +133,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_point_visible<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         v: Vec3<T>,
         p: Vec3<T>,
@@ -305,6 +305,7 @@ mod tests {
     fn full_visibility_is_bit_equal_to_the_plain_sums() {
         fn each<D: Diffuse, S: Specular>() {
             let (m, dirs, points) = scene();
+            let m = m.for_lobe::<S>();
             let v = Vec3::new(0.1, 0.2, 1.0).try_normalize().unwrap();
             let plain_points = points.map(|p| PointLight::new(p.light, p.position()).unwrap());
             for n in normals() {

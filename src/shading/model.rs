@@ -22,6 +22,10 @@ use core::marker::PhantomData;
 /// Each light's ambient part counts once, independent of `n`; a scene-wide ambient is a light
 /// with zero diffuse and specular intensity.
 ///
+/// Every function of `Shader<D, S>` takes a `Material<T, S::Params<T>>`: the reflectances and
+/// the lobe's own parameters ([`Specular::Params`]); for [`Phong`], [`BlinnPhong`] and
+/// [`NoSpecular`](crate::NoSpecular) that is `Material<T>`, with the exponent `α`.
+///
 /// A term that is absent costs no evaluation and links no code: `Shader<Clamped, NoSpecular>`
 /// evaluates no `pow` and no halfway vector. Over slices of normals, use the
 /// [`batch`](crate::batch) entry points (`Shader::shade_directional_slice` and friends).
@@ -64,7 +68,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// The exponent of a [`Finish`](crate::Finish) preset for this shader's lobe `S`
     /// ([`Specular::finish_exponent`]): Phong's exponent for [`Phong`], four times it for
     /// [`BlinnPhong`], so a finish gives about the same highlight under either lobe. Use it in a
-    /// named-field [`Material`]: `Material { exponent: Model::finish(Finish::Plastic), .. }`.
+    /// named-field [`Material`]: `Material { lobe: Model::finish(Finish::Plastic), .. }`.
     ///
     /// ```
     /// use phong::{BlinnPhong, Clamped, Finish, Phong, Shader};
@@ -93,7 +97,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
@@ -113,13 +117,13 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// a select): the specular part every per-light sum shares. Only for `S::PRESENT`.
     #[inline(always)]
     pub(crate) fn specular_part<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
         n_dot_l: T,
     ) -> Rgb<T> {
-        let lobe = S::lobe_at(inc, n, m.exponent);
+        let lobe = S::lobe_at(inc, n, m.lobe);
         let lobe = if n_dot_l > T::ZERO { lobe } else { T::ZERO };
         m.specular.rgb() * light.specular.rgb() * lobe
     }
@@ -139,7 +143,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_directional<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         v: Vec3<T>,
         n: Vec3<T>,
@@ -165,7 +169,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_point<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         v: Vec3<T>,
         p: Vec3<T>,
@@ -182,7 +186,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// batch shares): `Ia + A(d)·(Id + Is)` with `l` from [`PointLight::incident_at`].
     #[inline(always)]
     pub(crate) fn point_part<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         pl: &PointLight<T, A>,
         v: Vec3<T>,
         p: Vec3<T>,
@@ -201,7 +205,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// visibility factor `vis`: `Ia + clamp01(vis)·A(d)·(Id + Is)`.
     #[inline(always)]
     pub(crate) fn point_part_visible<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         pl: &PointLight<T, A>,
         v: Vec3<T>,
         p: Vec3<T>,
@@ -316,7 +320,7 @@ mod tests {
                 ambient: crate::Reflectance::ZERO,
                 diffuse: crate::Reflectance::ZERO,
                 specular: crate::Reflectance::ONE,
-                exponent,
+                lobe: exponent,
             };
             let (mp, mb) = (material(P::finish(f)), material(B::finish(f)));
             // Light along n, viewer tilted by θ: the specular falls from 1 at θ = 0.

@@ -19,14 +19,18 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// and unit directions in `inc`.
     #[inline]
     #[must_use]
-    pub fn brdf<T: Float>(m: &Material<T>, inc: &Incidence<T, S::Geometry>, n: Vec3<T>) -> Rgb<T> {
+    pub fn brdf<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+    ) -> Rgb<T> {
         let fd = if D::PRESENT {
             m.diffuse.rgb() * lambert_normalization::<T>()
         } else {
             Rgb::BLACK
         };
         if S::PRESENT {
-            let fs = S::normalization(m.exponent) * S::lobe_at(inc, n, m.exponent);
+            let fs = S::normalization(m.lobe) * S::lobe_at(inc, n, m.lobe);
             saturate(fd + m.specular.rgb() * fs)
         } else {
             fd
@@ -45,7 +49,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline]
     #[must_use]
     pub fn radiance<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         e: Intensity<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
@@ -59,8 +63,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         };
         saturate(if S::PRESENT {
             let cos = n_dot_l.clamp01();
-            let lobe = S::lobe_at(inc, n, m.exponent);
-            let fs = S::normalization(m.exponent) * lobe * cos;
+            let lobe = S::lobe_at(inc, n, m.lobe);
+            let fs = S::normalization(m.lobe) * lobe * cos;
             let fs = if n_dot_l > T::ZERO { fs } else { T::ZERO };
             (kd + m.specular.rgb() * fs) * e
         } else {
@@ -84,12 +88,13 @@ mod tests {
         ignore = "a quadrature sweep: interpreted it takes minutes; the native run covers it"
     )]
     fn furnace_at_most_one_with_rd_plus_rs_one() {
-        fn each<S: Specular>(frame: fn(f64) -> Frame) {
+        fn each<S: Specular>() {
             let gl = GaussLegendre::<48>::new();
             let n = Vec3::Z;
             for alpha in [1.0, 10.0, 100.0, 1000.0] {
                 let m = Material::new([0.0; 3], [0.3; 3], [0.7; 3], alpha).unwrap();
                 let m = m.energy_conserving().unwrap();
+                let ms = m.for_lobe::<S>();
                 let e = Intensity::new([1.0; 3]).unwrap();
                 for theta in [0.0f64, 0.5, 1.0, 1.4] {
                     let l = Vec3::new(theta.sin(), 0.0, theta.cos());
@@ -99,9 +104,10 @@ mod tests {
                             let inc = Shader::<Clamped, crate::NoSpecular>::prepare(l, v);
                             Shader::<Clamped, crate::NoSpecular>::radiance(&m, e, &inc, n).r / l.z
                         });
-                    let rho_s = directional_albedo(&gl, n, l, frame(alpha), |v| {
+                    // The lobe's own frame (`Specular::albedo_frame`).
+                    let rho_s = directional_albedo(&gl, n, l, S::albedo_frame(ms.lobe), |v| {
                         let inc = Shader::<crate::NoDiffuse, S>::prepare(l, v);
-                        Shader::<crate::NoDiffuse, S>::radiance(&m, e, &inc, n).r / l.z
+                        Shader::<crate::NoDiffuse, S>::radiance(&ms, e, &inc, n).r / l.z
                     });
                     let rho = rho_d + rho_s;
                     assert!(rho <= 1.0 + 1e-9, "α = {alpha}, θ = {theta}: {rho}");
@@ -112,8 +118,8 @@ mod tests {
                 }
             }
         }
-        each::<Phong>(|a| Frame::Mirror { exponent: a });
-        each::<BlinnPhong>(|a| Frame::Halfway { exponent: a });
+        each::<Phong>();
+        each::<BlinnPhong>();
     }
 
     #[test]

@@ -84,12 +84,12 @@
 //!     if n_dot_l <= 0.0 {
 //!         return Rgb::BLACK; // no direct light from below
 //!     }
-//!     let lobe = n.dot(halfway(l, v)).clamp01().powf(m.exponent.get());
+//!     let lobe = n.dot(halfway(l, v)).clamp01().powf(m.lobe.get());
 //!     m.diffuse.rgb() * light.diffuse.rgb() * n_dot_l.min(1.0)
 //!         + m.specular.rgb() * light.specular.rgb() * lobe
 //! }
 //! fn my_brdf(m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>) -> Rgb<f64> {
-//!     lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, l, v, m.exponent)
+//!     lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, l, v, m.lobe)
 //! }
 //!
 //! // #[test] fn shader_obeys_the_model() {
@@ -101,7 +101,7 @@
 //! // (Tolerance: the two sides of reciprocity round v·r differently, by up to 16ε; a power α
 //! // turns that into α·16ε relative, times the largest value (α + 2)/(2π) + 1/π.)
 //! kit::run(config.clone(), kit::cases::<f64>(), |c| {
-//!     let a = c.material.exponent.get();
+//!     let a = c.material.lobe.get();
 //!     let peak = (a + 2.0) / (2.0 * core::f64::consts::PI) + 1.0;
 //!     let d = 16.0 * f64::EPSILON;
 //!     let lobe_error = if a >= 1.0 { a * d } else { d.powf(a) };
@@ -445,7 +445,7 @@ impl<T: Float> fmt::Debug for Case<T> {
         f.write_str(", v = ")?;
         v3(f, self.v.to_array())?;
         let m = &self.material;
-        write!(f, "; α = {:?}, Rd = ", m.exponent.get())?;
+        write!(f, "; α = {:?}, Rd = ", m.lobe.get())?;
         v3(f, m.diffuse.rgb().to_array())?;
         f.write_str(", Rs = ")?;
         v3(f, m.specular.rgb().to_array())?;
@@ -504,7 +504,7 @@ pub fn cases<T: Float>() -> impl Strategy<Value = Case<T>> {
 pub fn energy_cases<T: Float>(max_exponent: f64) -> impl Strategy<Value = Case<T>> {
     let material = strategies::material::<T>()
         .prop_filter("exponent within the sweep", move |m| {
-            m.exponent.get().to_f64() <= max_exponent
+            m.lobe.get().to_f64() <= max_exponent
         })
         .prop_map(|m| {
             let (rd, rs) = (m.diffuse.rgb(), m.specular.rgb());
@@ -557,7 +557,7 @@ pub fn check_shader<T: Float>(
     bounded(f, bound, n, l, v, tol).map_err(|e| {
         // A lobe c^α with a cosine rounded above 1 by at most 8ε exceeds 1 by at most
         // (1 + 8ε)^α − 1, relative to the R·L bound of its term; 4ε for the sums.
-        let a = m.exponent.get().to_f64();
+        let a = m.lobe.get().to_f64();
         let eps = T::EPSILON.to_f64();
         let room = Float::exp(a * Float::ln_1p(8.0 * eps)) - 1.0 + 4.0 * eps;
         let excess = (e.found - e.required) / e.required;
@@ -635,12 +635,12 @@ pub fn check_reflect<T: Float>(
 /// let gl = GaussLegendre::<24>::new();
 /// let frame = |a| Frame::Halfway { exponent: a };
 /// let exact = |m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>| {
-///     lambert_brdf(m.diffuse) + m.specular.rgb() * blinn_phong_brdf(n, l, v, m.exponent)
+///     lambert_brdf(m.diffuse) + m.specular.rgb() * blinn_phong_brdf(n, l, v, m.lobe)
 /// };
 /// // The common (α + 8)/(8π) factor: a few per cent too bright near normal incidence.
 /// let approx = |m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>| {
-///     let k = blinn_phong_normalization_approx(m.exponent);
-///     lambert_brdf(m.diffuse) + m.specular.rgb() * (k * blinn_phong_lobe(n, halfway(l, v), m.exponent))
+///     let k = blinn_phong_normalization_approx(m.lobe);
+///     lambert_brdf(m.diffuse) + m.specular.rgb() * (k * blinn_phong_lobe(n, halfway(l, v), m.lobe))
 /// };
 /// let t = Tolerance::abs(1e-9);
 /// for case in &kit::energy_edge_cases::<f64>(1000.0) {
@@ -662,7 +662,7 @@ pub fn check_energy<T: Float, const N: usize>(
     let (rd, rs) = (m.diffuse.rgb().to_array(), m.specular.rgb().to_array());
     let b = |k: usize| rd[k].to_f64() + rs[k].to_f64();
     let bound = Rgb::new(b(0), b(1), b(2));
-    let frame = frame(m.exponent.get().to_f64());
+    let frame = frame(m.lobe.get().to_f64());
     conserves_energy(
         gl,
         |n, l, v| brdf(m, n, l, v),
@@ -984,7 +984,7 @@ impl<C: Clone> Tally<C> {
 ///         return Rgb::BLACK;
 ///     }
 ///     let c = v.dot(phong::reflect(l, n)).clamp(0.0, 1.0);
-///     let lobe = (m.exponent.get() * c.ln()).exp();
+///     let lobe = (m.lobe.get() * c.ln()).exp();
 ///     m.diffuse.rgb() * light.diffuse.rgb() * n.dot(l) + m.specular.rgb() * light.specular.rgb() * lobe
 /// };
 /// let t = Tolerance::rel(4.0 * f64::from(f32::EPSILON));

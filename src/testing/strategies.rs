@@ -299,7 +299,7 @@ pub fn material<T: Float>() -> impl Strategy<Value = Material<T>> {
             ambient,
             diffuse,
             specular,
-            exponent,
+            lobe: exponent,
         })
 }
 

@@ -207,7 +207,8 @@ pub fn terms<T: Float>(c: &Case<T>) {
 }
 
 fn one_model<T: Float, D: Diffuse, S: Specular>(m: &Material<T>, light: &Light<T>, c: &Case<T>) {
-    let i = Shader::<D, S>::shade(m, light, &Shader::<D, S>::prepare(c.l, c.v), c.n);
+    let ms = m.for_lobe::<S>();
+    let i = Shader::<D, S>::shade(&ms, light, &Shader::<D, S>::prepare(c.l, c.v), c.n);
     ok(energy_is_valid(i), "model energy", c);
     // A zero energy is `+0`, never `−0` (the constructors store `+0` for `−0`).
     assert!(
@@ -241,7 +242,7 @@ pub fn models<T: Float>(c: &Case<T>) {
             ambient: a,
             diffuse: d,
             specular: s,
-            exponent: e,
+            lobe: e,
         },
         _ => return,
     };

@@ -5,7 +5,8 @@ use phong::{Diffuse, Float, Light, Material, Rgb, Shader, Specular, Vec3};
 
 /// `Shader<D, S>` for one light at one point: [`Shader::prepare`]`(l, v)`, then
 /// [`Shader::shade`]. The signature of [`phong::phong`] (which is this for
-/// `Shader<Clamped, Phong>`), for any composition.
+/// `Shader<Clamped, Phong>`), for any composition: the material's exponent becomes the lobe's
+/// parameters ([`Material::for_lobe`]).
 ///
 /// ```
 /// use phong::{Clamped, Light, Material, Phong, Vec3};
@@ -23,5 +24,5 @@ pub fn shade_once<D: Diffuse, S: Specular, T: Float>(
     l: Vec3<T>,
     v: Vec3<T>,
 ) -> Rgb<T> {
-    Shader::<D, S>::shade(m, light, &Shader::<D, S>::prepare(l, v), n)
+    Shader::<D, S>::shade(&m.for_lobe::<S>(), light, &Shader::<D, S>::prepare(l, v), n)
 }

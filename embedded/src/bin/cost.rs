@@ -165,11 +165,12 @@ fn time_pow<F: Fn(f32, Exponent<f32>) -> f32>(
     elapsed(start, now())
 }
 
-/// Ticks for [`ROUNDS`] passes of `f` over every material and normal.
+/// Ticks for [`ROUNDS`] passes of `f` over every material (with lobe parameters `L`) and
+/// normal.
 #[inline(never)]
-fn time_pixels(
-    f: impl Fn(&Material<f32>, Vec3<f32>) -> Rgb<f32>,
-    materials: &[Material<f32>],
+fn time_pixels<L>(
+    f: impl Fn(&Material<f32, L>, Vec3<f32>) -> Rgb<f32>,
+    materials: &[Material<f32, L>],
     normals: &[Vec3<f32>],
 ) -> u32 {
     let start = now();
@@ -296,9 +297,10 @@ impl PixelCost<'_> {
         let (l, v) = (Vec3::new(0.6, 0.0, 0.8), Vec3::new(-0.6, 0.0, 0.8));
         let inc = Shader::<Clamped, S>::prepare(l, v);
         let light = self.light;
+        let materials = self.materials.map(|m| m.for_lobe::<S>());
         let ticks = time_pixels(
             |m, n| Shader::<Clamped, S>::shade(m, &light, &inc, n),
-            self.materials,
+            &materials,
             &self.inputs.normals,
         );
         per_evaluation(ticks, self.base)

@@ -354,7 +354,7 @@ fn hand_cases() -> Vec<String> {
         for (k, r) in [m.ambient, m.diffuse, m.specular].into_iter().enumerate() {
             material[3 * k..3 * k + 3].copy_from_slice(&r.rgb().to_array());
         }
-        material[9] = m.exponent.get();
+        material[9] = m.lobe.get();
         let scene = Scene {
             material,
             directional: vec![light_args(&c.light, c.l)],
@@ -386,7 +386,7 @@ fn hand_cases() -> Vec<String> {
 fn falloff_reference(rng: &mut Rng) -> Vec<String> {
     fn sum<S: phong::Specular>(scene: &Scene, p: Vec3<f32>, n: Vec3<f32>) -> Rgb<f32> {
         type M<S> = Shader<Clamped, S>;
-        let (m, v, lights) = (scene.material(), scene.v(), scene.lights());
+        let (m, v, lights) = (scene.material().for_lobe::<S>(), scene.v(), scene.lights());
         let point = |l: &PointLight| l.point;
         match lights.point[0].falloff {
             Falloff::InverseSquare => {

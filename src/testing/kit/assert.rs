@@ -26,7 +26,7 @@ use core::fmt;
 /// ```
 /// use phong::{blinn_phong, kit, Exponent, Light, Material, Vec3};
 /// let sixteen_times = |m: &Material<f32>, light: &Light<f32>, n, l, v| {
-///     let m = Material { exponent: Exponent::new(16.0 * m.exponent.get()).unwrap(), ..*m };
+///     let m = Material { lobe: Exponent::new(16.0 * m.lobe.get()).unwrap(), ..*m };
 ///     blinn_phong(&m, light, n, l, v)
 /// };
 /// let case = kit::Case {
@@ -72,7 +72,7 @@ pub fn check_matches<T: Float>(
 /// fails every tolerance).
 #[must_use]
 pub fn lobe_tolerance<T: Float>(case: &Case<T>, peak: f64) -> Tolerance {
-    let a = case.material.exponent.get().to_f64();
+    let a = case.material.lobe.get().to_f64();
     let e = T::EPSILON.to_f64();
     let d = 16.0 * e;
     let moved = if a >= 1.0 { a * d } else { Float::powf(d, a) };
@@ -115,10 +115,10 @@ pub fn assert_shader<T: Float>(
 /// ```
 /// use phong::{kit, normalized::{lambert_brdf, phong_brdf, phong_normalization}, Material, Vec3};
 /// let brdf = |m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>| {
-///     lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, l, v, m.exponent)
+///     lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, l, v, m.lobe)
 /// };
 /// kit::assert_brdf(brdf, |c| {
-///     kit::lobe_tolerance(c, phong_normalization(c.material.exponent) + 1.0 / core::f64::consts::PI)
+///     kit::lobe_tolerance(c, phong_normalization(c.material.lobe) + 1.0 / core::f64::consts::PI)
 /// });
 /// ```
 ///
@@ -146,7 +146,7 @@ pub fn assert_brdf<T: Float>(
 ///     if n.dot(l) <= 0.0 {
 ///         return Rgb::BLACK;
 ///     }
-///     let lobe = n.dot(phong::halfway(l, v)).clamp01().powf(m.exponent.get());
+///     let lobe = n.dot(phong::halfway(l, v)).clamp01().powf(m.lobe.get());
 ///     m.diffuse.rgb() * light.diffuse.rgb() * n.dot(l).min(1.0)
 ///         + m.specular.rgb() * light.specular.rgb() * lobe
 /// };
@@ -213,7 +213,7 @@ pub fn assert_reflect<T: Float>(reflect: impl Fn(Vec3<T>, Vec3<T>) -> Vec3<T>, t
 /// use phong::albedo::{Frame, GaussLegendre};
 /// use phong::{kit, normalized::{blinn_phong_brdf, lambert_brdf}, tolerance::Tolerance, Material, Vec3};
 /// let brdf = |m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>| {
-///     lambert_brdf(m.diffuse) + m.specular.rgb() * blinn_phong_brdf(n, l, v, m.exponent)
+///     lambert_brdf(m.diffuse) + m.specular.rgb() * blinn_phong_brdf(n, l, v, m.lobe)
 /// };
 /// let gl = GaussLegendre::<24>::new();
 /// kit::assert_energy(&gl, |a| Frame::Halfway { exponent: a }, brdf, 1000.0, Tolerance::abs(1e-9));

@@ -46,13 +46,13 @@ fn materials<T: Float>(alpha: f64) -> [(Material<T>, Light<T>); 2] {
         ambient: refl(rgb(0.2, 0.2, 0.2)),
         diffuse: Reflectance::ONE,
         specular: Reflectance::ONE,
-        exponent,
+        lobe: exponent,
     };
     let coloured = Material {
         ambient: refl(rgb(0.1, 0.2, 0.3)),
         diffuse: refl(rgb(0.8, 0.4, 0.1)),
         specular: refl(rgb(0.1, 0.5, 0.9)),
-        exponent,
+        lobe: exponent,
     };
     let white_light = Light {
         ambient: Intensity::ZERO,
@@ -173,7 +173,7 @@ pub fn energy_edge_cases<T: Float>(max_exponent: f64) -> Vec<Case<T>> {
             ambient: Reflectance::ZERO,
             diffuse: Reflectance::new(rgb(0.0, 0.5, 1.0)).unwrap_or(Reflectance::ZERO),
             specular: Reflectance::new(rgb(1.0, 0.5, 0.0)).unwrap_or(Reflectance::ZERO),
-            exponent: crate::Exponent::new(T::from_f64(alpha)).unwrap_or_default(),
+            lobe: crate::Exponent::new(T::from_f64(alpha)).unwrap_or_default(),
         };
         let light = Light::white(T::ONE).unwrap_or_default();
         for theta in [0.0f64, 30.0, 60.0, 85.0] {
