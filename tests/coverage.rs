@@ -121,7 +121,7 @@ fn every_composition_of_every_tier() {
     registry::for_each_tier(&mut t);
     assert_eq!(t.0, TIERS.len());
     // Every diffuse term with no specular and with each lobe at each tier, all distinct.
-    assert_eq!(c.0.len(), 3 * (1 + 2 * TIERS.len()));
+    assert_eq!(c.0.len(), 3 * (1 + registry::LOBES * TIERS.len()));
 }
 
 /// The public free functions of the crate root (the names its `pub use` lines export that are

@@ -108,14 +108,35 @@ pub fn for_each_diffuse<V: DiffuseVisitor>(v: &mut V) {
     diffuse_terms!(visit);
 }
 
+/// The one list of specular lobes (each generic over its tier): `$m!(Lobe, Lobe, …)`.
+macro_rules! lobes {
+    ($m:ident) => {
+        $m!(Phong, BlinnPhong)
+    };
+}
+
+/// The number of registered lobes (each at every tier; [`NoSpecular`] not counted): the length
+/// of the list [`for_each_specular`] reads, so no count elsewhere is kept by hand.
+pub const LOBES: usize = {
+    macro_rules! count {
+        ($($l:ident),*) => { [$(stringify!($l)),*].len() };
+    }
+    lobes!(count)
+};
+
 /// Visits every specular choice: [`NoSpecular`], then [`Phong<P>`] and [`BlinnPhong<P>`] for
-/// every registered tier `P`. The lobes are listed here, once: a new lobe is one more line.
+/// every registered tier `P`. The lobes are listed here, once (`lobes!`): a new lobe is one
+/// more name.
 pub fn for_each_specular<V: SpecularVisitor>(v: &mut V) {
     struct Lobes<'a, V>(&'a mut V);
     impl<V: SpecularVisitor> TierVisitor for Lobes<'_, V> {
         fn visit<P: Pow>(&mut self) {
-            self.0.visit::<Phong<P>>();
-            self.0.visit::<BlinnPhong<P>>();
+            macro_rules! visit {
+                ($($l:ident),*) => {
+                    $(self.0.visit::<$l<P>>();)*
+                };
+            }
+            lobes!(visit);
         }
     }
     v.visit::<NoSpecular>();
@@ -123,7 +144,7 @@ pub fn for_each_specular<V: SpecularVisitor>(v: &mut V) {
 }
 
 /// Visits every composition `Shader<D, S>`: each diffuse term with each specular choice
-/// (3 × (1 + 2 × the number of tiers)).
+/// (3 × (1 + [`LOBES`] × the number of tiers)).
 pub fn for_each_composition<V: CompositionVisitor>(v: &mut V) {
     struct WithDiffuse<'a, V, D>(&'a mut V, core::marker::PhantomData<D>);
     impl<V: CompositionVisitor, D: Diffuse> SpecularVisitor for WithDiffuse<'_, V, D> {
@@ -425,6 +446,6 @@ mod tests {
 
     #[test]
     fn every_composition_once() {
-        assert_eq!(composition_count(), 3 * (1 + 2 * TIERS.len()));
+        assert_eq!(composition_count(), 3 * (1 + LOBES * TIERS.len()));
     }
 }
