@@ -1,5 +1,6 @@
 //! Phong's specular term, `Rs·Ls·max(0, v·r)^α`.
 
+use crate::albedo::Frame;
 use crate::lobes::specular::{Incidence, Specular, WithoutHalfway};
 use crate::math::Float;
 use crate::precision::{Faithful, Pow};
@@ -77,6 +78,8 @@ impl<P: Pow> Phong<P> {
 
 impl<P: Pow> Specular for Phong<P> {
     const PRESENT: bool = true;
+    /// The exponent `α`.
+    type Params<T: Float> = Exponent<T>;
     type Geometry = WithoutHalfway;
     #[inline]
     fn lobe_at<T: Float>(inc: &Incidence<T, WithoutHalfway>, n: Vec3<T>, alpha: Exponent<T>) -> T {
@@ -94,5 +97,12 @@ impl<P: Pow> Specular for Phong<P> {
     #[inline(always)]
     fn lobe_cosine<T: Float>(inc: &Incidence<T, WithoutHalfway>, n: Vec3<T>) -> T {
         inc.v().dot(reflect(inc.l(), n)).clamp01()
+    }
+    /// `Frame::Mirror { exponent: α }`.
+    #[inline]
+    fn albedo_frame(alpha: Exponent<f64>) -> Frame {
+        Frame::Mirror {
+            exponent: alpha.get(),
+        }
     }
 }

@@ -112,6 +112,23 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     }
 }
 
+/// `k` such that every result of tier `P` in `T` below `2^−k` is `+0`: the tier's flush
+/// threshold, else half the smallest subnormal (`2^−150` for `f32`, `2^−1075` for `f64`).
+pub(crate) fn zero_below_log2<P: Pow, T: Float>() -> f64 {
+    let flush = if T::BITS == 32 {
+        P::FACTS.flush_below_f32
+    } else {
+        P::FACTS.flush_below_f64
+    };
+    if flush > 0.0 {
+        -Float::log2(flush)
+    } else if T::BITS == 32 {
+        150.0
+    } else {
+        1075.0
+    }
+}
+
 /// The cosine below which tier `P` raises to exactly `+0` at exponent `alpha`, or 0 where there
 /// is no such cosine worth testing (`α = 0`, a tier that never returns 0, the near-mirror form).
 ///
@@ -126,19 +143,7 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
 #[must_use]
 pub(crate) fn zero_cut<P: Pow, T: Float>(alpha: Exponent<T>) -> T {
     let a = P::effective_exponent(alpha.get().to_f64());
-    let flush = if T::BITS == 32 {
-        P::FACTS.flush_below_f32
-    } else {
-        P::FACTS.flush_below_f64
-    };
-    // Half the smallest subnormal: 2^-150 (f32), 2^-1075 (f64).
-    let k = if flush > 0.0 {
-        -Float::log2(flush)
-    } else if T::BITS == 32 {
-        150.0
-    } else {
-        1075.0
-    };
+    let k = zero_below_log2::<P, T>();
     if P::NEAR_MIRROR || a.is_nan() || a <= 0.0 {
         return T::ZERO;
     }
@@ -702,18 +707,7 @@ mod tests {
                     P::NAME
                 );
             }
-            let flush = if T::BITS == 32 {
-                P::FACTS.flush_below_f32
-            } else {
-                P::FACTS.flush_below_f64
-            };
-            let k = if flush > 0.0 {
-                -Float::log2(flush)
-            } else if T::BITS == 32 {
-                150.0
-            } else {
-                1075.0
-            };
+            let k = zero_below_log2::<P, T>();
             let a = P::effective_exponent(a);
             // Less the cut's own lowering by two ulps (and one of rounding).
             let slack = 1.0 + 4.0 * T::EPSILON.to_f64();

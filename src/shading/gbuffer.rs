@@ -11,7 +11,7 @@
 //! scalar sum it stands for.
 
 use crate::batch::{Channels, Components};
-use crate::lobes::specular::{Incidence, Specular};
+use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
 use crate::scene::light::towards;
@@ -119,7 +119,9 @@ impl<'a, T> Colours<'a, T> {
 }
 
 /// An exponent per pixel, used through [`Exponent::saturating`] (limited to `[0, T::MAX]`,
-/// NaN to 0).
+/// NaN to 0) as the sharpness exponent of the lobe's parameters
+/// ([`LobeParams::with_exponent`]: the exponent itself for [`Phong`](crate::Phong) and
+/// [`BlinnPhong`](crate::BlinnPhong); a lobe with more parameters keeps the material's others).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Exponents<'a, T> {
     /// The exponents `α`, one per pixel.
@@ -198,8 +200,10 @@ pub trait ExponentChannel<T: Float>: Copy + sealed::Sealed {
     fn len(&self) -> usize;
     /// Loads pixels `start..start + count`.
     fn load(&self, start: usize, count: usize) -> Self::Chunk;
-    /// Pixel `i` of a loaded chunk, or `uniform` where the channel is not given.
-    fn at(chunk: &Self::Chunk, i: usize, uniform: Exponent<T>) -> Exponent<T>;
+    /// Pixel `i`'s lobe parameters: `uniform` (the material's) with pixel `i`'s exponent from
+    /// a loaded chunk ([`LobeParams::with_exponent`]), or `uniform` itself where the channel is
+    /// not given.
+    fn at<L: LobeParams<T>>(chunk: &Self::Chunk, i: usize, uniform: L) -> L;
     /// Whether no pixel is given ([`Uniform`]: never).
     #[inline]
     fn is_empty(&self) -> bool {
@@ -217,7 +221,7 @@ impl<T: Float> ExponentChannel<T> for Uniform {
     #[inline(always)]
     fn load(&self, _: usize, _: usize) {}
     #[inline(always)]
-    fn at(_: &(), _: usize, uniform: Exponent<T>) -> Exponent<T> {
+    fn at<L: LobeParams<T>>(_: &(), _: usize, uniform: L) -> L {
         uniform
     }
 }
@@ -235,8 +239,8 @@ impl<T: Float> ExponentChannel<T> for Exponents<'_, T> {
         lanes::load(self.alpha, start, count)
     }
     #[inline(always)]
-    fn at(chunk: &[T; LANES], i: usize, _: Exponent<T>) -> Exponent<T> {
-        Exponent::saturating(chunk[i])
+    fn at<L: LobeParams<T>>(chunk: &[T; LANES], i: usize, uniform: L) -> L {
+        uniform.with_exponent(Exponent::saturating(chunk[i]))
     }
 }
 
@@ -483,18 +487,18 @@ impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T
 
     /// Pixel `i`'s material: `m` with the given channels replaced.
     #[inline(always)]
-    fn material(
-        m: &Material<T>,
+    fn material<L: LobeParams<T>>(
+        m: &Material<T, L>,
         rd: &Rd::Chunk,
         rs: &Rs::Chunk,
         ex: &Ex::Chunk,
         i: usize,
-    ) -> Material<T> {
+    ) -> Material<T, L> {
         Material {
             ambient: m.ambient,
             diffuse: Rd::at(rd, i, m.diffuse),
             specular: Rs::at(rs, i, m.specular),
-            exponent: Ex::at(ex, i, m.exponent),
+            lobe: Ex::at(ex, i, m.lobe),
         }
     }
 }
@@ -502,9 +506,9 @@ impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T
 /// The cosine below which the lobe of `m` is `+0` in every pixel ([`Specular::zero_cut`]), or
 /// 0 where there is none to test (no lobe, an exponent per pixel).
 #[inline]
-fn cut<T: Float, S: Specular, Ex: ExponentChannel<T>>(m: &Material<T>) -> T {
+fn cut<T: Float, S: Specular, Ex: ExponentChannel<T>>(m: &Material<T, S::Params<T>>) -> T {
     if S::PRESENT && Ex::UNIFORM {
-        S::zero_cut(m.exponent)
+        S::zero_cut(m.lobe)
     } else {
         T::ZERO
     }
@@ -523,9 +527,9 @@ pub(crate) fn lobe_may_be_lit<T: Float, S: Specular>(
 }
 
 /// The directional-light pass.
-pub(crate) struct Directional<'m, T, D, S, V, Rd, Rs, Ex, Vis> {
-    pub(crate) m: &'m Material<T>,
-    /// [`Specular::zero_cut`] of the material's exponent (0 with an exponent per pixel).
+pub(crate) struct Directional<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
+    pub(crate) m: &'m Material<T, S::Params<T>>,
+    /// [`Specular::zero_cut`] of the material's lobe (0 with an exponent per pixel).
     pub(crate) cut: T,
     pub(crate) view: V,
     pub(crate) rd: Rd,
@@ -550,7 +554,11 @@ where
     /// The light's geometry for a fixed viewer, and copies of the material and the light:
     /// locals of the tile loop, so their products stay in registers (read through the
     /// references, they were reloaded and multiplied again in every chunk).
-    type Prep = (Incidence<T, S::Geometry>, Material<T>, DirectionalLight<T>);
+    type Prep = (
+        Incidence<T, S::Geometry>,
+        Material<T, S::Params<T>>,
+        DirectionalLight<T>,
+    );
 
     #[inline(always)]
     fn prepare(&self, d: &DirectionalLight<T>) -> Self::Prep {
@@ -593,15 +601,10 @@ where
                 for i in 0..LANES {
                     let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
                     let c = if Vis::PRESENT {
-                        Shader::<D, S>::shade_scaled_dark(
-                            &m,
-                            &d.light,
-                            prep,
-                            lane(n, i),
-                            vis[i].clamp01(),
-                        )
+                        let w = vis[i].clamp01();
+                        Shader::<D, S>::shade_scaled_with(&m, &d.light, prep, lane(n, i), w, false)
                     } else {
-                        Shader::<D, S>::shade_dark(&m, &d.light, prep, lane(n, i))
+                        Shader::<D, S>::shade_with(&m, &d.light, prep, lane(n, i), false)
                     };
                     set_lane(&mut out, i, c);
                 }
@@ -635,9 +638,9 @@ fn set_vec<T: Float>(a: &mut Lanes<T>, i: usize, u: Vec3<T>) {
 }
 
 /// The point-light pass.
-pub(crate) struct Point<'m, T, D, S, V, Rd, Rs, Ex, Vis> {
-    pub(crate) m: &'m Material<T>,
-    /// [`Specular::zero_cut`] of the material's exponent (0 with an exponent per pixel).
+pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
+    pub(crate) m: &'m Material<T, S::Params<T>>,
+    /// [`Specular::zero_cut`] of the material's lobe (0 with an exponent per pixel).
     pub(crate) cut: T,
     pub(crate) view: V,
     pub(crate) rd: Rd,
@@ -662,7 +665,7 @@ where
 {
     type Light = PointLight<T, A>;
     /// Copies of the material and the light (see the directional pass).
-    type Prep = (Material<T>, PointLight<T, A>);
+    type Prep = (Material<T, S::Params<T>>, PointLight<T, A>);
 
     #[inline(always)]
     fn prepare(&self, pl: &PointLight<T, A>) -> Self::Prep {
@@ -795,7 +798,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn shade_directional_gbuffer<T, V, Rd, Rs, Ex, Vis>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         view: V,
         g: &GBuffer<'_, T, Rd, Rs, Ex, Vis>,
@@ -865,7 +868,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// # Ok::<(), phong::Error>(())
     /// ```
     pub fn shade_point_gbuffer<T, A, V, Rd, Rs, Ex, Vis>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         view: V,
         g: &GBuffer<'_, T, Rd, Rs, Ex, Vis>,
@@ -907,7 +910,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 /// channels, a fixed viewer, the given visibility.
 #[inline(always)]
 pub(crate) fn directional<T: Float, D: Diffuse, S: Specular, Vis: Visibility<T>>(
-    m: &Material<T>,
+    m: &Material<T, S::Params<T>>,
     v: Vec3<T>,
     vis: Vis,
 ) -> Directional<'_, T, D, S, Orthographic<T>, Uniform, Uniform, Uniform, Vis> {
@@ -927,7 +930,7 @@ pub(crate) fn directional<T: Float, D: Diffuse, S: Specular, Vis: Visibility<T>>
 #[inline(always)]
 #[allow(clippy::type_complexity)]
 pub(crate) fn point<T: Float, A, D: Diffuse, S: Specular, Vis: Visibility<T>>(
-    m: &Material<T>,
+    m: &Material<T, S::Params<T>>,
     v: Vec3<T>,
     vis: Vis,
 ) -> (
@@ -1060,6 +1063,7 @@ mod tests {
     fn gbuffer_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
         let f = T::from_f64;
         let m = Material::new([f(0.1); 3], [0.7, 0.4, 0.2].map(f), [f(0.5); 3], f(40.0)).unwrap();
+        let m = m.for_lobe::<S>();
         let light = |a: f64, d: f64| Light::new([f(a); 3], [f(d); 3], [f(d); 3]).unwrap();
         let dirs = [
             DirectionalLight::new(light(0.2, 1.0), [0.0, 0.3, 1.0].map(f)).unwrap(),
@@ -1097,7 +1101,7 @@ mod tests {
             ambient: m.ambient,
             diffuse: Reflectance::saturating(Rgb::new(t[i], t[i + 1], t[i + 2])),
             specular: Reflectance::saturating(Rgb::new(t[i + 3], t[i + 4], t[i + 5])),
-            exponent: Exponent::saturating(inp.alpha[i]),
+            lobe: m.lobe.with_exponent(Exponent::saturating(inp.alpha[i])),
         };
         // `shadowed`: the uniform material with shadow planes (what `full` has but its channels).
         let shadowed = base.with_visibility(Shadowed::new(&planes[..2]));

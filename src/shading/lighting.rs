@@ -50,7 +50,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// surface point, not per light. Exact per channel up to one rounding (half an ulp).
     #[inline]
     #[must_use]
-    pub fn ambient<T: Float>(m: &Material<T>, la: Intensity<T>) -> Rgb<T> {
+    pub fn ambient<T: Float>(m: &Material<T, S::Params<T>>, la: Intensity<T>) -> Rgb<T> {
         m.ambient.rgb() * la.rgb()
     }
 
@@ -65,7 +65,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn direct<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
@@ -86,18 +86,32 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_scaled<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
         w: T,
+    ) -> Rgb<T> {
+        Self::shade_scaled_with(m, light, inc, n, w, true)
+    }
+
+    /// [`Shader::shade_scaled`], with the lobe only if `lobe`, as
+    /// [`Shader::shade_with`](Shader::shade) (`+0·w = +0` for the limited `w`).
+    #[inline(always)]
+    pub(crate) fn shade_scaled_with<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        light: &Light<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+        w: T,
+        lobe: bool,
     ) -> Rgb<T> {
         let w = if w >= T::ZERO { w } else { T::ZERO };
         let w = if w <= T::MAX { w } else { T::MAX };
         let n_dot_l = n.dot(inc.l());
         let ia = m.ambient.rgb() * light.ambient.rgb();
         let id = D::diffuse(m.diffuse, light.diffuse, n_dot_l) * w;
-        saturate(if S::PRESENT {
+        saturate(if S::PRESENT && lobe {
             ia + id + Self::specular_part(m, light, inc, n, n_dot_l) * w
         } else {
             ia + id
@@ -112,7 +126,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_directional_visible<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         v: Vec3<T>,
         n: Vec3<T>,
@@ -133,7 +147,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_point_visible<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         v: Vec3<T>,
         p: Vec3<T>,
@@ -305,6 +319,7 @@ mod tests {
     fn full_visibility_is_bit_equal_to_the_plain_sums() {
         fn each<D: Diffuse, S: Specular>() {
             let (m, dirs, points) = scene();
+            let m = m.for_lobe::<S>();
             let v = Vec3::new(0.1, 0.2, 1.0).try_normalize().unwrap();
             let plain_points = points.map(|p| PointLight::new(p.light, p.position()).unwrap());
             for n in normals() {

@@ -22,6 +22,10 @@ use core::marker::PhantomData;
 /// Each light's ambient part counts once, independent of `n`; a scene-wide ambient is a light
 /// with zero diffuse and specular intensity.
 ///
+/// Every function of `Shader<D, S>` takes a `Material<T, S::Params<T>>`: the reflectances and
+/// the lobe's own parameters ([`Specular::Params`]); for [`Phong`], [`BlinnPhong`] and
+/// [`NoSpecular`](crate::NoSpecular) that is `Material<T>`, with the exponent `α`.
+///
 /// A term that is absent costs no evaluation and links no code: `Shader<Clamped, NoSpecular>`
 /// evaluates no `pow` and no halfway vector. Over slices of normals, use the
 /// [`batch`](crate::batch) entry points (`Shader::shade_directional_slice` and friends).
@@ -64,7 +68,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// The exponent of a [`Finish`](crate::Finish) preset for this shader's lobe `S`
     /// ([`Specular::finish_exponent`]): Phong's exponent for [`Phong`], four times it for
     /// [`BlinnPhong`], so a finish gives about the same highlight under either lobe. Use it in a
-    /// named-field [`Material`]: `Material { exponent: Model::finish(Finish::Plastic), .. }`.
+    /// named-field [`Material`]: `Material { lobe: Model::finish(Finish::Plastic), .. }`.
     ///
     /// ```
     /// use phong::{BlinnPhong, Clamped, Finish, Phong, Shader};
@@ -93,15 +97,31 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
     ) -> Rgb<T> {
+        Self::shade_with(m, light, inc, n, true)
+    }
+
+    /// [`Shader::shade`], with the lobe only if `lobe` (a constant at every call, so each
+    /// caller's code has one form or the other). Without it: `saturate(Ia + Id)`, bit-equal to
+    /// `shade` wherever the lobe is `+0` or the light below the surface (the specular part is
+    /// then `Rs·Ls·0 = +0`, `Rs·Ls` being finite, and `Ia + Id` is never `−0`): the batch
+    /// kernels' dark chunks.
+    #[inline(always)]
+    pub(crate) fn shade_with<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        light: &Light<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+        lobe: bool,
+    ) -> Rgb<T> {
         let n_dot_l = n.dot(inc.l());
         let ia = m.ambient.rgb() * light.ambient.rgb();
         let id = D::diffuse(m.diffuse, light.diffuse, n_dot_l);
-        let sum = if S::PRESENT {
+        let sum = if S::PRESENT && lobe {
             ia + id + Self::specular_part(m, light, inc, n, n_dot_l)
         } else {
             ia + id
@@ -113,49 +133,15 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// a select): the specular part every per-light sum shares. Only for `S::PRESENT`.
     #[inline(always)]
     pub(crate) fn specular_part<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
         n_dot_l: T,
     ) -> Rgb<T> {
-        let lobe = S::lobe_at(inc, n, m.exponent);
+        let lobe = S::lobe_at(inc, n, m.lobe);
         let lobe = if n_dot_l > T::ZERO { lobe } else { T::ZERO };
         m.specular.rgb() * light.specular.rgb() * lobe
-    }
-
-    /// [`Shader::shade`] where the lobe is known to be `+0` or the light below the surface:
-    /// `saturate(Ia + Id)`, bit-equal to `shade` there (its specular part is then `Rs·Ls·0 =
-    /// +0`, `Rs·Ls` being finite, and `Ia + Id` is never `−0`). For the batch kernels' dark
-    /// chunks.
-    #[inline(always)]
-    pub(crate) fn shade_dark<T: Float>(
-        m: &Material<T>,
-        light: &Light<T>,
-        inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
-    ) -> Rgb<T> {
-        let n_dot_l = n.dot(inc.l());
-        saturate(
-            m.ambient.rgb() * light.ambient.rgb() + D::diffuse(m.diffuse, light.diffuse, n_dot_l),
-        )
-    }
-
-    /// [`Shader::shade_scaled`] where the lobe is known to be `+0`, as [`Shader::shade_dark`]
-    /// (`+0·w = +0` for the limited `w`).
-    #[inline(always)]
-    pub(crate) fn shade_scaled_dark<T: Float>(
-        m: &Material<T>,
-        light: &Light<T>,
-        inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
-        w: T,
-    ) -> Rgb<T> {
-        let w = if w >= T::ZERO { w } else { T::ZERO };
-        let w = if w <= T::MAX { w } else { T::MAX };
-        let n_dot_l = n.dot(inc.l());
-        let ia = m.ambient.rgb() * light.ambient.rgb();
-        saturate(ia + D::diffuse(m.diffuse, light.diffuse, n_dot_l) * w)
     }
 
     /// The sum over directional lights seen from a fixed viewer `v`, at unit normal `n`.
@@ -173,7 +159,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_directional<T: Float>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
         v: Vec3<T>,
         n: Vec3<T>,
@@ -199,7 +185,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     #[inline(always)]
     #[must_use]
     pub fn shade_point<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
         v: Vec3<T>,
         p: Vec3<T>,
@@ -216,7 +202,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// batch shares): `Ia + A(d)·(Id + Is)` with `l` from [`PointLight::incident_at`].
     #[inline(always)]
     pub(crate) fn point_part<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         pl: &PointLight<T, A>,
         v: Vec3<T>,
         p: Vec3<T>,
@@ -230,7 +216,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// visibility factor `vis`: `Ia + clamp01(vis)·A(d)·(Id + Is)`.
     #[inline(always)]
     pub(crate) fn point_part_visible<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         pl: &PointLight<T, A>,
         v: Vec3<T>,
         p: Vec3<T>,
@@ -282,7 +268,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// lobe known to be `+0`) the same without the lobe.
     #[inline(always)]
     pub(crate) fn point_shade<T: Float, A: Attenuation<T>>(
-        m: &Material<T>,
+        m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
@@ -290,11 +276,10 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         visible: bool,
         dark: bool,
     ) -> Rgb<T> {
-        match (visible || A::NEEDS_DISTANCE, dark) {
-            (true, false) => Self::shade_scaled(m, light, inc, n, w),
-            (true, true) => Self::shade_scaled_dark(m, light, inc, n, w),
-            (false, false) => Self::shade(m, light, inc, n),
-            (false, true) => Self::shade_dark(m, light, inc, n),
+        if visible || A::NEEDS_DISTANCE {
+            Self::shade_scaled_with(m, light, inc, n, w, !dark)
+        } else {
+            Self::shade_with(m, light, inc, n, !dark)
         }
     }
 }
@@ -396,7 +381,7 @@ mod tests {
                 ambient: crate::Reflectance::ZERO,
                 diffuse: crate::Reflectance::ZERO,
                 specular: crate::Reflectance::ONE,
-                exponent,
+                lobe: exponent,
             };
             let (mp, mb) = (material(P::finish(f)), material(B::finish(f)));
             // Light along n, viewer tilted by θ: the specular falls from 1 at θ = 0.
