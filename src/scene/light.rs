@@ -289,7 +289,10 @@ pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
     let len = len2.mul_rsqrt(len2) * inv_s;
     let len = if fits { len } else { len * T::TWO };
     // No direction: 0 at the point itself, else the NaN or `+∞` of the non-finite offset.
-    let bad = if m == T::ZERO {
+    // (Not `m == 0`: the largest magnitude skips a NaN component, so `(NaN, 0, 0)` would
+    // pass for the same point.)
+    let same = (d.x == T::ZERO) & (d.y == T::ZERO) & (d.z == T::ZERO);
+    let bad = if same {
         T::ZERO
     } else {
         d.x.abs() + d.y.abs() + d.z.abs()
@@ -342,6 +345,18 @@ mod tests {
         assert_eq!(p.l_at(Vec3::ZERO), Vec3::Z);
         assert_eq!(p.l_at(Vec3::new(0.0, 0.0, 10.0)), Vec3::ZERO);
         assert!(PointLight::new(Light::<f64>::default(), [f64::NAN, 0.0, 0.0]).is_err());
+    }
+
+    /// Regression: a point whose only non-finite coordinate is NaN and whose other
+    /// coordinates equal the light's gave the distance 0 (the same point) instead of NaN.
+    #[test]
+    fn a_nan_point_level_with_the_light_has_a_nan_distance() {
+        let p = PointLight::new(Light::<f32>::default(), [1.0, 2.0, 3.0]).unwrap();
+        let (l, d) = p.incident_at([f32::NAN, 2.0, 3.0]);
+        assert_eq!(l, Vec3::ZERO);
+        assert!(d.is_nan(), "{d}");
+        let (l, d) = p.incident_at([1.0, f32::INFINITY, 3.0]);
+        assert_eq!((l, d), (Vec3::ZERO, f32::INFINITY));
     }
 
     #[test]
