@@ -728,6 +728,10 @@ mod tests {
     }
 
     #[test]
+    #[cfg_attr(
+        miri,
+        ignore = "a sweep: interpreted it takes minutes; the native run covers it"
+    )]
     fn zero_cut_is_below_every_nonzero_result() {
         for_each_tier(&mut CutHolds);
     }
