@@ -21,7 +21,8 @@
 //! gives the same bits (the lobe would add `+0`); around a highlight of exponent 100 about a
 //! third of a sphere's pixels are in dark chunks at the default tier, about 70 % at the fast
 //! tier (whose results below `2⁻³²` are `+0`). Where every pixel is lit, the test costs a few
-//! instructions per chunk.
+//! instructions per chunk. Not tested: the near-mirror tiers and a per-pixel exponent (no cut),
+//! and the directional pass with a perspective viewer (its `h` per pixel).
 
 use crate::geometry::vec3::Vec3;
 use crate::math::Float;
