@@ -143,10 +143,10 @@ pub(crate) fn zero_below_log2<P: Pow, T: Float>() -> f64 {
 #[must_use]
 pub(crate) fn zero_cut<P: Pow, T: Float>(alpha: Exponent<T>) -> T {
     let a = P::effective_exponent(alpha.get().to_f64());
-    let k = zero_below_log2::<P, T>();
     if P::NEAR_MIRROR || a.is_nan() || a <= 0.0 {
         return T::ZERO;
     }
+    let k = zero_below_log2::<P, T>();
     // Lowered by two ulps of `T`: more than the error of `exp2` and of the rounding to `T`.
     let t = T::from_f64(Float::exp2(-(k + 1.0) / a) * (1.0 - 2.0 * T::EPSILON.to_f64()));
     if t > T::ZERO && P::pow(t, alpha) == T::ZERO {

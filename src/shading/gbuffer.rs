@@ -15,7 +15,7 @@ use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
 use crate::scene::light::towards;
-use crate::shading::lanes::{self, lane, set_lane, Kernel, Lanes, Unread, LANES};
+use crate::shading::lanes::{self, lane, set_lane, set_vec, Kernel, Lanes, Unread, LANES};
 use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Exponent, Material, PointLight, Reflectance, Rgb, Shader, Vec3};
 use core::marker::PhantomData;
@@ -629,14 +629,6 @@ where
     }
 }
 
-/// Writes `u` into lane `i` of three lane arrays.
-#[inline(always)]
-fn set_vec<T: Float>(a: &mut Lanes<T>, i: usize, u: Vec3<T>) {
-    a[0][i] = u.x;
-    a[1][i] = u.y;
-    a[2][i] = u.z;
-}
-
 /// The point-light pass.
 pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
     pub(crate) m: &'m Material<T, S::Params<T>>,
@@ -709,12 +701,15 @@ where
         let at = |i: usize| {
             Incidence::<T, S::Geometry>::from_parts(lane(&l, i), lane(&v, i), lane(&h, i))
         };
-        // Whether the chunk is dark, without branches (a bool `&=` became an early exit).
-        let mut lit = 0u32;
-        for i in 0..LANES {
-            lit |= u32::from(lobe_may_be_lit::<T, S>(&at(i), lane(n, i), pass.cut));
-        }
-        let dark = pass.cut > T::ZERO && lit == 0;
+        // Whether the chunk is dark, without branches in the lanes (a bool `&=` became an
+        // early exit); not tested at all without a cut, as in the directional pass.
+        let dark = pass.cut > T::ZERO && {
+            let mut lit = 0u32;
+            for i in 0..LANES {
+                lit |= u32::from(lobe_may_be_lit::<T, S>(&at(i), lane(n, i), pass.cut));
+            }
+            lit == 0
+        };
         // One loop per case, so that each is straight-line code in lanes.
         let weight = |i: usize| {
             if Vis::PRESENT {

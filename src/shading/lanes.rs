@@ -313,6 +313,14 @@ pub(crate) fn lane<T: Float>(a: &Lanes<T>, i: usize) -> Vec3<T> {
     Vec3::new(a[0][i], a[1][i], a[2][i])
 }
 
+/// Writes `u` into lane `i` of three lane arrays (the inverse of [`lane`]).
+#[inline(always)]
+pub(crate) fn set_vec<T: Float>(a: &mut Lanes<T>, i: usize, u: Vec3<T>) {
+    a[0][i] = u.x;
+    a[1][i] = u.y;
+    a[2][i] = u.z;
+}
+
 /// Writes `c` into lane `i` of three lane arrays.
 #[inline(always)]
 pub(crate) fn set_lane<T: Float>(a: &mut Lanes<T>, i: usize, c: Rgb<T>) {
