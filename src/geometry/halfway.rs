@@ -27,11 +27,27 @@ use crate::Vec3;
 #[inline]
 #[must_use]
 pub fn halfway<T: Float>(l: Vec3<T>, v: Vec3<T>) -> Vec3<T> {
+    halfway_with(l, v, false)
+}
+
+/// [`halfway`], normalised by [`Float::mul_rsqrt_fast`] where `fast` (a constant at every
+/// call): each component within 4 ulps (plus `4ε` of the larger of `|l|`, `|v|`) of the exact
+/// bisector; the same degenerate cases give the zero vector.
+#[inline(always)]
+pub(crate) fn halfway_with<T: Float>(l: Vec3<T>, v: Vec3<T>, fast: bool) -> Vec3<T> {
     let s = l + v;
     let len2 = s.length_squared();
     // Selects, not branches, so batch loops vectorise; NaN compares false.
     let ok = len2 >= T::MIN_POSITIVE && len2 <= T::MAX;
-    s.map(|c| if ok { c.mul_rsqrt(len2) } else { T::ZERO })
+    s.map(|c| {
+        if !ok {
+            T::ZERO
+        } else if fast {
+            c.mul_rsqrt_fast(len2)
+        } else {
+            c.mul_rsqrt(len2)
+        }
+    })
 }
 
 #[cfg(test)]

@@ -72,6 +72,7 @@ impl<P: Pow> BlinnPhong<P> {
 
 impl<P: Pow> Specular for BlinnPhong<P> {
     const PRESENT: bool = true;
+    const FAST_GEOMETRY: bool = P::FAST_GEOMETRY;
     /// The exponent `α`.
     type Params<T: Float> = Exponent<T>;
     type Geometry = WithHalfway;

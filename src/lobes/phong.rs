@@ -78,6 +78,7 @@ impl<P: Pow> Phong<P> {
 
 impl<P: Pow> Specular for Phong<P> {
     const PRESENT: bool = true;
+    const FAST_GEOMETRY: bool = P::FAST_GEOMETRY;
     /// The exponent `α`.
     type Params<T: Float> = Exponent<T>;
     type Geometry = WithoutHalfway;

@@ -117,6 +117,22 @@ impl<T: Float, G: Geometry> Incidence<T, G> {
         }
     }
 
+    /// [`Incidence::for_lobe`] with `h` normalised by [`Float::mul_rsqrt_fast`] where `fast`
+    /// (a constant at every call): a point light's per-pixel geometry.
+    #[inline(always)]
+    pub(crate) fn for_lobe_with(l: Vec3<T>, v: Vec3<T>, fast: bool) -> Self {
+        Self {
+            l,
+            v,
+            h: if G::HALFWAY {
+                crate::geometry::halfway::halfway_with(l, v, fast)
+            } else {
+                Vec3::ZERO
+            },
+            geometry: PhantomData,
+        }
+    }
+
     /// An incidence from its parts as [`Incidence::for_lobe`] computed them (for the batch
     /// kernels, which keep a chunk's parts in lane arrays).
     #[inline(always)]
@@ -207,6 +223,11 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     type Geometry: Geometry;
     /// Whether [`Specular::lobe_at`] reads [`Incidence::h`] (from [`Specular::Geometry`]).
     const NEEDS_HALFWAY: bool = <Self::Geometry as Geometry>::HALFWAY;
+    /// Whether the directions computed per pixel for this lobe (a point light's `l` and `h`
+    /// in [`Shader::shade_point`](crate::Shader::shade_point) and the batches) are normalised
+    /// with [`Float::mul_rsqrt_fast`]: the tier's [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY)
+    /// for [`Phong`](crate::Phong) and [`BlinnPhong`](crate::BlinnPhong), `false` by default.
+    const FAST_GEOMETRY: bool = false;
     /// The lobe's parameters, validated when built: [`Exponent`] for [`Phong`](crate::Phong),
     /// [`BlinnPhong`](crate::BlinnPhong) and [`NoSpecular`] (which does not read it, so a
     /// material made for a lobe shades matte unchanged).

@@ -154,6 +154,13 @@ pub trait Float:
     /// within 1 ulp). Zero, subnormal, negative, infinite or NaN `x` give unspecified values.
     fn mul_rsqrt(self, x: Self) -> Self;
 
+    /// [`Float::mul_rsqrt`] for the fast tier's per-pixel directions: `f32` without the step
+    /// in `f64` (a third Newton step in `f32`, within 2.25 ulps instead of `0.5 + 2⁻¹⁰`, and
+    /// `y/√(y²)` within 2 ulps of `±1` instead of exactly; about a third of the instructions on
+    /// SSE2); `f64` the same as [`Float::mul_rsqrt`]. Zero, subnormal, negative, infinite or
+    /// NaN `x` give unspecified values.
+    fn mul_rsqrt_fast(self, x: Self) -> Self;
+
     /// Whether the value is neither infinite nor NaN.
     fn is_finite(self) -> bool;
     /// Whether the value is NaN.
@@ -223,7 +230,8 @@ macro_rules! impl_float {
         faithful_pow01: $faithpow:path,
         faithful_pow_one_minus: $faithpom:path,
         pow2_scale: $p2s:path,
-        mul_rsqrt: $mulrsqrt:path $(,)?
+        mul_rsqrt: $mulrsqrt:path,
+        mul_rsqrt_fast: $mulrsqrtfast:path $(,)?
     ) => {
         impl Float for $t {
             const ZERO: Self = 0.0;
@@ -330,6 +338,10 @@ macro_rules! impl_float {
                 $mulrsqrt(self, x)
             }
             #[inline]
+            fn mul_rsqrt_fast(self, x: Self) -> Self {
+                $mulrsqrtfast(self, x)
+            }
+            #[inline]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
@@ -364,6 +376,7 @@ impl_float! {
     faithful_pow_one_minus: faithful::pow_one_minus_f32,
     pow2_scale: scale::pow2_scale_f32,
     mul_rsqrt: scale::mul_rsqrt_f32,
+    mul_rsqrt_fast: scale::mul_rsqrt_fast_f32,
 }
 
 impl_float! {
@@ -389,6 +402,7 @@ impl_float! {
     faithful_pow_one_minus: faithful::pow_one_minus_f64,
     pow2_scale: scale::pow2_scale_f64,
     mul_rsqrt: scale::mul_rsqrt_f64,
+    mul_rsqrt_fast: scale::mul_rsqrt_f64,
 }
 
 #[cfg(test)]

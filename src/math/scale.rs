@@ -55,6 +55,30 @@ pub(crate) fn mul_rsqrt_f32(y: f32, x: f32) -> f32 {
     (f64::from(y) * (r * (1.5 - 0.5 * x * r * r))) as f32
 }
 
+/// `y/√x` for a positive normal `f32` `x` in `f32` arithmetic only: the estimate and two
+/// Newton steps of [`mul_rsqrt_f32`], a third step as the correction `r + r·(½ − ½·x·r·r)`,
+/// then `y·r` rounded: `r` within `1.64·2⁻²⁴` relative of `1/√x` (every `x` in `[1, 4)`
+/// checked; the method is invariant under scaling `x` by `4^k`), so the result is within
+/// `2.25` ulps of the real `y/√x` (`MUL_RSQRT_FAST_ULPS` in the tests). Not faithful: `y/√(y²)` is `±1`
+/// only within 2 ulps (the `f64` step of [`mul_rsqrt_f32`] is what makes it exact). Zero,
+/// subnormal, negative, infinite and NaN `x` give unspecified values. About a third of the
+/// instructions of [`mul_rsqrt_f32`] on SSE2 (no conversions to `f64`).
+#[inline(always)]
+pub(crate) fn mul_rsqrt_fast_f32(y: f32, x: f32) -> f32 {
+    let mut r = f32::from_bits(0x5f37_59dfu32.wrapping_sub(x.to_bits() >> 1));
+    // `x·r·r` halved afterwards (exactly): `x/2` is subnormal in the lowest binade.
+    r = r * (1.5 - 0.5 * (x * r * r));
+    r = r * (1.5 - 0.5 * (x * r * r));
+    r = r + r * (0.5 - 0.5 * (x * r * r));
+    y * r
+}
+
+/// The bound of [`mul_rsqrt_fast_f32`] in ulps of the result: `r`'s relative error
+/// `1.64·2⁻²⁴` is at most `1.64` ulps of a result in `[2^e, 2^(e+1))` (whose ulp is
+/// `2^(e−23)`), plus half an ulp for the rounding of the product: `2.14`, stated as `2.25`.
+#[cfg(test)]
+pub(crate) const MUL_RSQRT_FAST_ULPS: f64 = 2.25;
+
 /// `y/√x` for `f64`: `libm`'s correctly rounded square root, then a division (within 1 ulp).
 #[inline(always)]
 pub(crate) fn mul_rsqrt_f64(y: f64, x: f64) -> f64 {
@@ -90,6 +114,50 @@ mod tests {
             assert_eq!(mul_rsqrt_f32(y, y * y), 1.0, "{y}");
             assert_eq!(mul_rsqrt_f32(y * y, y * y), y, "{y}");
         }
+    }
+
+    /// The fast variant: `r = mul_rsqrt_fast_f32(1, x)` within `1.64·2⁻²⁴` relative of the real
+    /// `1/√x` (from the correctly rounded `f64` root) for every `f32` in `[1, 4)` (both parities
+    /// of the exponent), and the same relative error for samples of every other normal binade
+    /// (the method is invariant under `x → 4^k·x`); `y/√x` within [`MUL_RSQRT_FAST_ULPS`] ulps
+    /// for random `y` and `x` over the whole normal range.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn mul_rsqrt_fast_within_its_bound() {
+        let rel =
+            |x: f32| (f64::from(mul_rsqrt_fast_f32(1.0, x)) * libm::sqrt(f64::from(x)) - 1.0).abs();
+        let limit = 1.64 / 16_777_216.0;
+        let mut worst = 0.0f64;
+        for b in 1.0f32.to_bits()..4.0f32.to_bits() {
+            worst = worst.max(rel(f32::from_bits(b)));
+        }
+        assert!(worst <= limit, "{}", worst * 16_777_216.0);
+        for e in 1..=254u32 {
+            for k in 0..2048u32 {
+                let x = f32::from_bits((e << 23) | (k * 4093));
+                assert!(rel(x) <= limit, "{x:e}");
+            }
+        }
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut worst = 0.0f64;
+        for _ in 0..1_000_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let y = f32::from_bits((s as u32) & 0x7fff_ffff);
+            let x = f32::from_bits(((s >> 32) as u32) & 0x7fff_ffff);
+            if !y.is_normal() || !x.is_normal() {
+                continue;
+            }
+            let want = f64::from(y) / libm::sqrt(f64::from(x));
+            let got = mul_rsqrt_fast_f32(y, x);
+            if !got.is_normal() || want >= f64::from(f32::MAX) {
+                continue; // over- or underflow of the quotient: outside the claim
+            }
+            let ulp = f64::from(f32::EPSILON) * libm::exp2(libm::floor(libm::log2(want)));
+            worst = worst.max((f64::from(got) - want).abs() / ulp);
+        }
+        assert!(worst <= MUL_RSQRT_FAST_ULPS, "{worst}");
     }
 
     /// Every binade: `s·m` in the documented range, `s·(1/s) = 1`, both normal powers of two.

@@ -67,6 +67,14 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// [`Pow::pow_one_minus`]. `true` only for [`NearMirror`].
     const NEAR_MIRROR: bool = false;
 
+    /// Whether the lobes at this tier normalise the directions computed per pixel (a point
+    /// light's `l`, and `h` where the lobe reads it) with [`Float::mul_rsqrt_fast`] instead of
+    /// [`Float::mul_rsqrt`]: for `f32`, each component of `l` within `4u` relative of the exact
+    /// direction instead of `3u` (`u = 2⁻²⁴`), and no `f64` arithmetic per pixel. `true` only for
+    /// [`Fast`], whose `c^α` errs by up to `10⁻⁵` relative anyway (a relative error `δ` of a
+    /// cosine costs `α·δ` of `c^α`: `4u` at `α = 100` is `2.4·10⁻⁵`, `3u` is `1.8·10⁻⁵`).
+    const FAST_GEOMETRY: bool = false;
+
     /// What the tier guarantees (bound, flush rule, monotonicity, limits): the one place the
     /// docs, the tests, the fuzz targets and the harnesses read it from.
     const FACTS: Facts;
@@ -293,6 +301,7 @@ impl Fast {
 
 impl Pow for Fast {
     const NAME: &'static str = "fast (exp2/log2 polynomial)";
+    const FAST_GEOMETRY: bool = true;
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(Fast::MAX_REL_ERROR_F32, Fast::FLUSH_BELOW_F32),
         bound_f64: Bound::new(Fast::MAX_REL_ERROR_F64, Fast::FLUSH_BELOW_F64),

@@ -275,6 +275,23 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
 /// `f32`) no square-root instruction, so loops over it vectorise.
 #[inline(always)]
 pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
+    towards_with(target, p, false)
+}
+
+/// [`towards`], the scaled offset divided by its length with [`Float::mul_rsqrt_fast`] where
+/// `fast` (a constant at every call): each component of `u` within `4u` relative of the exact
+/// direction (`u = ε/2`; `3u` of [`towards`] plus the fast root's `1.64u`, less the rounding
+/// they share), `d` within 3 ulps of the distance; the same degenerate cases. For a point
+/// light's per-pixel `l` at the [`Fast`](crate::precision::Fast) tier.
+#[inline(always)]
+pub(crate) fn towards_with<T: Float>(target: Vec3<T>, p: Vec3<T>, fast: bool) -> (Vec3<T>, T) {
+    let div = |y: T, x: T| {
+        if fast {
+            y.mul_rsqrt_fast(x)
+        } else {
+            y.mul_rsqrt(x)
+        }
+    };
     let full = target - p;
     let fits = full.x.is_finite() & full.y.is_finite() & full.z.is_finite();
     // Halving is exact for the huge components that overflowed.
@@ -285,8 +302,8 @@ pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
     let (s, inv_s) = m.pow2_scale();
     let u = d * s;
     let len2 = u.length_squared();
-    let unit = u.map(|c| if ok { c.mul_rsqrt(len2) } else { T::ZERO });
-    let len = len2.mul_rsqrt(len2) * inv_s;
+    let unit = u.map(|c| if ok { div(c, len2) } else { T::ZERO });
+    let len = div(len2, len2) * inv_s;
     let len = if fits { len } else { len * T::TWO };
     // No direction: 0 at the point itself, else the NaN or `+∞` of the non-finite offset.
     // (Not `m == 0`: the largest magnitude skips a NaN component, so `(NaN, 0, 0)` would
@@ -300,9 +317,131 @@ pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
     (unit, if ok { len } else { bad })
 }
 
+/// Whether an offset `d = target − p` is *plain*: each component `0` or of magnitude in
+/// `[2⁻⁶⁰, 2²⁰]`, not all `0`. Then [`towards_plain`] of it is bit-equal to [`towards_with`]:
+/// the offset is finite, its squares and every scaled component are normal numbers (`≥ 2⁻¹²⁰`,
+/// `≤ 2⁴²`), and a power-of-two scaling `s` (with `s²` an even power) changes neither the
+/// roundings of the squares and sums, nor the root's estimate (`√(s²x)` has the bits of
+/// `√x` shifted by the exponent) and Newton steps, nor the products; so scaling by `s` and
+/// back is the identity. A batch tests it once per chunk to skip the scaling and overflow
+/// handling where the whole chunk is plain (points within a million units of the light, not
+/// closer than `2⁻⁶⁰` in any axis they differ in: any scene in metres or pixels).
+#[cfg(test)]
+pub(crate) fn plain_offset<T: Float>(d: Vec3<T>) -> bool {
+    plain_score(d) == T::ZERO
+}
+
+/// `0` where `d` is a [`plain_offset`], else a positive number (so a chunk's offsets are all
+/// plain where the sum of their scores is 0): the sum `s` of the magnitudes lies in
+/// `[2⁻⁶⁰, 2²⁰]` (finite, not NaN, not all zero; each magnitude at most `2²⁰`) and no
+/// magnitude lies in `(0, 2⁻⁶⁰)`. In selects of floats, not `bool`s: the batches' lanes
+/// vectorise it (a `bool` per lane was packed into bytes).
+#[inline(always)]
+pub(crate) fn plain_score<T: Float>(d: Vec3<T>) -> T {
+    let (lo, hi) = (T::from_f64(PLAIN_LO), T::from_f64(PLAIN_HI));
+    let (ax, ay, az) = (d.x.abs(), d.y.abs(), d.z.abs());
+    // A NaN sum fails both comparisons.
+    let s = ax + ay + az;
+    let below = if s >= lo { T::ZERO } else { T::ONE };
+    let above = if s <= hi { T::ZERO } else { T::ONE };
+    let tiny = |a: T| if a < lo { a } else { T::ZERO };
+    tiny(ax) + tiny(ay) + tiny(az) + below + above
+}
+
+/// The bounds of [`plain_offset`]: `2⁻⁶⁰` and `2²⁰`.
+const PLAIN_LO: f64 = 8.673_617_379_884_035e-19;
+const PLAIN_HI: f64 = 1_048_576.0;
+
+/// [`towards_with`] for a [`plain_offset`] `d`, without the scaling and the overflow and
+/// zero-length handling: the same bits there (unspecified elsewhere).
+#[inline(always)]
+pub(crate) fn towards_plain<T: Float>(d: Vec3<T>, fast: bool) -> (Vec3<T>, T) {
+    let div = |y: T, x: T| {
+        if fast {
+            y.mul_rsqrt_fast(x)
+        } else {
+            y.mul_rsqrt(x)
+        }
+    };
+    let len2 = d.length_squared();
+    (d.map(|c| div(c, len2)), div(len2, len2))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`towards_plain`] is bit-equal to [`towards_with`] on plain offsets: random ones over
+    /// the whole plain range (components of mixed magnitudes, signs and zeros), the bounds
+    /// themselves, and points beside them; and the bounds are what the docs say.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn plain_offsets_take_the_same_bits_without_scaling() {
+        assert_eq!(PLAIN_LO, libm::exp2(-60.0));
+        assert_eq!(PLAIN_HI, libm::exp2(20.0));
+        fn check<T: Float + core::fmt::Debug>(target: Vec3<T>, p: Vec3<T>) -> bool {
+            let d = target - p;
+            if !plain_offset(d) {
+                return false;
+            }
+            for fast in [false, true] {
+                let (a, b) = (towards_with(target, p, fast), towards_plain(d, fast));
+                let same = |x: T, y: T| x.to_f64().to_bits() == y.to_f64().to_bits();
+                assert!(
+                    same(a.0.x, b.0.x)
+                        && same(a.0.y, b.0.y)
+                        && same(a.0.z, b.0.z)
+                        && same(a.1, b.1),
+                    "{target:?} {p:?} {fast}: {a:?} {b:?}"
+                );
+            }
+            true
+        }
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s
+        };
+        let mut plain = 0;
+        for _ in 0..200_000 {
+            let r = next();
+            // A component: zero, a bound, or a magnitude of 2^[-64, 24) with a random mantissa.
+            let comp = |k: u64| -> f64 {
+                let sign = if k & 1 == 0 { 1.0 } else { -1.0 };
+                match (k >> 1) % 8 {
+                    0 => 0.0,
+                    1 => sign * PLAIN_LO,
+                    2 => sign * PLAIN_HI,
+                    _ => {
+                        let e = ((k >> 4) % 88) as f64 - 64.0;
+                        sign * libm::exp2(e) * (1.0 + ((k >> 12) % 4096) as f64 / 4096.0)
+                    }
+                }
+            };
+            let d = [comp(r), comp(r >> 20), comp(r >> 40)];
+            let base = [comp(next()), comp(next()), comp(next())].map(|c| c * 0.001);
+            let t = [base[0] + d[0], base[1] + d[1], base[2] + d[2]];
+            let v32 = |a: [f64; 3]| Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32);
+            let v64 = |a: [f64; 3]| Vec3::new(a[0], a[1], a[2]);
+            plain += usize::from(check(v32(t), v32(base)));
+            plain += usize::from(check(v64(t), v64(base)));
+            plain += usize::from(check(v64(d), Vec3::ZERO));
+        }
+        assert!(plain > 100_000, "{plain}");
+        // Not plain: zero, NaN, infinite, beyond the bounds.
+        for d in [
+            [0.0f32, 0.0, 0.0],
+            [f32::NAN, 1.0, 1.0],
+            [f32::INFINITY, 1.0, 1.0],
+            [2.0e6, 1.0, 1.0],
+            [1.0e-19, 1.0, 1.0],
+        ] {
+            assert!(!plain_offset(Vec3::new(d[0], d[1], d[2])), "{d:?}");
+        }
+        assert!(plain_offset(Vec3::new(0.0f32, -1.0e-18, 1.0e6)));
+    }
 
     #[test]
     fn intensity_validation() {

@@ -303,6 +303,40 @@ mod tests {
         }
     }
 
+    /// The positions of [`batch_equals_scalar`] give each point light chunks whose offsets
+    /// are all plain (the kernels' path without scaling) and chunks that are not (the robust
+    /// path), so the bit-equality covers both.
+    #[test]
+    fn batch_positions_hold_plain_and_other_chunks() {
+        let (_, _, points) = scene::<f32>();
+        let ps = positions::<f32>(normals::<f32>().len());
+        for pl in &points {
+            let (mut plain, mut other) = (0, 0);
+            for c in ps.chunks_exact(crate::shading::lanes::LANES) {
+                if c.iter()
+                    .all(|&p| crate::scene::light::plain_offset(pl.position() - p))
+                {
+                    plain += 1;
+                } else {
+                    other += 1;
+                }
+            }
+            assert!(plain >= 5 && other >= 5, "{plain} plain, {other} other");
+        }
+    }
+
+    /// Positions: points on a plane, one of them at the third light, then the edge vectors.
+    fn positions<T: Float>(len: usize) -> Vec<Vec3<T>> {
+        (0..64)
+            .map(|i| {
+                let f = |x: usize| T::from_f64(x as f64 * 0.25 - 1.0);
+                Vec3::new(f(i % 8), f(i / 8), T::ZERO)
+            })
+            .chain(edge::vectors().cycle())
+            .take(len)
+            .collect()
+    }
+
     fn same_bits<T: Float>(a: Vec3<T>, b: Vec3<T>) -> bool {
         [a.x, a.y, a.z].map(T::to_bits_u64) == [b.x, b.y, b.z].map(T::to_bits_u64)
     }
@@ -388,15 +422,7 @@ mod tests {
         let ns = normals::<T>();
         let len = ns.len();
         let v = Vec3::new(T::ZERO, T::from_f64(0.6), T::from_f64(0.8));
-        // Positions: points on a plane, one of them at the third light, then the edge vectors.
-        let ps: Vec<Vec3<T>> = (0..64)
-            .map(|i| {
-                let f = |x: usize| T::from_f64(x as f64 * 0.25 - 1.0);
-                Vec3::new(f(i % 8), f(i / 8), T::ZERO)
-            })
-            .chain(edge::vectors().cycle())
-            .take(len)
-            .collect();
+        let ps = positions::<T>(len);
         type Xyz<T> = (Vec<T>, Vec<T>, Vec<T>);
         let split = |a: &[Vec3<T>]| -> Xyz<T> {
             (

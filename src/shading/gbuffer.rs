@@ -14,7 +14,7 @@ use crate::batch::{Channels, Components};
 use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
-use crate::scene::light::towards;
+use crate::scene::light::{plain_score, towards};
 use crate::shading::lanes::{self, lane, set_lane, set_vec, Kernel, Lanes, Unread, LANES};
 use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Exponent, Material, PointLight, Reflectance, Rgb, Shader, Vec3};
@@ -642,6 +642,30 @@ pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
     pub(crate) model: PhantomData<(D, S)>,
 }
 
+/// A chunk's point-light geometry in lane arrays, one per component (an array of incidences
+/// was not vectorised): `l`, `v`, `h` as stored, and the falloff; `plain` as in
+/// [`Shader::point_geometry_with`] (a constant at each call).
+#[allow(clippy::type_complexity, clippy::needless_range_loop)]
+#[inline(always)]
+fn point_lanes<T: Float, A: Attenuation<T>, D: Diffuse, S: Specular, V: View<T>>(
+    pl: &PointLight<T, A>,
+    view: &V,
+    p: &Lanes<T>,
+    plain: bool,
+) -> (Lanes<T>, Lanes<T>, Lanes<T>, [T; LANES]) {
+    let zero = [[T::ZERO; LANES]; 3];
+    let (mut l, mut v, mut h, mut falloff) = (zero, zero, zero, [T::ZERO; LANES]);
+    for i in 0..LANES {
+        let p = lane(p, i);
+        let (inc, a) = Shader::<D, S>::point_geometry_with(pl, view.v_at(p), p, plain);
+        set_vec(&mut l, i, inc.l());
+        set_vec(&mut v, i, inc.v());
+        set_vec(&mut h, i, inc.h_stored());
+        falloff[i] = a;
+    }
+    (l, v, h, falloff)
+}
+
 impl<T, A, D, S, V, Rd, Rs, Ex, Vis> Kernel<T>
     for (Point<'_, T, D, S, V, Rd, Rs, Ex, Vis>, PhantomData<A>)
 where
@@ -688,16 +712,20 @@ where
         // Each lane's geometry first, then (as in the directional pass) whether the chunk is
         // dark, then the colours.
         // In lane arrays, one per component (an array of incidences was not vectorised).
-        let zero = [[T::ZERO; LANES]; 3];
-        let (mut l, mut v, mut h, mut falloff) = (zero, zero, zero, [T::ZERO; LANES]);
-        for i in 0..LANES {
-            let p = lane(p, i);
-            let (inc, a) = Shader::<D, S>::point_geometry(pl, pass.view.v_at(p), p);
-            set_vec(&mut l, i, inc.l());
-            set_vec(&mut v, i, inc.v());
-            set_vec(&mut h, i, inc.h_stored());
-            falloff[i] = a;
-        }
+        // Where every lane's offset to the light is plain (the common case), the geometry
+        // without the scaling and overflow handling: the same bits, one branch per chunk.
+        let plain = {
+            let mut odd = 0u32;
+            for i in 0..LANES {
+                odd |= u32::from(plain_score(pl.position() - lane(p, i)) != T::ZERO);
+            }
+            odd == 0
+        };
+        let (l, v, h, falloff) = if plain {
+            point_lanes::<T, A, D, S, V>(pl, &pass.view, p, true)
+        } else {
+            point_lanes::<T, A, D, S, V>(pl, &pass.view, p, false)
+        };
         let at = |i: usize| {
             Incidence::<T, S::Geometry>::from_parts(lane(&l, i), lane(&v, i), lane(&h, i))
         };

@@ -3,6 +3,7 @@
 use crate::lobes::specular::{Incidence, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
+use crate::scene::light::{towards_plain, towards_with};
 use crate::terms::lambert::{Clamped, Diffuse};
 use crate::{BlinnPhong, DirectionalLight, Light, Material, Phong, PointLight, Rgb, Vec3};
 use core::marker::PhantomData;
@@ -244,11 +245,29 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         v: Vec3<T>,
         p: Vec3<T>,
     ) -> (Incidence<T, S::Geometry>, T) {
-        if A::NEEDS_DISTANCE {
-            let (l, d) = pl.incident_at(p);
-            (Self::prepare(l, v), pl.attenuation_at(d))
+        Self::point_geometry_with(pl, v, p, false)
+    }
+
+    /// [`Shader::point_geometry`]; where `plain` (a constant at every call; the caller has
+    /// checked that `position − p` is a [`plain_offset`](crate::scene::light::plain_offset))
+    /// without the offset's scaling and overflow handling, which gives the same bits there.
+    #[inline(always)]
+    pub(crate) fn point_geometry_with<T: Float, A: Attenuation<T>>(
+        pl: &PointLight<T, A>,
+        v: Vec3<T>,
+        p: Vec3<T>,
+        plain: bool,
+    ) -> (Incidence<T, S::Geometry>, T) {
+        let (l, d) = if plain {
+            towards_plain(pl.position() - p, S::FAST_GEOMETRY)
         } else {
-            (Self::prepare(pl.l_at(p), v), T::ONE)
+            towards_with(pl.position(), p, S::FAST_GEOMETRY)
+        };
+        let inc = Incidence::for_lobe_with(l, v, S::FAST_GEOMETRY);
+        if A::NEEDS_DISTANCE {
+            (inc, pl.attenuation_at(d))
+        } else {
+            (inc, T::ONE)
         }
     }
 
