@@ -281,7 +281,7 @@ pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
 /// [`towards`], the scaled offset divided by its length with [`Float::mul_rsqrt_fast`] where
 /// `fast` (a constant at every call): each component of `u` within `4u` relative of the exact
 /// direction (`u = ε/2`; `3u` of [`towards`] plus the fast root's `1.64u`, less the rounding
-/// they share), `d` within 3 ulps of the distance; the same degenerate cases. For a point
+/// they share), `d` within 3.5 ulps of the distance; the same degenerate cases. For a point
 /// light's per-pixel `l` at the [`Fast`](crate::precision::Fast) tier.
 #[inline(always)]
 pub(crate) fn towards_with<T: Float>(target: Vec3<T>, p: Vec3<T>, fast: bool) -> (Vec3<T>, T) {
@@ -496,6 +496,62 @@ mod tests {
         assert!(d.is_nan(), "{d}");
         let (l, d) = p.incident_at([1.0, f32::INFINITY, 3.0]);
         assert_eq!((l, d), (Vec3::ZERO, f32::INFINITY));
+    }
+
+    /// [`towards_with`] against the exact direction and distance (from `f64`, whose offset of
+    /// two `f32` points is exact and whose root and quotients are within `2⁻⁵²`): random
+    /// offsets over the whole `f32` range (components of mixed binades and signs, some zero),
+    /// each component within `3u` (faithful root) or `4u` (fast root) relative, the distance
+    /// within `2` or `3.5` ulps.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn towards_within_its_bounds() {
+        let u = f64::from(f32::EPSILON) / 2.0;
+        let mut s = 0xd1b5_4a32_d192_ed03u64;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s
+        };
+        let mut worst = [0.0f64; 4];
+        for _ in 0..300_000 {
+            let r = next();
+            let e0 = (r % 60) as i32 - 30 + [0, 0, 90, -90][(r >> 8) as usize % 4];
+            let comp = |k: u64| -> f32 {
+                if k % 7 == 0 {
+                    return 0.0;
+                }
+                let sign = if k & 8 == 0 { 1.0 } else { -1.0 };
+                let e = e0 - ((k >> 4) % 24) as i32;
+                (sign * libm::exp2(f64::from(e)) * (1.0 + ((k >> 12) % 65_536) as f64 / 65_536.0))
+                    as f32
+            };
+            let p = Vec3::new(comp(next()), comp(next()), comp(next()));
+            let d = [f64::from(p.x), f64::from(p.y), f64::from(p.z)];
+            let len = libm::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            if !(len > 0.0 && len < f64::from(f32::MAX)) {
+                continue;
+            }
+            for (k, fast) in [false, true].into_iter().enumerate() {
+                let (l, dist) = towards_with(p, Vec3::ZERO, fast);
+                for (c, e) in [l.x, l.y, l.z].into_iter().zip(d) {
+                    let want = e / len;
+                    let err = if want == 0.0 {
+                        assert_eq!(c, 0.0);
+                        0.0
+                    } else {
+                        (f64::from(c) / want - 1.0).abs() / u
+                    };
+                    worst[k] = worst[k].max(err);
+                }
+                let ulp = (f64::from(f32::EPSILON) * libm::exp2(libm::floor(libm::log2(len))))
+                    .max(libm::exp2(-149.0));
+                worst[2 + k] = worst[2 + k].max((f64::from(dist) - len).abs() / ulp);
+            }
+        }
+        assert!(worst[0] <= 3.0 && worst[1] <= 4.0, "{worst:?}");
+        assert!(worst[2] <= 2.0 && worst[3] <= 3.5, "{worst:?}");
     }
 
     #[test]

@@ -861,8 +861,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// The G-buffer pass under point lights (with their falloff `A`): `out[i]` is the sum over
     /// `lights` at pixel `i` of `g`, seen from `view`.
     ///
-    /// Per pixel `i` and light `k`: `Ia + w·A(d)·(Id + Is)` with `l` and `d` from
-    /// [`PointLight::incident_at`] at `p = g.positions[i]`, the pixel's material (as in
+    /// Per pixel `i` and light `k`: `Ia + w·A(d)·(Id + Is)` with `l` and `d` as in
+    /// [`Shader::shade_point`] at `p = g.positions[i]`, the pixel's material (as in
     /// [`Shader::shade_directional_gbuffer`]), `n = g.normals[i]`, `v = view.v_at(p)` and `w`
     /// the shadow factor limited to `[0, 1]` (1 with [`Lit`]). Bit-equal to
     /// [`Shader::shade_point_visible`] per pixel with that material, `v` and factors (with

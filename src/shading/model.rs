@@ -178,6 +178,14 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// specular parts by `A(d)` at distance `d` (as [`Shader::shade_scaled`]); with
     /// [`NoFalloff`](crate::NoFalloff) no distance is computed.
     ///
+    /// `l` and `d` are those of [`PointLight::incident_at`] and `h` that of
+    /// [`halfway`](crate::halfway), except at a tier with
+    /// [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY)
+    /// ([`Fast`](crate::precision::Fast)), which normalises them with [`Float::mul_rsqrt_fast`]:
+    /// each component of `l` within `4u` relative (`u = 2⁻²⁴` for `f32`), `d` within 3.5 ulps,
+    /// each component of `h` within 4 ulps; an axis-aligned offset need not give an exactly
+    /// axis-aligned `l` there.
+    ///
     /// A plain loop, always inlined: the batch entry points run the same per-light body in
     /// lanes, and an iterator `fold` stayed an out-of-line call (measured about 4× slower).
     ///
@@ -200,7 +208,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     }
 
     /// One point light's part of [`Shader::shade_point`] (the per-light body every sum and
-    /// batch shares): `Ia + A(d)·(Id + Is)` with `l` from [`PointLight::incident_at`].
+    /// batch shares): `Ia + A(d)·(Id + Is)` with `l` and `d` from [`Shader::point_geometry`].
     #[inline(always)]
     pub(crate) fn point_part<T: Float, A: Attenuation<T>>(
         m: &Material<T, S::Params<T>>,
