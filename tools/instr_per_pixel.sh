@@ -6,15 +6,23 @@
 #   bash tools/instr_per_pixel.sh            # every loop
 #   bash tools/instr_per_pixel.sh roof soa-dir-fast
 #   RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR=target/native bash tools/instr_per_pixel.sh
+#   (valgrind does not run AVX-512 code: on such a host count with -C target-cpu=x86-64-v3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --example pow_count >&2
 bin=${CARGO_TARGET_DIR:-target}/release/examples/pow_count
 ir() {
-  local out
+  local out n log
   out=$(mktemp)
-  valgrind --tool=callgrind --callgrind-out-file="$out" "$bin" "$1" 2>&1 | sed -n 's/.*refs: *//p' | tr -d ,
+  log=$(valgrind --tool=callgrind --callgrind-out-file="$out" "$bin" "$1" 2>&1)
   rm -f "$out"
+  n=$(sed -n 's/.*refs: *//p' <<<"$log" | tr -d ,)
+  if [ -z "$n" ] || grep -q "unhandled instruction\|SIGILL" <<<"$log"; then
+    # valgrind stops at instructions it does not know (AVX-512 among them).
+    echo "callgrind could not run '$bin $1' (built for AVX-512? try -C target-cpu=x86-64-v3)" >&2
+    exit 1
+  fi
+  echo "$n"
 }
 if [ $# -eq 0 ]; then
   set -- roof glam-dir glam-point soa-dir-fast aos-dir-fast soa-dir-default aos-dir-default \
