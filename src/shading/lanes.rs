@@ -93,6 +93,9 @@ fn store_tail<T: Float>(s: &mut [T], start: usize, count: usize, a: &[T; LANES])
 pub(crate) trait Source<T: Float> {
     /// Elements `start..start + count` as lane arrays, zero-padded.
     fn load(&self, start: usize, count: usize) -> Lanes<T>;
+    /// The first `len` elements (`len` at most the length): every slice then has the same
+    /// length, so the compiler checks a chunk's bounds once for all of them.
+    fn first(&self, len: usize) -> Self;
 }
 
 /// Struct of arrays.
@@ -104,6 +107,10 @@ impl<T: Float> Source<T> for crate::batch::Components<'_, T> {
             load(self.y, start, count),
             load(self.z, start, count),
         ]
+    }
+    #[inline(always)]
+    fn first(&self, len: usize) -> Self {
+        Self::new(&self.x[..len], &self.y[..len], &self.z[..len])
     }
 }
 
@@ -129,6 +136,10 @@ impl<T: Float> Source<T> for &[Vec3<T>] {
         }
         a
     }
+    #[inline(always)]
+    fn first(&self, len: usize) -> Self {
+        &self[..len]
+    }
 }
 
 /// A source that is not read (directional lights with a fixed viewer need no positions).
@@ -140,6 +151,10 @@ impl<T: Float> Source<T> for Unread {
     fn load(&self, _: usize, _: usize) -> Lanes<T> {
         [[T::ZERO; LANES]; 3]
     }
+    #[inline(always)]
+    fn first(&self, _: usize) -> Self {
+        Unread
+    }
 }
 
 /// Where a chunk's colours go.
@@ -150,6 +165,12 @@ pub(crate) trait Sink<T: Float> {
     fn load(&self, start: usize, count: usize) -> Lanes<T>;
     /// Writes the first `count` lanes to `start..start + count`.
     fn store(&mut self, start: usize, count: usize, c: &Lanes<T>);
+    /// The sink itself, shortened.
+    type First<'b>: Sink<T>
+    where
+        Self: 'b;
+    /// The first `len` elements (as [`Source::first`]).
+    fn first(&mut self, len: usize) -> Self::First<'_>;
 }
 
 impl<T: Float> Sink<T> for crate::batch::Channels<'_, T> {
@@ -170,6 +191,14 @@ impl<T: Float> Sink<T> for crate::batch::Channels<'_, T> {
         store(self.r, start, count, &c[0]);
         store(self.g, start, count, &c[1]);
         store(self.b, start, count, &c[2]);
+    }
+    type First<'b>
+        = crate::batch::Channels<'b, T>
+    where
+        Self: 'b;
+    #[inline(always)]
+    fn first(&mut self, len: usize) -> Self::First<'_> {
+        crate::batch::Channels::new(&mut self.r[..len], &mut self.g[..len], &mut self.b[..len])
     }
 }
 
@@ -212,6 +241,14 @@ impl<T: Float> Sink<T> for &mut [Rgb<T>] {
             }
         }
     }
+    type First<'b>
+        = &'b mut [Rgb<T>]
+    where
+        Self: 'b;
+    #[inline(always)]
+    fn first(&mut self, len: usize) -> Self::First<'_> {
+        &mut self[..len]
+    }
 }
 
 /// What a pass computes: per light, something prepared once per tile, then a chunk's colours.
@@ -238,7 +275,8 @@ pub(crate) trait Kernel<T: Float> {
 }
 
 /// Runs `kernel` over the first `len` pixels (`len` at most every source's and the sink's
-/// length): the sum over `lights` of each light's part, as the scalar sums add them
+/// length, as every entry point takes the shortest: each is cut to `len` first, which
+/// panics otherwise): the sum over `lights` of each light's part, as the scalar sums add them
 /// (`saturate(saturate(0 + I₀) + I₁) …`); black with no lights. Full chunks first, tile by
 /// tile, then the one padded chunk of the last `len % LANES` pixels.
 #[inline(always)]
@@ -250,6 +288,7 @@ pub(crate) fn run<T: Float, K: Kernel<T>>(
     out: &mut impl Sink<T>,
     len: usize,
 ) {
+    let (n, p, out) = (&n.first(len), &p.first(len), &mut out.first(len));
     let full = len - len % LANES;
     let mut tile = 0;
     while tile < full {
