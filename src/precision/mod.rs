@@ -249,6 +249,10 @@ impl Pow for Exact {
 /// (each result is within it of the monotone `c^α`); one-ulp reversals between adjacent
 /// exponents occur, also next to `c = 1` (`c = 0x3f7fdeff`, `α = 0x43fcc000 → 0x43fcc001`).
 ///
+/// The lobes at this tier also normalise a point light's per-pixel `l` and `h` with the
+/// cheaper [`Float::mul_rsqrt_fast`]
+/// ([`Pow::FAST_GEOMETRY`]): within a few ulps, against the `10⁻⁵` of `c^α`.
+///
 /// ```
 /// use phong::precision::{Fast, Pow};
 /// use phong::Exponent;
