@@ -15,17 +15,6 @@ use std::time::Duration;
 
 fn frames(c: &mut Criterion) {
     let s = frame::scene();
-    let big = [
-        "roof",
-        "glam-dir",
-        "glam-point",
-        "soa-dir-fast",
-        "aos-dir-fast",
-        "soa-dir-default",
-        "soa-point-fast",
-        "soa-point-default",
-        "soa-dir-fast-16",
-    ];
     for (w, h) in [(1024, 1024), (3840, 2160)] {
         let mut f = frame::frame(w, h);
         let mut group = c.benchmark_group(format!("frame/{w}x{h}"));
@@ -36,7 +25,7 @@ fn frames(c: &mut Criterion) {
             .sample_size(10)
             .sampling_mode(SamplingMode::Flat);
         for (name, run) in frame::loops() {
-            if w > 1024 && !big.contains(&name) {
+            if w > 1024 && !frame::BIG.contains(&name) {
                 continue;
             }
             group.bench_function(name, |b| b.iter(|| run(&s, &mut f)));

@@ -15,19 +15,6 @@ mod frame;
 
 use std::time::Instant;
 
-/// The loops also run on the large frame (as in `benches/frame.rs`).
-const BIG: [&str; 9] = [
-    "roof",
-    "glam-dir",
-    "glam-point",
-    "soa-dir-fast",
-    "aos-dir-fast",
-    "soa-dir-default",
-    "soa-point-fast",
-    "soa-point-default",
-    "soa-dir-fast-16",
-];
-
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let rounds: usize = args.first().and_then(|a| a.parse().ok()).unwrap_or(15);
@@ -41,7 +28,7 @@ fn main() {
         let mut f = frame::frame(w, h);
         let loops: Vec<_> = frame::loops()
             .into_iter()
-            .filter(|(name, _)| w == 1024 || BIG.contains(name))
+            .filter(|(name, _)| w == 1024 || frame::BIG.contains(name))
             .collect();
         let mut best = vec![f64::INFINITY; loops.len()];
         for _ in 0..rounds {

@@ -15,6 +15,20 @@ pub const MAX_LIGHTS: usize = 16;
 /// The Blinn-Phong exponent.
 pub const ALPHA: f32 = 100.0;
 
+/// The loops also run on the 3840×2160 frame (by `benches/frame.rs` and
+/// `examples/frame_rounds.rs`): the roof, the glam loops and the main batches.
+pub const BIG: [&str; 9] = [
+    "roof",
+    "glam-dir",
+    "glam-point",
+    "soa-dir-fast",
+    "aos-dir-fast",
+    "soa-dir-default",
+    "soa-point-fast",
+    "soa-point-default",
+    "soa-dir-fast-16",
+];
+
 /// Per-pixel inputs in every layout, and outputs.
 pub struct Frame {
     pub width: usize,
