@@ -61,13 +61,8 @@ mod tests {
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn halfway_within_its_bounds() {
-        let mut s = 0x94d0_49bb_1331_11ebu64;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / 9_007_199_254_740_992.0 * 2.0 - 1.0
-        };
+        let mut bits = crate::math::xorshift(0x94d0_49bb_1331_11eb);
+        let mut next = move || (bits() >> 11) as f64 / 9_007_199_254_740_992.0 * 2.0 - 1.0;
         let mut unit = move || loop {
             let w = [next(), next(), next()];
             let n = libm::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
@@ -91,8 +86,7 @@ mod tests {
                 let h = halfway_with(l, v, fast);
                 for (c, e) in [h.x, h.y, h.z].into_iter().zip(sum) {
                     let want = e / len;
-                    let ulp = f64::from(f32::EPSILON)
-                        * libm::exp2(libm::floor(libm::log2(want.abs().max(1e-30))));
+                    let ulp = crate::math::f32_ulp_at(want);
                     worst[k] = worst[k].max((f64::from(c) - want).abs() / ulp);
                 }
             }

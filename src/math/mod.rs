@@ -405,6 +405,27 @@ impl_float! {
     mul_rsqrt_fast: scale::mul_rsqrt_f64,
 }
 
+/// The unit tests' sweeps draw from this xorshift64 generator: each call steps the state
+/// from `seed` and returns it.
+#[cfg(test)]
+pub(crate) fn xorshift(seed: u64) -> impl FnMut() -> u64 {
+    let mut s = seed;
+    move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        s
+    }
+}
+
+/// The spacing of `f32` values at the magnitude of `x` (`ε·2^⌊log2 |x|⌋`, not below the
+/// smallest subnormal, `2⁻¹⁴⁹`): the unit the unit tests measure `f32` results against an
+/// `f64` reference in.
+#[cfg(test)]
+pub(crate) fn f32_ulp_at(x: f64) -> f64 {
+    (f64::from(f32::EPSILON) * libm::exp2(libm::floor(libm::log2(x.abs())))).max(libm::exp2(-149.0))
+}
+
 #[cfg(test)]
 mod tests {
     use super::Float;

@@ -138,12 +138,10 @@ mod tests {
                 assert!(rel(x) <= limit, "{x:e}");
             }
         }
-        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut next = crate::math::xorshift(0x2545_f491_4f6c_dd1d);
         let mut worst = 0.0f64;
         for _ in 0..1_000_000 {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
+            let s = next();
             let y = f32::from_bits((s as u32) & 0x7fff_ffff);
             let x = f32::from_bits(((s >> 32) as u32) & 0x7fff_ffff);
             if !y.is_normal() || !x.is_normal() {

@@ -397,13 +397,7 @@ mod tests {
             }
             true
         }
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s
-        };
+        let mut next = crate::math::xorshift(0x9e37_79b9_7f4a_7c15);
         let mut plain = 0;
         for _ in 0..200_000 {
             let r = next();
@@ -507,13 +501,7 @@ mod tests {
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn towards_within_its_bounds() {
         let u = f64::from(f32::EPSILON) / 2.0;
-        let mut s = 0xd1b5_4a32_d192_ed03u64;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            s
-        };
+        let mut next = crate::math::xorshift(0xd1b5_4a32_d192_ed03);
         let mut worst = [0.0f64; 4];
         for _ in 0..300_000 {
             let r = next();
@@ -545,8 +533,7 @@ mod tests {
                     };
                     worst[k] = worst[k].max(err);
                 }
-                let ulp = (f64::from(f32::EPSILON) * libm::exp2(libm::floor(libm::log2(len))))
-                    .max(libm::exp2(-149.0));
+                let ulp = crate::math::f32_ulp_at(len);
                 worst[2 + k] = worst[2 + k].max((f64::from(dist) - len).abs() / ulp);
             }
         }
