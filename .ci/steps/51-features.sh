@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
-# The optional interop features, each on its own: tested on the host and built for a
-# no_std target. The default build's dependency rule (libm only) is checked by .ci/run.
+# The optional interop features, each on its own: the library and its unit tests type-checked
+# on the host, and the library built for a no_std target. (`cargo test --all-features`, the
+# README's command, runs those tests; each feature's module depends on no other feature, so
+# what running them again feature by feature could find is a missing `cfg`, which the check
+# finds. Six test builds, one per feature, took 13 to 17 minutes on the 2-core VM; the checks
+# take about one.) The default build's dependency rule (libm only) is checked by .ci/run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 rustup target add thumbv7em-none-eabihf >/dev/null
 for feature in mint bytemuck glam glam034 nalgebra approx; do
-  cargo test --quiet --lib --no-default-features --features "$feature"
+  cargo check --quiet --lib --tests --no-default-features --features "$feature"
   cargo build --quiet --release --no-default-features --features "$feature" --target thumbv7em-none-eabihf
-  echo "ok: feature $feature (tests, thumbv7em-none-eabihf build)"
+  echo "ok: feature $feature (library and tests checked, thumbv7em-none-eabihf build)"
 done
