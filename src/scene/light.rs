@@ -348,6 +348,41 @@ pub(crate) fn plain_score<T: Float>(d: Vec3<T>) -> T {
     tiny(ax) + tiny(ay) + tiny(az) + below + above
 }
 
+/// Whether every offset `d = target − p` with `p` in the box `[lo, hi]` (componentwise;
+/// `lo` and `hi` finite) is a [`plain_offset`]: a sufficient test, once per tile of a batch,
+/// in place of [`plain_score`] per chunk. Each computed `d_c = fl(target_c − p_c)` lies in
+/// `[a_c, b_c] = [fl(target_c − hi_c), fl(target_c − lo_c)]` (the rounding is monotone), so
+/// with `M_c = max(|a_c|, |b_c|)` the sum of the magnitudes is at most `(M_x + M_y) + M_z`
+/// (rounded as [`plain_score`] rounds it), which must be at most `2²⁰`. No component's magnitude
+/// lies in `(0, 2⁻⁶⁰)` where `a_c ≥ 2⁻⁶⁰`, or `b_c ≤ −2⁻⁶⁰`, or `|target_c| ≥ t = 2⁻⁵⁹/ε`
+/// (`2⁻³⁶` in `f32`, `2⁻⁷` in `f64`): a `p_c` with `|p_c| ≥ t/2` and `target_c` are then
+/// both multiples of `2⁻⁶⁰` (their ulps are at least that), so their difference is `0` or at
+/// least `2⁻⁶⁰`, and a smaller `p_c` is at most half of `target_c`. Where moreover some `a_c >
+/// 0` or `b_c < 0` no offset is zero, so the largest magnitude, and with it the sum, is at
+/// least `2⁻⁶⁰`.
+#[inline(always)]
+pub(crate) fn plain_box<T: Float>(target: Vec3<T>, lo: Vec3<T>, hi: Vec3<T>) -> bool {
+    let (small, big) = (T::from_f64(PLAIN_LO), T::from_f64(PLAIN_HI));
+    let t = small * T::TWO / T::EPSILON;
+    // (The largest magnitude, whether no magnitude is tiny, whether no offset is 0 there.)
+    let axis = |l: T, lo: T, hi: T| {
+        let (a, b) = (l - hi, l - lo);
+        let m = if a.abs() > b.abs() { a.abs() } else { b.abs() };
+        (
+            m,
+            (l.abs() >= t) | (a >= small) | (b <= -small),
+            (a > T::ZERO) | (b < T::ZERO),
+        )
+    };
+    let (x, y, z) = (
+        axis(target.x, lo.x, hi.x),
+        axis(target.y, lo.y, hi.y),
+        axis(target.z, lo.z, hi.z),
+    );
+    // A NaN fails the comparison.
+    x.0 + y.0 + z.0 <= big && x.1 && y.1 && z.1 && (x.2 | y.2 | z.2)
+}
+
 /// The bounds of [`plain_offset`]: `2⁻⁶⁰` and `2²⁰`.
 const PLAIN_LO: f64 = 8.673_617_379_884_035e-19;
 const PLAIN_HI: f64 = 1_048_576.0;
@@ -370,6 +405,8 @@ pub(crate) fn towards_plain<T: Float>(d: Vec3<T>, fast: bool) -> (Vec3<T>, T) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::vec;
+    use std::vec::Vec;
 
     /// [`towards_plain`] is bit-equal to [`towards_with`] on plain offsets: random ones over
     /// the whole plain range (components of mixed magnitudes, signs and zeros), the bounds
@@ -435,6 +472,105 @@ mod tests {
             assert!(!plain_offset(Vec3::new(d[0], d[1], d[2])), "{d:?}");
         }
         assert!(plain_offset(Vec3::new(0.0f32, -1.0e-18, 1.0e6)));
+    }
+
+    /// Every offset from a point of a box that [`plain_box`] accepts is a [`plain_offset`]:
+    /// random boxes and lights whose coordinates are zero, at the thresholds (`2⁻⁶⁰`, `2²⁰`,
+    /// `t` and `t/2`) or of random magnitude from `2⁻⁷⁰` to `2²⁵`, each box sampled at its
+    /// corners, inside, and wherever it holds one of those coordinates or the light's; and it
+    /// accepts the tiles of a frame lit from beside it, not only boxes that are trivially plain.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn plain_boxes_hold_only_plain_offsets() {
+        fn sweep<T: Float + core::fmt::Debug>(bits: u32) -> usize {
+            let mut next = crate::math::xorshift(0x2545_f491_4f6c_dd1d ^ u64::from(bits));
+            let t = libm::exp2(-59.0) / T::EPSILON.to_f64();
+            let special = [0.0, PLAIN_LO, PLAIN_HI, t, t / 2.0, 1.0];
+            let coord = |k: u64| -> T {
+                let sign = if k & 1 == 0 { 1.0 } else { -1.0 };
+                let x = match (k >> 1) % 10 {
+                    i @ 0..=5 => special[i as usize],
+                    _ => {
+                        let e = ((k >> 5) % 96) as f64 - 70.0;
+                        libm::exp2(e) * (1.0 + ((k >> 12) % 4096) as f64 / 4096.0)
+                    }
+                };
+                T::from_f64(sign * x)
+            };
+            let mut accepted = 0;
+            for _ in 0..40_000 {
+                let target = Vec3::new(coord(next()), coord(next()), coord(next()));
+                let mut ends = [[T::ZERO; 2]; 3];
+                for e in &mut ends {
+                    let (a, b) = (coord(next()), coord(next()));
+                    *e = if a <= b { [a, b] } else { [b, a] };
+                }
+                let (lo, hi) = (
+                    Vec3::new(ends[0][0], ends[1][0], ends[2][0]),
+                    Vec3::new(ends[0][1], ends[1][1], ends[2][1]),
+                );
+                if !plain_box(target, lo, hi) {
+                    continue;
+                }
+                accepted += 1;
+                // Per axis: the ends, points inside, and the special coordinates, their
+                // neighbours and the light's coordinate where the box holds them.
+                let axis = |c: usize, r: u64| -> Vec<T> {
+                    let [a, b] = ends[c];
+                    let l = [target.x, target.y, target.z][c];
+                    let mut v = vec![a, b];
+                    for k in 0..4 {
+                        let u = T::from_f64(((r >> (8 * k)) & 0xff) as f64 / 255.0);
+                        v.push(a + (b - a) * u);
+                    }
+                    let tiny = [T::MIN_POSITIVE, T::MIN_POSITIVE * T::EPSILON];
+                    let near = special
+                        .iter()
+                        .map(|&x| T::from_f64(x))
+                        .chain([l])
+                        .chain(tiny);
+                    for x in near.flat_map(|x| [x, -x]) {
+                        // Beside `x` (its neighbours where it is a power of two).
+                        let eps = T::EPSILON;
+                        v.extend([x, x * (T::ONE + eps), x * (T::ONE - eps * T::HALF)]);
+                    }
+                    v.retain(|&y| a <= y && y <= b);
+                    v
+                };
+                let r = next();
+                let (xs, ys, zs) = (axis(0, r), axis(1, r >> 16), axis(2, r >> 32));
+                for &x in &xs {
+                    for &y in &ys {
+                        for &z in &zs {
+                            let d = target - Vec3::new(x, y, z);
+                            assert!(
+                                plain_offset(d),
+                                "{target:?} {lo:?} {hi:?}: {x:?} {y:?} {z:?}"
+                            );
+                        }
+                    }
+                }
+            }
+            accepted
+        }
+        let (a32, a64) = (sweep::<f32>(32), sweep::<f64>(64));
+        assert!(a32 > 500 && a64 > 500, "{a32} {a64}");
+        // A tile of the unit sphere's positions, the light up-left in front of it: plain.
+        let lo = Vec3::new(-1.0f32, -0.25, 0.0);
+        let hi = Vec3::new(-0.5f32, 0.0, 0.9);
+        assert!(plain_box(Vec3::new(-2.0, 2.5, 3.84), lo, hi));
+        // Not: the light inside the box, beside it by more than 2²⁰, or exactly above an
+        // axis the box straddles (an offset there could be tiny).
+        for target in [
+            Vec3::new(-0.75f32, -0.1, 0.5),
+            Vec3::new(2.0e6, 0.0, 3.0),
+            Vec3::new(0.0, 0.0, 3.0),
+            Vec3::new(-0.75, f32::NAN, 3.0),
+        ] {
+            let lo = Vec3::new(-1.0f32, -0.25, 0.0);
+            let hi = Vec3::new(0.5f32, 0.0, 0.9);
+            assert!(!plain_box(target, lo, hi), "{target:?}");
+        }
     }
 
     #[test]

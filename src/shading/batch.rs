@@ -305,11 +305,26 @@ mod tests {
 
     /// The positions of [`batch_equals_scalar`] give each point light chunks whose offsets
     /// are all plain (the kernels' path without scaling) and chunks that are not (the robust
-    /// path), so the bit-equality covers both.
+    /// path), and tiles known to be plain from their bounds (the second light's first two)
+    /// as well as tiles tested chunk by chunk, so the bit-equality covers every path.
     #[test]
     fn batch_positions_hold_plain_and_other_chunks() {
+        use crate::shading::lanes::{Source, TILE};
         let (_, _, points) = scene::<f32>();
         let ps = positions::<f32>(normals::<f32>().len());
+        let (px, py, pz): (Vec<_>, Vec<_>, Vec<_>) = (
+            ps.iter().map(|u| u.x).collect(),
+            ps.iter().map(|u| u.y).collect(),
+            ps.iter().map(|u| u.z).collect(),
+        );
+        let soa = Components::new(&px, &py, &pz);
+        let tile_plain = |pl: &PointLight<f32>, k: usize| {
+            let b = soa.bounds(k * TILE, (k + 1) * TILE);
+            b.finite && crate::scene::light::plain_box(pl.position(), b.lo, b.hi)
+        };
+        let plain_tiles =
+            points.map(|pl| (0..ps.len() / TILE).filter(|&k| tile_plain(&pl, k)).count());
+        assert_eq!(plain_tiles, [0, 2, 0]);
         for pl in &points {
             let (mut plain, mut other) = (0, 0);
             for c in ps.chunks_exact(crate::shading::lanes::LANES) {
@@ -325,12 +340,13 @@ mod tests {
         }
     }
 
-    /// Positions: points on a plane, one of them at the third light, then the edge vectors.
+    /// Positions: two tiles of points on a plane, one of them at the third light, then the
+    /// edge vectors.
     fn positions<T: Float>(len: usize) -> Vec<Vec3<T>> {
-        (0..64)
+        (0..2 * crate::shading::lanes::TILE)
             .map(|i| {
-                let f = |x: usize| T::from_f64(x as f64 * 0.25 - 1.0);
-                Vec3::new(f(i % 8), f(i / 8), T::ZERO)
+                let f = |x: usize| T::from_f64(x as f64 * 0.125 - 1.0);
+                Vec3::new(f(i % 16), f(i / 16), T::ZERO)
             })
             .chain(edge::vectors().cycle())
             .take(len)

@@ -14,7 +14,7 @@ use crate::batch::{Channels, Components};
 use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
-use crate::scene::light::{plain_score, towards};
+use crate::scene::light::{plain_box, plain_score, towards};
 use crate::shading::lanes::{self, lane, set_lane, set_vec, Kernel, Lanes, Unread, LANES};
 use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Exponent, Material, PointLight, Reflectance, Rgb, Shader, Vec3};
@@ -561,7 +561,7 @@ where
     );
 
     #[inline(always)]
-    fn prepare(&self, d: &DirectionalLight<T>) -> Self::Prep {
+    fn prepare(&self, d: &DirectionalLight<T>, _: Option<&lanes::Bounds<T>>) -> Self::Prep {
         // The incidence is only read for a fixed viewer (`V::PER_PIXEL` false).
         (
             Shader::<D, S>::prepare(d.l(), self.view.v_at(Vec3::ZERO)),
@@ -680,12 +680,15 @@ where
     Vis: Visibility<T>,
 {
     type Light = PointLight<T, A>;
-    /// Copies of the material and the light (see the directional pass).
-    type Prep = (Material<T, S::Params<T>>, PointLight<T, A>);
+    /// Copies of the material and the light (see the directional pass), and whether the
+    /// offset from every position of the tile to the light is plain.
+    type Prep = (Material<T, S::Params<T>>, PointLight<T, A>, bool);
+    const BOUNDS: bool = true;
 
     #[inline(always)]
-    fn prepare(&self, pl: &PointLight<T, A>) -> Self::Prep {
-        (*self.0.m, *pl)
+    fn prepare(&self, pl: &PointLight<T, A>, bounds: Option<&lanes::Bounds<T>>) -> Self::Prep {
+        let plain = bounds.is_some_and(|b| b.finite && plain_box(pl.position(), b.lo, b.hi));
+        (*self.0.m, *pl, plain)
     }
 
     // Lane `i` indexes every lane array at once: the form the vectoriser takes.
@@ -694,7 +697,7 @@ where
     fn chunk(
         &self,
         _: &PointLight<T, A>,
-        (material, pl): &Self::Prep,
+        (material, pl, tile_plain): &Self::Prep,
         k: usize,
         start: usize,
         count: usize,
@@ -714,7 +717,9 @@ where
         // In lane arrays, one per component (an array of incidences was not vectorised).
         // Where every lane's offset to the light is plain (the common case), the geometry
         // without the scaling and overflow handling: the same bits, one branch per chunk.
-        let plain = {
+        // Known for the whole tile from its positions' bounds where they are near enough the
+        // light (the test per chunk costs about as much as a lane's normalisation).
+        let plain = *tile_plain || {
             let mut odd = 0u32;
             for i in 0..LANES {
                 odd |= u32::from(plain_score(pl.position() - lane(p, i)) != T::ZERO);

@@ -23,6 +23,14 @@
 //! tier (whose results below `2⁻³²` are `+0`). Where every pixel is lit, the test costs a few
 //! instructions per chunk. Not tested: the near-mirror tiers and a per-pixel exponent (no cut),
 //! and the directional pass with a perspective viewer (its `h` per pixel).
+//!
+//! A point light's chunk is *plain* when every offset from its positions to the light is
+//! (no scaling or overflow handling needed, the same bits without them:
+//! [`plain_score`](crate::scene::light::plain_score)). Where a pass asks for it
+//! ([`Kernel::BOUNDS`]), the least and greatest position of each tile (struct-of-arrays
+//! positions only) are folded once before its lights, and a light whose offsets from that
+//! whole box are plain ([`plain_box`](crate::scene::light::plain_box)) skips the test per
+//! chunk in that tile (doc/performance.md has what it saves).
 
 use crate::geometry::vec3::Vec3;
 use crate::math::Float;
@@ -89,10 +97,47 @@ fn store_tail<T: Float>(s: &mut [T], start: usize, count: usize, a: &[T; LANES])
     }
 }
 
+/// What a tile's positions span: per component the least and the greatest, and whether every
+/// component of every position was finite (a NaN is skipped by the comparisons, so `lo` and
+/// `hi` bound the positions only where `finite`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bounds<T> {
+    pub(crate) lo: Vec3<T>,
+    pub(crate) hi: Vec3<T>,
+    pub(crate) finite: bool,
+}
+
+/// The least and the greatest of `s` (not empty, a multiple of [`LANES`] long) and whether all
+/// were finite, folded in lanes: per lane a least, a greatest and a sum (finite only where
+/// every element is; it may also overflow, which only makes the test fail where it need not).
+#[inline(always)]
+fn slice_bounds<T: Float>(s: &[T]) -> (T, T, bool) {
+    let least = |x: T, y: T| if y < x { y } else { x };
+    let greatest = |x: T, y: T| if y > x { y } else { x };
+    let mut lo = [T::ZERO; LANES];
+    lo.copy_from_slice(&s[..LANES]);
+    let (mut hi, mut sum) = (lo, lo);
+    for c in s[LANES..].chunks_exact(LANES) {
+        for i in 0..LANES {
+            lo[i] = least(lo[i], c[i]);
+            hi[i] = greatest(hi[i], c[i]);
+            sum[i] += c[i];
+        }
+    }
+    let (mut l, mut h, mut t) = (lo[0], hi[0], sum[0]);
+    for i in 1..LANES {
+        (l, h, t) = (least(l, lo[i]), greatest(h, hi[i]), t + sum[i]);
+    }
+    (l, h, t.is_finite())
+}
+
 /// Where a chunk's vectors come from.
 pub(crate) trait Source<T: Float> {
     /// Elements `start..start + count` as lane arrays, zero-padded.
     fn load(&self, start: usize, count: usize) -> Lanes<T>;
+    /// The [`Bounds`] of elements `from..to` (`from < to`, `to − from` a multiple of
+    /// [`LANES`]).
+    fn bounds(&self, from: usize, to: usize) -> Bounds<T>;
     /// The first `len` elements (`len` at most the length): every slice then has the same
     /// length, so the compiler checks a chunk's bounds once for all of them.
     fn first(&self, len: usize) -> Self;
@@ -107,6 +152,20 @@ impl<T: Float> Source<T> for crate::batch::Components<'_, T> {
             load(self.y, start, count),
             load(self.z, start, count),
         ]
+    }
+    /// Component by component, a chunk at a time.
+    #[inline(always)]
+    fn bounds(&self, from: usize, to: usize) -> Bounds<T> {
+        let (x, y, z) = (
+            slice_bounds(&self.x[from..to]),
+            slice_bounds(&self.y[from..to]),
+            slice_bounds(&self.z[from..to]),
+        );
+        Bounds {
+            lo: Vec3::new(x.0, y.0, z.0),
+            hi: Vec3::new(x.1, y.1, z.1),
+            finite: x.2 & y.2 & z.2,
+        }
     }
     #[inline(always)]
     fn first(&self, len: usize) -> Self {
@@ -136,6 +195,17 @@ impl<T: Float> Source<T> for &[Vec3<T>] {
         }
         a
     }
+    /// Not folded (not finite: the batch tests each chunk): folds of the interleaved
+    /// components, element by element or a chunk at a time, cost more instructions than the
+    /// tests they save (doc/performance.md).
+    #[inline(always)]
+    fn bounds(&self, _: usize, _: usize) -> Bounds<T> {
+        Bounds {
+            lo: Vec3::ZERO,
+            hi: Vec3::ZERO,
+            finite: false,
+        }
+    }
     #[inline(always)]
     fn first(&self, len: usize) -> Self {
         &self[..len]
@@ -150,6 +220,15 @@ impl<T: Float> Source<T> for Unread {
     #[inline(always)]
     fn load(&self, _: usize, _: usize) -> Lanes<T> {
         [[T::ZERO; LANES]; 3]
+    }
+    /// Not finite: nothing is known of positions not read.
+    #[inline(always)]
+    fn bounds(&self, _: usize, _: usize) -> Bounds<T> {
+        Bounds {
+            lo: Vec3::ZERO,
+            hi: Vec3::ZERO,
+            finite: false,
+        }
     }
     #[inline(always)]
     fn first(&self, _: usize) -> Self {
@@ -257,8 +336,12 @@ pub(crate) trait Kernel<T: Float> {
     type Light;
     /// What depends only on the light (and the pass), prepared once per light and tile.
     type Prep;
-    /// Prepares light `light`.
-    fn prepare(&self, light: &Self::Light) -> Self::Prep;
+    /// Whether [`Kernel::prepare`] reads the [`Bounds`] of the tile's positions (computed
+    /// once per tile, before its lights, only then).
+    const BOUNDS: bool = false;
+    /// Prepares light `light` for a tile whose positions span `bounds` (given where
+    /// [`Kernel::BOUNDS`] and the tile is of full chunks, else `None`).
+    fn prepare(&self, light: &Self::Light, bounds: Option<&Bounds<T>>) -> Self::Prep;
     /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
     /// its normals `n` and positions `p`.
     #[allow(clippy::too_many_arguments)]
@@ -321,8 +404,13 @@ fn span<T: Float, K: Kernel<T>>(
             start += count;
         }
     }
+    let bounds = if K::BOUNDS && count == LANES && from < to {
+        Some(p.bounds(from, to))
+    } else {
+        None
+    };
     for (k, light) in lights.iter().enumerate() {
-        let prep = kernel.prepare(light);
+        let prep = kernel.prepare(light, bounds.as_ref());
         let mut start = from;
         while start < to {
             let c = kernel.chunk(light, &prep, k, start, count, &n.load(start, count), &{
