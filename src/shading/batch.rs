@@ -305,8 +305,8 @@ mod tests {
 
     /// The positions of [`batch_equals_scalar`] give each point light chunks whose offsets
     /// are all plain (the kernels' path without scaling) and chunks that are not (the robust
-    /// path), and tiles known to be plain from their bounds (the second light's first two)
-    /// as well as tiles tested chunk by chunk, so the bit-equality covers every path.
+    /// path), and tiles known to be plain from their bounds (the second light's first) as well
+    /// as tiles tested chunk by chunk, so the bit-equality covers every path.
     #[test]
     fn batch_positions_hold_plain_and_other_chunks() {
         use crate::shading::lanes::{Source, TILE};
@@ -324,7 +324,8 @@ mod tests {
         };
         let plain_tiles =
             points.map(|pl| (0..ps.len() / TILE).filter(|&k| tile_plain(&pl, k)).count());
-        assert_eq!(plain_tiles, [0, 2, 0]);
+        assert_eq!(plain_tiles, [0, 1, 0]);
+        assert!(soa.bounds(TILE, 2 * TILE).finite);
         for pl in &points {
             let (mut plain, mut other) = (0, 0);
             for c in ps.chunks_exact(crate::shading::lanes::LANES) {
@@ -340,13 +341,19 @@ mod tests {
         }
     }
 
-    /// Positions: two tiles of points on a plane, one of them at the third light, then the
-    /// edge vectors.
+    /// Positions: two tiles of points on a plane, one of them at the third light and one in
+    /// the second tile so far away that the squares of its offsets overflow (so that tile is
+    /// not plain, its bounds finite), then the edge vectors.
     fn positions<T: Float>(len: usize) -> Vec<Vec3<T>> {
-        (0..2 * crate::shading::lanes::TILE)
+        let tile = crate::shading::lanes::TILE;
+        (0..2 * tile)
             .map(|i| {
                 let f = |x: usize| T::from_f64(x as f64 * 0.125 - 1.0);
-                Vec3::new(f(i % 16), f(i / 16), T::ZERO)
+                if i == tile + 7 {
+                    Vec3::new(T::MAX.sqrt() * T::TWO, T::ONE, T::ZERO)
+                } else {
+                    Vec3::new(f(i % 16), f(i / 16), T::ZERO)
+                }
             })
             .chain(edge::vectors().cycle())
             .take(len)
@@ -431,9 +438,12 @@ mod tests {
     }
 
     /// Every batch form equals the scalar `shade_directional` / `shade_point` bit for bit, for
-    /// 0, 1 and 3 lights, and the outputs are valid energies.
+    /// 0, 1 and 3 lights (and [`BOUNDS_FROM`](crate::shading::lanes::BOUNDS_FROM) point lights,
+    /// from which the tiles' bounds are folded), and the outputs are valid energies.
     fn batch_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
         let (m, dirs, points) = scene::<T>();
+        let many = crate::shading::lanes::BOUNDS_FROM;
+        let points: Vec<_> = points.iter().copied().cycle().take(many).collect();
         let m = m.for_lobe::<S>();
         let ns = normals::<T>();
         let len = ns.len();
@@ -449,20 +459,21 @@ mod tests {
         };
         let (nx, ny, nz) = split(&ns);
         let (px, py, pz) = split(&ps);
-        for k in [0, 1, 3] {
+        for k in [0, 1, 3, many] {
             let mut aos = vec![Rgb::splat(T::NAN); len];
             let (mut r, mut g, mut b) = (vec![T::NAN; len], vec![T::NAN; len], vec![T::NAN; len]);
-            let n = Shader::<D, S>::shade_directional_slice(&m, &dirs[..k], v, &ns, &mut aos);
+            let n =
+                Shader::<D, S>::shade_directional_slice(&m, &dirs[..k.min(3)], v, &ns, &mut aos);
             let n2 = Shader::<D, S>::shade_directional_soa(
                 &m,
-                &dirs[..k],
+                &dirs[..k.min(3)],
                 v,
                 Components::new(&nx, &ny, &nz),
                 Channels::new(&mut r, &mut g, &mut b),
             );
             assert_eq!((n, n2), (len, len));
             for i in 0..len {
-                let want = Shader::<D, S>::shade_directional(&m, &dirs[..k], v, ns[i]);
+                let want = Shader::<D, S>::shade_directional(&m, &dirs[..k.min(3)], v, ns[i]);
                 assert_eq!(bits(aos[i]), bits(want), "AoS directional, {k} lights, {i}");
                 assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
                 invariants::energy_is_valid(want).unwrap();

@@ -27,10 +27,11 @@
 //! A point light's chunk is *plain* when every offset from its positions to the light is
 //! (no scaling or overflow handling needed, the same bits without them:
 //! [`plain_score`](crate::scene::light::plain_score)). Where a pass asks for it
-//! ([`Kernel::BOUNDS`]), the least and greatest position of each tile (struct-of-arrays
-//! positions only) are folded once before its lights, and a light whose offsets from that
-//! whole box are plain ([`plain_box`](crate::scene::light::plain_box)) skips the test per
-//! chunk in that tile (doc/performance.md has what it saves).
+//! ([`Kernel::BOUNDS`]) and has at least [`BOUNDS_FROM`] lights, the least and greatest
+//! position of each tile (struct-of-arrays positions only) are folded once before its lights,
+//! and a light whose offsets from that whole box are plain
+//! ([`plain_box`](crate::scene::light::plain_box)) skips the test per chunk in that tile
+//! (doc/performance.md has what it saves and costs).
 
 use crate::geometry::vec3::Vec3;
 use crate::math::Float;
@@ -52,6 +53,11 @@ pub(crate) const LANES: usize = 8;
 pub(crate) const LANES: usize = 4;
 /// Pixels per tile (the lights loop inside it); a multiple of every `LANES`.
 pub(crate) const TILE: usize = 256;
+
+/// The number of lights from which a pass that asks for its tiles' [`Bounds`] gets them: the
+/// fold is a pass over the tile's positions of its own, which costs more time than one light's
+/// tests per chunk save (doc/performance.md).
+pub(crate) const BOUNDS_FROM: usize = 4;
 
 /// Three lane arrays: the components of a chunk's vectors or colours.
 pub(crate) type Lanes<T> = [[T; LANES]; 3];
@@ -404,7 +410,7 @@ fn span<T: Float, K: Kernel<T>>(
             start += count;
         }
     }
-    let bounds = if K::BOUNDS && count == LANES && from < to {
+    let bounds = if K::BOUNDS && lights.len() >= BOUNDS_FROM && count == LANES && from < to {
         Some(p.bounds(from, to))
     } else {
         None
