@@ -573,7 +573,7 @@ where
     // Lane `i` indexes every lane array at once: the form the vectoriser takes.
     #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     #[inline(always)]
-    fn chunk(
+    fn chunk<const TILE_PLAIN: bool>(
         &self,
         _: &DirectionalLight<T>,
         (prep, material, d): &Self::Prep,
@@ -691,13 +691,18 @@ where
         (*self.0.m, *pl, plain)
     }
 
+    #[inline(always)]
+    fn tile_plain(&self, prep: &Self::Prep) -> bool {
+        prep.2
+    }
+
     // Lane `i` indexes every lane array at once: the form the vectoriser takes.
     #[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
     #[inline(always)]
-    fn chunk(
+    fn chunk<const TILE_PLAIN: bool>(
         &self,
         _: &PointLight<T, A>,
-        (material, pl, tile_plain): &Self::Prep,
+        (material, pl, _): &Self::Prep,
         k: usize,
         start: usize,
         count: usize,
@@ -719,7 +724,7 @@ where
         // without the scaling and overflow handling: the same bits, one branch per chunk.
         // Known for the whole tile from its positions' bounds where they are near enough the
         // light (the test per chunk costs about as much as a lane's normalisation).
-        let plain = *tile_plain || {
+        let plain = TILE_PLAIN || {
             let mut odd = 0u32;
             for i in 0..LANES {
                 odd |= u32::from(plain_score(pl.position() - lane(p, i)) != T::ZERO);

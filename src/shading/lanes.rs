@@ -348,10 +348,16 @@ pub(crate) trait Kernel<T: Float> {
     /// Prepares light `light` for a tile whose positions span `bounds` (given where
     /// [`Kernel::BOUNDS`] and the tile is of full chunks, else `None`).
     fn prepare(&self, light: &Self::Light, bounds: Option<&Bounds<T>>) -> Self::Prep;
+    /// Whether `prep` says every offset of the tile to the light is plain (then the chunks
+    /// are given `TILE_PLAIN`; never for a kernel that does not ask for [`Bounds`]).
+    #[inline(always)]
+    fn tile_plain(&self, _prep: &Self::Prep) -> bool {
+        false
+    }
     /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
-    /// its normals `n` and positions `p`.
+    /// its normals `n` and positions `p`; `TILE_PLAIN` where [`Kernel::tile_plain`] said so.
     #[allow(clippy::too_many_arguments)]
-    fn chunk(
+    fn chunk<const TILE_PLAIN: bool>(
         &self,
         light: &Self::Light,
         prep: &Self::Prep,
@@ -417,26 +423,49 @@ fn span<T: Float, K: Kernel<T>>(
     };
     for (k, light) in lights.iter().enumerate() {
         let prep = kernel.prepare(light, bounds.as_ref());
-        let mut start = from;
-        while start < to {
-            let c = kernel.chunk(light, &prep, k, start, count, &n.load(start, count), &{
-                p.load(start, count)
-            });
-            // The first light writes `saturate(0 + I₀)`, the others add: the scalar fold.
-            let acc = if k == 0 {
-                [[T::ZERO; LANES]; 3]
-            } else {
-                out.load(start, count)
-            };
-            let mut sum = [[T::ZERO; LANES]; 3];
-            for ch in 0..3 {
-                for i in 0..LANES {
-                    sum[ch][i] = saturate_channel(acc[ch][i] + c[ch][i]);
-                }
-            }
-            out.store(start, count, &sum);
-            start += count;
+        // Two loops, so that the one for a tile known plain has no test of it per chunk.
+        if kernel.tile_plain(&prep) {
+            chunks::<T, K, true>(kernel, light, &prep, k, n, p, out, from, to, count);
+        } else {
+            chunks::<T, K, false>(kernel, light, &prep, k, n, p, out, from, to, count);
         }
+    }
+}
+
+/// Light `k`'s chunks from `from` to `to`, added to `out` (see [`span`]).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
+    kernel: &K,
+    light: &K::Light,
+    prep: &K::Prep,
+    k: usize,
+    n: &impl Source<T>,
+    p: &impl Source<T>,
+    out: &mut impl Sink<T>,
+    from: usize,
+    to: usize,
+    count: usize,
+) {
+    let mut start = from;
+    while start < to {
+        let c = kernel.chunk::<TILE_PLAIN>(light, prep, k, start, count, &n.load(start, count), &{
+            p.load(start, count)
+        });
+        // The first light writes `saturate(0 + I₀)`, the others add: the scalar fold.
+        let acc = if k == 0 {
+            [[T::ZERO; LANES]; 3]
+        } else {
+            out.load(start, count)
+        };
+        let mut sum = [[T::ZERO; LANES]; 3];
+        for ch in 0..3 {
+            for i in 0..LANES {
+                sum[ch][i] = saturate_channel(acc[ch][i] + c[ch][i]);
+            }
+        }
+        out.store(start, count, &sum);
+        start += count;
     }
 }
 
