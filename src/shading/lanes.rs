@@ -113,6 +113,15 @@ pub(crate) struct Bounds<T> {
     pub(crate) finite: bool,
 }
 
+impl<T: Float> Bounds<T> {
+    /// Nothing known (not finite): for positions not read or not folded.
+    const UNKNOWN: Self = Bounds {
+        lo: Vec3::ZERO,
+        hi: Vec3::ZERO,
+        finite: false,
+    };
+}
+
 /// The least and the greatest of `s` (not empty, a multiple of [`LANES`] long) and whether all
 /// were finite, folded in lanes: per lane a least, a greatest and a sum (finite only where
 /// every element is; it may also overflow, which only makes the test fail where it need not).
@@ -206,11 +215,7 @@ impl<T: Float> Source<T> for &[Vec3<T>] {
     /// tests they save (doc/performance.md).
     #[inline(always)]
     fn bounds(&self, _: usize, _: usize) -> Bounds<T> {
-        Bounds {
-            lo: Vec3::ZERO,
-            hi: Vec3::ZERO,
-            finite: false,
-        }
+        Bounds::UNKNOWN
     }
     #[inline(always)]
     fn first(&self, len: usize) -> Self {
@@ -230,11 +235,7 @@ impl<T: Float> Source<T> for Unread {
     /// Not finite: nothing is known of positions not read.
     #[inline(always)]
     fn bounds(&self, _: usize, _: usize) -> Bounds<T> {
-        Bounds {
-            lo: Vec3::ZERO,
-            hi: Vec3::ZERO,
-            finite: false,
-        }
+        Bounds::UNKNOWN
     }
     #[inline(always)]
     fn first(&self, _: usize) -> Self {
