@@ -722,8 +722,8 @@ where
         // In lane arrays, one per component (an array of incidences was not vectorised).
         // Where every lane's offset to the light is plain (the common case), the geometry
         // without the scaling and overflow handling: the same bits, one branch per chunk.
-        // Known for the whole tile from its positions' bounds where they are near enough the
-        // light (the test per chunk costs about as much as a lane's normalisation).
+        // Known for a whole tile where `TILE_PLAIN` (from the bounds of its positions, see
+        // `lanes`): then no chunk of it is tested.
         let plain = TILE_PLAIN || {
             let mut odd = 0u32;
             for i in 0..LANES {
