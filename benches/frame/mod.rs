@@ -3,7 +3,7 @@
 //! list of loops, [`loops`]: the memory roof, the glam hand loops and the crate's batches.
 #![allow(dead_code)] // each includer uses part of it
 
-use phong::batch::{Channels, Components, GBuffer, Perspective};
+use phong::batch::{Channels, Colours, Components, GBuffer, Perspective};
 use phong::precision::{Fast, Pow};
 use phong::{
     BlinnPhong, Clamped, DirectionalLight, Light, Material, PointLight, Rgb, Shader, Vec3,
@@ -43,6 +43,10 @@ pub struct Frame {
     pub p: Vec<Vec3<f32>>,
     pub gn: Vec<glam::Vec3>,
     pub gp: Vec<glam::Vec3>,
+    /// A diffuse texture (a checkerboard of two colours, 8 pixels a square).
+    pub tr: Vec<f32>,
+    pub tg: Vec<f32>,
+    pub tb: Vec<f32>,
     pub r: Vec<f32>,
     pub g: Vec<f32>,
     pub b: Vec<f32>,
@@ -78,6 +82,17 @@ pub fn frame(width: usize, height: usize) -> Frame {
     }
     let p = n.clone();
     let len = n.len();
+    let texture = |a: f32, b: f32| {
+        (0..len)
+            .map(|i| {
+                if ((i % width) / 8 + (i / width) / 8) % 2 == 0 {
+                    a
+                } else {
+                    b
+                }
+            })
+            .collect::<Vec<_>>()
+    };
     let comp = |a: &[Vec3<f32>], k: usize| a.iter().map(|u| u.to_array()[k]).collect::<Vec<_>>();
     Frame {
         width,
@@ -90,6 +105,9 @@ pub fn frame(width: usize, height: usize) -> Frame {
         pz: comp(&p, 2),
         gn: n.iter().map(|u| glam::Vec3::from(u.to_array())).collect(),
         gp: p.iter().map(|u| glam::Vec3::from(u.to_array())).collect(),
+        tr: texture(0.7, 0.2),
+        tg: texture(0.1, 0.5),
+        tb: texture(0.1, 0.2),
         r: vec![0.0; len],
         g: vec![0.0; len],
         b: vec![0.0; len],
@@ -171,6 +189,10 @@ pub fn loops() -> Vec<(&'static str, Run)> {
         (
             "gbuffer-point-fast-perspective",
             gbuffer_point_perspective::<Fast>,
+        ),
+        (
+            "gbuffer-point-fast-textured",
+            gbuffer_point_textured::<Fast>,
         ),
         ("scalar-dir-fast", dir_scalar::<Fast, 1>),
         ("scalar-dir-fast-4", dir_scalar::<Fast, 4>),
@@ -282,6 +304,26 @@ pub fn gbuffer_point_perspective<P: Pow>(s: &Scene, f: &mut Frame) {
         Components::new(black_box(&f.px), &f.py, &f.pz),
         Components::new(&f.nx, &f.ny, &f.nz),
     );
+    let eye = Perspective::new(Vec3::new(0.0, 0.0, 5.0));
+    M::<P>::shade_point_gbuffer(
+        &s.m,
+        lights,
+        eye,
+        &g,
+        Channels::new(&mut f.r, &mut f.g, &mut f.b),
+    );
+    black_box(&mut f.r);
+}
+
+/// The same with a diffuse colour per pixel (`GBuffer::with_diffuse`).
+#[inline(never)]
+pub fn gbuffer_point_textured<P: Pow>(s: &Scene, f: &mut Frame) {
+    let lights = black_box(&s.bulbs[..1]);
+    let g = GBuffer::new(
+        Components::new(black_box(&f.px), &f.py, &f.pz),
+        Components::new(&f.nx, &f.ny, &f.nz),
+    )
+    .with_diffuse(Colours::new(black_box(&f.tr), &f.tg, &f.tb));
     let eye = Perspective::new(Vec3::new(0.0, 0.0, 5.0));
     M::<P>::shade_point_gbuffer(
         &s.m,
