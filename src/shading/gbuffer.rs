@@ -147,6 +147,10 @@ pub trait ColourChannel<T: Float>: Copy + sealed::Sealed {
     fn load(&self, start: usize, count: usize) -> Self::Chunk;
     /// Pixel `i` of a loaded chunk, or `uniform` where the channel is not given.
     fn at(chunk: &Self::Chunk, i: usize, uniform: Reflectance<T>) -> Reflectance<T>;
+    /// The first `len` pixels (`len` at most [`ColourChannel::len`]): the passes cut every
+    /// slice to the pixels they shade, so a chunk's bounds are checked once for all of them.
+    #[doc(hidden)]
+    fn first(&self, len: usize) -> Self;
     /// Whether no pixel is given ([`Uniform`]: never).
     #[inline]
     fn is_empty(&self) -> bool {
@@ -166,6 +170,10 @@ impl<T: Float> ColourChannel<T> for Uniform {
     #[inline(always)]
     fn at(_: &(), _: usize, uniform: Reflectance<T>) -> Reflectance<T> {
         uniform
+    }
+    #[inline(always)]
+    fn first(&self, _: usize) -> Self {
+        *self
     }
 }
 
@@ -188,6 +196,10 @@ impl<T: Float> ColourChannel<T> for Colours<'_, T> {
     fn at(chunk: &Lanes<T>, i: usize, _: Reflectance<T>) -> Reflectance<T> {
         Reflectance::saturating(Rgb::new(chunk[0][i], chunk[1][i], chunk[2][i]))
     }
+    #[inline(always)]
+    fn first(&self, len: usize) -> Self {
+        Colours::new(&self.r[..len], &self.g[..len], &self.b[..len])
+    }
 }
 
 /// The exponent channel of a [`GBuffer`]: [`Uniform`] or [`Exponents`]. Sealed.
@@ -204,6 +216,10 @@ pub trait ExponentChannel<T: Float>: Copy + sealed::Sealed {
     /// a loaded chunk ([`LobeParams::with_exponent`]), or `uniform` itself where the channel is
     /// not given.
     fn at<L: LobeParams<T>>(chunk: &Self::Chunk, i: usize, uniform: L) -> L;
+    /// The first `len` pixels (`len` at most [`ExponentChannel::len`]), as
+    /// [`ColourChannel::first`].
+    #[doc(hidden)]
+    fn first(&self, len: usize) -> Self;
     /// Whether no pixel is given ([`Uniform`]: never).
     #[inline]
     fn is_empty(&self) -> bool {
@@ -224,6 +240,10 @@ impl<T: Float> ExponentChannel<T> for Uniform {
     fn at<L: LobeParams<T>>(_: &(), _: usize, uniform: L) -> L {
         uniform
     }
+    #[inline(always)]
+    fn first(&self, _: usize) -> Self {
+        *self
+    }
 }
 
 impl<T> sealed::Sealed for Exponents<'_, T> {}
@@ -241,6 +261,10 @@ impl<T: Float> ExponentChannel<T> for Exponents<'_, T> {
     #[inline(always)]
     fn at<L: LobeParams<T>>(chunk: &[T; LANES], i: usize, uniform: L) -> L {
         uniform.with_exponent(Exponent::saturating(chunk[i]))
+    }
+    #[inline(always)]
+    fn first(&self, len: usize) -> Self {
+        Exponents::new(&self.alpha[..len])
     }
 }
 
@@ -854,9 +878,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
             m,
             cut: cut::<T, S, Ex>(m),
             view,
-            rd: g.diffuse,
-            rs: g.specular,
-            ex: g.exponent,
+            rd: g.diffuse.first(len),
+            rs: g.specular.first(len),
+            ex: g.exponent.first(len),
             vis: g.visibility,
             model: PhantomData,
         };
@@ -926,9 +950,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
                 m,
                 cut: cut::<T, S, Ex>(m),
                 view,
-                rd: g.diffuse,
-                rs: g.specular,
-                ex: g.exponent,
+                rd: g.diffuse.first(len),
+                rs: g.specular.first(len),
+                ex: g.exponent.first(len),
                 vis: g.visibility,
                 model: PhantomData,
             },
