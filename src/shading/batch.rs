@@ -299,7 +299,10 @@ mod tests {
             count::<BlinnPhong<crate::precision::Fast>>(),
             count::<crate::Phong>(),
         ] {
-            assert!(dark >= 10 && lit >= 10, "{dark} dark, {lit} lit");
+            // Ten chunks of each kind with 4 lanes; as many pixels' worth with wider chunks
+            // (16 lanes with AVX-512: fewer, wider chunks, fewer of them all dark).
+            let least = 40 / crate::shading::lanes::LANES;
+            assert!(dark >= least && lit >= least, "{dark} dark, {lit} lit");
         }
     }
 
