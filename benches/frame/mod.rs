@@ -3,7 +3,7 @@
 //! list of loops, [`loops`]: the memory roof, the glam hand loops and the crate's batches.
 #![allow(dead_code)] // each includer uses part of it
 
-use phong::batch::{Channels, Colours, Components, GBuffer, Perspective};
+use phong::batch::{Channels, ColourChannel, Colours, Components, GBuffer, Perspective};
 use phong::precision::{Fast, Pow};
 use phong::{
     BlinnPhong, Clamped, DirectionalLight, Light, Material, PointLight, Rgb, Shader, Vec3,
@@ -304,14 +304,7 @@ pub fn gbuffer_point_perspective<P: Pow>(s: &Scene, f: &mut Frame) {
         Components::new(black_box(&f.px), &f.py, &f.pz),
         Components::new(&f.nx, &f.ny, &f.nz),
     );
-    let eye = Perspective::new(Vec3::new(0.0, 0.0, 5.0));
-    M::<P>::shade_point_gbuffer(
-        &s.m,
-        lights,
-        eye,
-        &g,
-        Channels::new(&mut f.r, &mut f.g, &mut f.b),
-    );
+    perspective_point_pass::<P, _>(s, lights, &g, Channels::new(&mut f.r, &mut f.g, &mut f.b));
     black_box(&mut f.r);
 }
 
@@ -324,15 +317,20 @@ pub fn gbuffer_point_textured<P: Pow>(s: &Scene, f: &mut Frame) {
         Components::new(&f.nx, &f.ny, &f.nz),
     )
     .with_diffuse(Colours::new(black_box(&f.tr), &f.tg, &f.tb));
-    let eye = Perspective::new(Vec3::new(0.0, 0.0, 5.0));
-    M::<P>::shade_point_gbuffer(
-        &s.m,
-        lights,
-        eye,
-        &g,
-        Channels::new(&mut f.r, &mut f.g, &mut f.b),
-    );
+    perspective_point_pass::<P, _>(s, lights, &g, Channels::new(&mut f.r, &mut f.g, &mut f.b));
     black_box(&mut f.r);
+}
+
+/// The point pass of the G-buffer loops, seen from `(0, 0, 5)`.
+#[inline(always)]
+fn perspective_point_pass<P: Pow, Rd: ColourChannel<f32>>(
+    s: &Scene,
+    lights: &[PointLight<f32>],
+    g: &GBuffer<'_, f32, Rd>,
+    out: Channels<'_, f32>,
+) {
+    let eye = Perspective::new(Vec3::new(0.0, 0.0, 5.0));
+    M::<P>::shade_point_gbuffer(&s.m, lights, eye, g, out);
 }
 
 /// The per-pixel path a ray tracer calls: `Shader::shade_directional` per normal.

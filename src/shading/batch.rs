@@ -315,11 +315,7 @@ mod tests {
         use crate::shading::lanes::{Source, TILE};
         let (_, _, points) = scene::<f32>();
         let ps = positions::<f32>(normals::<f32>().len());
-        let (px, py, pz): (Vec<_>, Vec<_>, Vec<_>) = (
-            ps.iter().map(|u| u.x).collect(),
-            ps.iter().map(|u| u.y).collect(),
-            ps.iter().map(|u| u.z).collect(),
-        );
+        let (px, py, pz) = split(&ps);
         let soa = Components::new(&px, &py, &pz);
         let tile_plain = |pl: &PointLight<f32>, k: usize| {
             let b = soa.bounds(k * TILE, (k + 1) * TILE);
@@ -361,6 +357,15 @@ mod tests {
             .chain(edge::vectors().cycle())
             .take(len)
             .collect()
+    }
+
+    /// The components of `a`, one vector each (struct-of-arrays form).
+    fn split<T: Float>(a: &[Vec3<T>]) -> (Vec<T>, Vec<T>, Vec<T>) {
+        (
+            a.iter().map(|u| u.x).collect(),
+            a.iter().map(|u| u.y).collect(),
+            a.iter().map(|u| u.z).collect(),
+        )
     }
 
     fn same_bits<T: Float>(a: Vec3<T>, b: Vec3<T>) -> bool {
@@ -452,14 +457,6 @@ mod tests {
         let len = ns.len();
         let v = Vec3::new(T::ZERO, T::from_f64(0.6), T::from_f64(0.8));
         let ps = positions::<T>(len);
-        type Xyz<T> = (Vec<T>, Vec<T>, Vec<T>);
-        let split = |a: &[Vec3<T>]| -> Xyz<T> {
-            (
-                a.iter().map(|u| u.x).collect(),
-                a.iter().map(|u| u.y).collect(),
-                a.iter().map(|u| u.z).collect(),
-            )
-        };
         let (nx, ny, nz) = split(&ns);
         let (px, py, pz) = split(&ps);
         for k in [0, 1, 3, many] {
