@@ -112,4 +112,18 @@ impl<P: Pow> Specular for BlinnPhong<P> {
     fn lobe_cosine<T: Float>(inc: &Incidence<T, WithHalfway>, n: Vec3<T>) -> T {
         n.dot(inc.h()).clamp01()
     }
+    /// `c^α` at the tier, as [`BlinnPhong::lobe`] raises it (near-mirror tiers: `lobe_at`).
+    #[inline(always)]
+    fn lobe_at_cosine<T: Float>(
+        inc: &Incidence<T, WithHalfway>,
+        n: Vec3<T>,
+        c: T,
+        alpha: Exponent<T>,
+    ) -> T {
+        if P::NEAR_MIRROR {
+            Self::lobe_at(inc, n, alpha)
+        } else {
+            P::pow(c, alpha)
+        }
+    }
 }

@@ -99,6 +99,20 @@ impl<P: Pow> Specular for Phong<P> {
     fn lobe_cosine<T: Float>(inc: &Incidence<T, WithoutHalfway>, n: Vec3<T>) -> T {
         inc.v().dot(reflect(inc.l(), n)).clamp01()
     }
+    /// `c^α` at the tier, as [`Phong::lobe`] raises it (near-mirror tiers: `lobe_at`).
+    #[inline(always)]
+    fn lobe_at_cosine<T: Float>(
+        inc: &Incidence<T, WithoutHalfway>,
+        n: Vec3<T>,
+        c: T,
+        alpha: Exponent<T>,
+    ) -> T {
+        if P::NEAR_MIRROR {
+            Self::lobe_at(inc, n, alpha)
+        } else {
+            P::pow(c, alpha)
+        }
+    }
     /// `Frame::Mirror { exponent: α }`.
     #[inline]
     fn albedo_frame(alpha: Exponent<f64>) -> Frame {

@@ -292,6 +292,22 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
         let _ = (inc, n);
         T::ONE
     }
+
+    /// [`Specular::lobe_at`] given `c`, the [`Specular::lobe_cosine`] of the same `inc` and
+    /// `n`, bit for bit: a lobe that raises that cosine raises `c` (so a caller that has it
+    /// does not compute it twice), any other computes `lobe_at`, as by default.
+    #[doc(hidden)]
+    #[inline(always)]
+    #[must_use]
+    fn lobe_at_cosine<T: Float>(
+        inc: &Incidence<T, Self::Geometry>,
+        n: Vec3<T>,
+        c: T,
+        params: Self::Params<T>,
+    ) -> T {
+        let _ = c;
+        Self::lobe_at(inc, n, params)
+    }
 }
 
 /// No specular term (a matte scene): no `pow`, no halfway vector.
@@ -310,5 +326,53 @@ impl Specular for NoSpecular {
     #[inline]
     fn normalization<T: Float>(_: Exponent<T>) -> T {
         T::ZERO
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::registry::{for_each_specular, SpecularVisitor};
+    use crate::{edge, Clamped, Shader};
+
+    /// `lobe_at_cosine` given the lobe's own cosine is `lobe_at`, bit for bit, for every lobe
+    /// and tier, `f32` and `f64`: on the edge configurations and every pairing of the edge
+    /// vectors (zero, subnormal, huge, infinite and NaN components) as `l`, `v` and `n`, at the
+    /// edge exponents. The batch kernels rely on it: they compute the cosine once per pixel.
+    #[test]
+    fn lobe_at_cosine_is_lobe_at() {
+        struct Check<T>(core::marker::PhantomData<T>, usize);
+        impl<T: Float> SpecularVisitor for Check<T> {
+            fn visit<S: Specular>(&mut self) {
+                let configs = edge::configs::<T>().map(|c| (c.l, c.v, c.n));
+                let vectors = edge::vectors::<T>().chain(edge::configs::<T>().map(|c| c.l));
+                let pairs = vectors.clone().flat_map(|l| {
+                    let vectors = vectors.clone();
+                    vectors
+                        .clone()
+                        .flat_map(move |v| vectors.clone().map(move |n| (l, v, n)))
+                });
+                for (l, v, n) in configs.chain(pairs) {
+                    let inc = Shader::<Clamped, S>::prepare(l, v);
+                    let c = S::lobe_cosine(&inc, n);
+                    for a in edge::exponents::<T>() {
+                        let p = S::Params::<T>::from_exponent(Exponent::saturating(a));
+                        let (at, at_c) = (S::lobe_at(&inc, n, p), S::lobe_at_cosine(&inc, n, c, p));
+                        assert_eq!(
+                            at.to_bits_u64(),
+                            at_c.to_bits_u64(),
+                            "{} at l = {l:?}, v = {v:?}, n = {n:?}, α = {a:?}",
+                            core::any::type_name::<S>()
+                        );
+                        self.1 += 1;
+                    }
+                }
+            }
+        }
+        let mut c32 = Check::<f32>(core::marker::PhantomData, 0);
+        for_each_specular(&mut c32);
+        let mut c64 = Check::<f64>(core::marker::PhantomData, 0);
+        for_each_specular(&mut c64);
+        assert!(c32.1 > 100_000 && c64.1 == c32.1, "{} {}", c32.1, c64.1);
     }
 }

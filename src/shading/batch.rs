@@ -285,7 +285,7 @@ mod tests {
             for c in ns.chunks_exact(crate::shading::lanes::LANES) {
                 let dark = c
                     .iter()
-                    .all(|&n| !crate::shading::gbuffer::lobe_may_be_lit::<f32, S>(&inc, n, cut));
+                    .all(|&n| !Shader::<Clamped, S>::cosines(&inc, n).may_be_lit(cut));
                 if dark {
                     kinds.0 += 1;
                 } else {

@@ -16,6 +16,7 @@ use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
 use crate::scene::light::{plain_box, plain_score, towards};
 use crate::shading::lanes::{self, lane, set_lane, set_vec, Kernel, Lanes, Unread, LANES};
+use crate::shading::model::Cosines;
 use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Exponent, Material, PointLight, Reflectance, Rgb, Shader, Vec3};
 use core::marker::PhantomData;
@@ -538,16 +539,23 @@ fn cut<T: Float, S: Specular, Ex: ExponentChannel<T>>(m: &Material<T, S::Params<
     }
 }
 
-/// Whether a pixel's lobe may be other than `+0`: the light above the surface (`n·l > 0`) and
-/// the lobe's cosine at least `cut` ([`Specular::zero_cut`]). `&`, not `&&`: no branch. A
-/// chunk where no pixel may be lit is dark: its colours are the same without the lobe.
+/// A chunk's [`Cosines`] under the incidence `inc(i)` of lane `i`, as two lane arrays (an
+/// array of pairs was not vectorised), read back per lane by the closure returned.
+#[allow(clippy::needless_range_loop)]
 #[inline(always)]
-pub(crate) fn lobe_may_be_lit<T: Float, S: Specular>(
-    inc: &Incidence<T, S::Geometry>,
-    n: Vec3<T>,
-    cut: T,
-) -> bool {
-    (n.dot(inc.l()) > T::ZERO) & (S::lobe_cosine(inc, n) >= cut)
+fn cosine_lanes<T: Float, D: Diffuse, S: Specular>(
+    inc: impl Fn(usize) -> Incidence<T, S::Geometry>,
+    n: &Lanes<T>,
+) -> impl Fn(usize) -> Cosines<T> {
+    let (mut n_dot_l, mut lobe) = ([T::ZERO; LANES], [T::ZERO; LANES]);
+    for i in 0..LANES {
+        let c = Shader::<D, S>::cosines(&inc(i), lane(n, i));
+        (n_dot_l[i], lobe[i]) = (c.n_dot_l, c.lobe);
+    }
+    move |i| Cosines {
+        n_dot_l: n_dot_l[i],
+        lobe: lobe[i],
+    }
 }
 
 /// The directional-light pass.
@@ -613,43 +621,49 @@ where
             self.ex.load(start, count),
         );
         let vis = self.vis.load(k, start, count);
-        let mut out = [[T::ZERO; LANES]; 3];
-        // A dark chunk: in every pixel the light is below the surface or the lobe's cosine
-        // below the cut, so every lobe is `+0`: the same colours without evaluating it.
-        if !V::PER_PIXEL && self.cut > T::ZERO {
-            let mut lit = 0u32;
+        if V::PER_PIXEL {
+            let mut out = [[T::ZERO; LANES]; 3];
+            // `h` per pixel: no test of a dark chunk.
             for i in 0..LANES {
-                lit |= u32::from(lobe_may_be_lit::<T, S>(prep, lane(n, i), self.cut));
+                let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+                let inc = Shader::<D, S>::prepare(d.l(), self.view.v_at(lane(p, i)));
+                let c = if Vis::PRESENT {
+                    Shader::<D, S>::shade_scaled(&m, &d.light, &inc, lane(n, i), vis[i].clamp01())
+                } else {
+                    Shader::<D, S>::shade(&m, &d.light, &inc, lane(n, i))
+                };
+                set_lane(&mut out, i, c);
             }
-            if lit == 0 {
-                for i in 0..LANES {
-                    let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
-                    let c = if Vis::PRESENT {
-                        let w = vis[i].clamp01();
-                        Shader::<D, S>::shade_scaled_with(&m, &d.light, prep, lane(n, i), w, false)
-                    } else {
-                        Shader::<D, S>::shade_with(&m, &d.light, prep, lane(n, i), false)
-                    };
-                    set_lane(&mut out, i, c);
-                }
-                return out;
-            }
+            return out;
         }
+        // Each pixel's cosines once, for the test and the colours (computed apart, their
+        // normals were gathered twice from an array of structs).
+        let cos = cosine_lanes::<T, D, S>(|_| *prep, n);
+        // A dark chunk: in every pixel the light is below the surface or the lobe's cosine
+        // below the cut, so every lobe is `+0`: the same colours without evaluating it. The
+        // lanes' test runs even without a cut (a compare per lane beside the cosines: fewer
+        // instructions than a branch around it, unlike the point pass's).
+        let mut lit = 0u32;
         for i in 0..LANES {
-            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
-            let inc = if V::PER_PIXEL {
-                Shader::<D, S>::prepare(d.l(), self.view.v_at(lane(p, i)))
-            } else {
-                *prep
-            };
-            let c = if Vis::PRESENT {
-                Shader::<D, S>::shade_scaled(&m, &d.light, &inc, lane(n, i), vis[i].clamp01())
-            } else {
-                Shader::<D, S>::shade(&m, &d.light, &inc, lane(n, i))
-            };
-            set_lane(&mut out, i, c);
+            lit |= u32::from(cos(i).may_be_lit(self.cut));
         }
-        out
+        let dark = (self.cut > T::ZERO) & (lit == 0);
+        let colour = |i: usize, lobe: bool| {
+            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+            let n = lane(n, i);
+            if Vis::PRESENT {
+                let w = vis[i].clamp01();
+                Shader::<D, S>::shade_scaled_cosines(&m, &d.light, prep, n, cos(i), w, lobe)
+            } else {
+                Shader::<D, S>::shade_cosines(&m, &d.light, prep, n, cos(i), lobe)
+            }
+        };
+        // One loop per case, so that each is straight-line code in lanes.
+        if dark {
+            lanes::colours(|i| colour(i, false))
+        } else {
+            lanes::colours(|i| colour(i, true))
+        }
     }
 }
 
@@ -740,7 +754,6 @@ where
             pass.ex.load(start, count),
         );
         let vis = pass.vis.load(k, start, count);
-        let mut out = [[T::ZERO; LANES]; 3];
         // Each lane's geometry first, then (as in the directional pass) whether the chunk is
         // dark, then the colours.
         // In lane arrays, one per component (an array of incidences was not vectorised).
@@ -763,12 +776,14 @@ where
         let at = |i: usize| {
             Incidence::<T, S::Geometry>::from_parts(lane(&l, i), lane(&v, i), lane(&h, i))
         };
-        // Whether the chunk is dark, without branches in the lanes (a bool `&=` became an
-        // early exit); not tested at all without a cut, as in the directional pass.
+        // Each pixel's cosines once, for the test and the colours. Whether the chunk is dark,
+        // without branches in the lanes (a bool `&=` became an early exit); not tested at all
+        // without a cut.
+        let cos = cosine_lanes::<T, D, S>(at, n);
         let dark = pass.cut > T::ZERO && {
             let mut lit = 0u32;
             for i in 0..LANES {
-                lit |= u32::from(lobe_may_be_lit::<T, S>(&at(i), lane(n, i), pass.cut));
+                lit |= u32::from(cos(i).may_be_lit(pass.cut));
             }
             lit == 0
         };
@@ -780,38 +795,25 @@ where
                 falloff[i]
             }
         };
+        let colour = |i: usize, dark: bool| {
+            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+            let (inc, w) = (at(i), weight(i));
+            Shader::<D, S>::point_shade_cosines::<T, A>(
+                &m,
+                &pl.light,
+                &inc,
+                lane(n, i),
+                cos(i),
+                w,
+                Vis::PRESENT,
+                dark,
+            )
+        };
         if dark {
-            for i in 0..LANES {
-                let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
-                let (inc, w) = (at(i), weight(i));
-                let c = Shader::<D, S>::point_shade::<T, A>(
-                    &m,
-                    &pl.light,
-                    &inc,
-                    lane(n, i),
-                    w,
-                    Vis::PRESENT,
-                    true,
-                );
-                set_lane(&mut out, i, c);
-            }
+            lanes::colours(|i| colour(i, true))
         } else {
-            for i in 0..LANES {
-                let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
-                let (inc, w) = (at(i), weight(i));
-                let c = Shader::<D, S>::point_shade::<T, A>(
-                    &m,
-                    &pl.light,
-                    &inc,
-                    lane(n, i),
-                    w,
-                    Vis::PRESENT,
-                    false,
-                );
-                set_lane(&mut out, i, c);
-            }
+            lanes::colours(|i| colour(i, false))
         }
-        out
     }
 }
 

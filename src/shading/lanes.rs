@@ -484,6 +484,16 @@ pub(crate) fn set_vec<T: Float>(a: &mut Lanes<T>, i: usize, u: Vec3<T>) {
     a[2][i] = u.z;
 }
 
+/// The lane arrays of colours `c(i)` in lanes `i = 0 … LANES − 1`.
+#[inline(always)]
+pub(crate) fn colours<T: Float>(c: impl Fn(usize) -> Rgb<T>) -> Lanes<T> {
+    let mut a = [[T::ZERO; LANES]; 3];
+    for i in 0..LANES {
+        set_lane(&mut a, i, c(i));
+    }
+    a
+}
+
 /// Writes `c` into lane `i` of three lane arrays.
 #[inline(always)]
 pub(crate) fn set_lane<T: Float>(a: &mut Lanes<T>, i: usize, c: Rgb<T>) {

@@ -38,7 +38,7 @@
 use crate::lobes::specular::{Incidence, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
-use crate::shading::model::saturate;
+use crate::shading::model::{saturate, Cosines};
 use crate::terms::lambert::Diffuse;
 use crate::ErrorValue;
 use crate::{
@@ -70,10 +70,10 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
     ) -> Rgb<T> {
-        let n_dot_l = n.dot(inc.l());
-        let id = D::diffuse(m.diffuse, light.diffuse, n_dot_l);
+        let cos = Self::cosines(inc, n);
+        let id = D::diffuse(m.diffuse, light.diffuse, cos.n_dot_l);
         saturate(if S::PRESENT {
-            id + Self::specular_part(m, light, inc, n, n_dot_l)
+            id + Self::specular_part(m, light, inc, n, cos)
         } else {
             id
         })
@@ -106,13 +106,27 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         w: T,
         lobe: bool,
     ) -> Rgb<T> {
+        Self::shade_scaled_cosines(m, light, inc, n, Self::cosines(inc, n), w, lobe)
+    }
+
+    /// [`Shader::shade_scaled_with`] given `cos`, [`Shader::cosines`] of the same `inc` and
+    /// `n` (as [`Shader::shade_cosines`]).
+    #[inline(always)]
+    pub(crate) fn shade_scaled_cosines<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        light: &Light<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+        cos: Cosines<T>,
+        w: T,
+        lobe: bool,
+    ) -> Rgb<T> {
         let w = if w >= T::ZERO { w } else { T::ZERO };
         let w = if w <= T::MAX { w } else { T::MAX };
-        let n_dot_l = n.dot(inc.l());
         let ia = m.ambient.rgb() * light.ambient.rgb();
-        let id = D::diffuse(m.diffuse, light.diffuse, n_dot_l) * w;
+        let id = D::diffuse(m.diffuse, light.diffuse, cos.n_dot_l) * w;
         saturate(if S::PRESENT && lobe {
-            ia + id + Self::specular_part(m, light, inc, n, n_dot_l) * w
+            ia + id + Self::specular_part(m, light, inc, n, cos) * w
         } else {
             ia + id
         })

@@ -119,11 +119,35 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         n: Vec3<T>,
         lobe: bool,
     ) -> Rgb<T> {
-        let n_dot_l = n.dot(inc.l());
+        Self::shade_cosines(m, light, inc, n, Self::cosines(inc, n), lobe)
+    }
+
+    /// A pixel's [`Cosines`] under incidence `inc`: what the per-light sums read of `n` but
+    /// for a lobe not raised from one cosine (the near-mirror tiers).
+    #[inline(always)]
+    pub(crate) fn cosines<T: Float>(inc: &Incidence<T, S::Geometry>, n: Vec3<T>) -> Cosines<T> {
+        Cosines {
+            n_dot_l: n.dot(inc.l()),
+            lobe: S::lobe_cosine(inc, n),
+        }
+    }
+
+    /// [`Shader::shade_with`] given `cos`, [`Shader::cosines`] of the same `inc` and `n`: the
+    /// batch kernels compute the cosines once per pixel for their test of a dark chunk and
+    /// for the colours.
+    #[inline(always)]
+    pub(crate) fn shade_cosines<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        light: &Light<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+        cos: Cosines<T>,
+        lobe: bool,
+    ) -> Rgb<T> {
         let ia = m.ambient.rgb() * light.ambient.rgb();
-        let id = D::diffuse(m.diffuse, light.diffuse, n_dot_l);
+        let id = D::diffuse(m.diffuse, light.diffuse, cos.n_dot_l);
         let sum = if S::PRESENT && lobe {
-            ia + id + Self::specular_part(m, light, inc, n, n_dot_l)
+            ia + id + Self::specular_part(m, light, inc, n, cos)
         } else {
             ia + id
         };
@@ -131,17 +155,18 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     }
 
     /// `Rs·Ls·lobe`, with no specular where the light is below the surface (`n·l ≤ 0` or NaN,
-    /// a select): the specular part every per-light sum shares. Only for `S::PRESENT`.
+    /// a select): the specular part every per-light sum shares, given the pixel's
+    /// [`Cosines`]. Only for `S::PRESENT`.
     #[inline(always)]
     pub(crate) fn specular_part<T: Float>(
         m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
-        n_dot_l: T,
+        cos: Cosines<T>,
     ) -> Rgb<T> {
-        let lobe = S::lobe_at(inc, n, m.lobe);
-        let lobe = if n_dot_l > T::ZERO { lobe } else { T::ZERO };
+        let lobe = S::lobe_at_cosine(inc, n, cos.lobe, m.lobe);
+        let lobe = if cos.n_dot_l > T::ZERO { lobe } else { T::ZERO };
         m.specular.rgb() * light.specular.rgb() * lobe
     }
 
@@ -303,11 +328,49 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         visible: bool,
         dark: bool,
     ) -> Rgb<T> {
+        let cos = Self::cosines(inc, n);
+        Self::point_shade_cosines::<T, A>(m, light, inc, n, cos, w, visible, dark)
+    }
+
+    /// [`Shader::point_shade`] given `cos`, [`Shader::cosines`] of the same `inc` and `n`.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn point_shade_cosines<T: Float, A: Attenuation<T>>(
+        m: &Material<T, S::Params<T>>,
+        light: &Light<T>,
+        inc: &Incidence<T, S::Geometry>,
+        n: Vec3<T>,
+        cos: Cosines<T>,
+        w: T,
+        visible: bool,
+        dark: bool,
+    ) -> Rgb<T> {
         if visible || A::NEEDS_DISTANCE {
-            Self::shade_scaled_with(m, light, inc, n, w, !dark)
+            Self::shade_scaled_cosines(m, light, inc, n, cos, w, !dark)
         } else {
-            Self::shade_with(m, light, inc, n, !dark)
+            Self::shade_cosines(m, light, inc, n, cos, !dark)
         }
+    }
+}
+
+/// What a pixel's colour under one light reads of its normal `n` (besides the near-mirror
+/// tiers' lobes): `n·l`, and the cosine the lobe raises ([`Specular::lobe_cosine`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Cosines<T> {
+    /// `n·l`.
+    pub(crate) n_dot_l: T,
+    /// [`Specular::lobe_cosine`].
+    pub(crate) lobe: T,
+}
+
+impl<T: Float> Cosines<T> {
+    /// Whether the lobe may be other than `+0`: the light above the surface (`n·l > 0`) and
+    /// the lobe's cosine at least `cut` ([`Specular::zero_cut`]). `&`, not `&&`: no branch. A
+    /// batch chunk where no pixel may be lit is dark: its colours are the same without the
+    /// lobe.
+    #[inline(always)]
+    pub(crate) fn may_be_lit(self, cut: T) -> bool {
+        (self.n_dot_l > T::ZERO) & (self.lobe >= cut)
     }
 }
 
