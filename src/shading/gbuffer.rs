@@ -614,7 +614,8 @@ where
         count: usize,
         n: &Lanes<T>,
         p: &Lanes<T>,
-    ) -> Lanes<T> {
+        emit: impl lanes::Emit<T>,
+    ) {
         let (rd, rs, ex) = (
             self.rd.load(start, count),
             self.rs.load(start, count),
@@ -634,7 +635,8 @@ where
                 };
                 set_lane(&mut out, i, c);
             }
-            return out;
+            emit.emit(&out);
+            return;
         }
         // Each pixel's cosines once, for the test and the colours (computed apart, their
         // normals were gathered twice from an array of structs).
@@ -660,9 +662,9 @@ where
         };
         // One loop per case, so that each is straight-line code in lanes.
         if dark {
-            lanes::colours(|i| colour(i, false))
+            emit.emit(&lanes::colours(|i| colour(i, false)));
         } else {
-            lanes::colours(|i| colour(i, true))
+            emit.emit(&lanes::colours(|i| colour(i, true)));
         }
     }
 }
@@ -746,7 +748,8 @@ where
         count: usize,
         n: &Lanes<T>,
         p: &Lanes<T>,
-    ) -> Lanes<T> {
+        emit: impl lanes::Emit<T>,
+    ) {
         let pass = &self.0;
         let (rd, rs, ex) = (
             pass.rd.load(start, count),
@@ -809,11 +812,12 @@ where
                 dark,
             )
         };
-        if dark {
+        // One emit for both cases (one in each, as in the directional pass, was slower here).
+        emit.emit(&if dark {
             lanes::colours(|i| colour(i, true))
         } else {
             lanes::colours(|i| colour(i, false))
-        }
+        });
     }
 }
 

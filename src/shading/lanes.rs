@@ -356,7 +356,10 @@ pub(crate) trait Kernel<T: Float> {
         false
     }
     /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
-    /// its normals `n` and positions `p`; `TILE_PLAIN` where [`Kernel::tile_plain`] said so.
+    /// its normals `n` and positions `p`, given to `emit` (once); `TILE_PLAIN` where
+    /// [`Kernel::tile_plain`] said so. A kernel with a branch per chunk calls `emit` in each
+    /// branch: colours returned from two branches were merged through the stack, and an
+    /// array-of-structs sink then read them back across two stores.
     #[allow(clippy::too_many_arguments)]
     fn chunk<const TILE_PLAIN: bool>(
         &self,
@@ -367,7 +370,8 @@ pub(crate) trait Kernel<T: Float> {
         count: usize,
         n: &Lanes<T>,
         p: &Lanes<T>,
-    ) -> Lanes<T>;
+        emit: impl Emit<T>,
+    );
 }
 
 /// Runs `kernel` over the first `len` pixels (`len` at most every source's and the sink's
@@ -450,14 +454,40 @@ fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
 ) {
     let mut start = from;
     while start < to {
-        let c = kernel.chunk::<TILE_PLAIN>(light, prep, k, start, count, &n.load(start, count), &{
-            p.load(start, count)
-        });
-        // The first light writes `saturate(0 + I₀)`, the others add: the scalar fold.
-        let acc = if k == 0 {
+        let (n, p) = (&n.load(start, count), &p.load(start, count));
+        let emit = Accumulate {
+            out: &mut *out,
+            k,
+            start,
+            count,
+        };
+        kernel.chunk::<TILE_PLAIN>(light, prep, k, start, count, n, p, emit);
+        start += count;
+    }
+}
+
+/// Where a kernel's chunk of colours goes (see [`Kernel::chunk`]).
+pub(crate) trait Emit<T> {
+    /// Takes the chunk's colours.
+    fn emit(self, c: &Lanes<T>);
+}
+
+/// Light `k`'s colours for the chunk at `start` added to `out`: the first light writes
+/// `saturate(0 + I₀)`, the others add, as the scalar fold does.
+struct Accumulate<'o, O> {
+    out: &'o mut O,
+    k: usize,
+    start: usize,
+    count: usize,
+}
+
+impl<T: Float, O: Sink<T>> Emit<T> for Accumulate<'_, O> {
+    #[inline(always)]
+    fn emit(self, c: &Lanes<T>) {
+        let acc = if self.k == 0 {
             [[T::ZERO; LANES]; 3]
         } else {
-            out.load(start, count)
+            self.out.load(self.start, self.count)
         };
         let mut sum = [[T::ZERO; LANES]; 3];
         for ch in 0..3 {
@@ -465,8 +495,7 @@ fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
                 sum[ch][i] = saturate_channel(acc[ch][i] + c[ch][i]);
             }
         }
-        out.store(start, count, &sum);
-        start += count;
+        self.out.store(self.start, self.count, &sum);
     }
 }
 
