@@ -36,9 +36,10 @@ def runs(path):
         cells = [c.strip() for c in line.strip().strip('|').split('|')]
         if len(cells) >= 2:
             try:
-                t.setdefault(cells[0], []).append(float(cells[1]))
+                x = float(cells[1])
             except ValueError:
-                pass
+                continue
+            t.setdefault(cells[0], []).append(x)
     return t
 base, head = runs(sys.argv[1]), runs(sys.argv[2])
 pat = re.compile(sys.argv[3])
