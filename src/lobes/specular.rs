@@ -340,6 +340,7 @@ mod tests {
     /// vectors (zero, subnormal, huge, infinite and NaN components) as `l`, `v` and `n`, at the
     /// edge exponents. The batch kernels rely on it: they compute the cosine once per pixel.
     #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn lobe_at_cosine_is_lobe_at() {
         struct Check<T>(core::marker::PhantomData<T>, usize);
         impl<T: Float> SpecularVisitor for Check<T> {
