@@ -15,7 +15,7 @@ use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
 use crate::scene::light::{plain_box, plain_score, towards};
-use crate::shading::lanes::{self, lane, set_lane, set_vec, Kernel, Lanes, Unread, LANES};
+use crate::shading::lanes::{self, lane, set_vec, Kernel, Lanes, Unread, LANES};
 use crate::shading::model::Cosines;
 use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Exponent, Material, PointLight, Reflectance, Rgb, Shader, Vec3};
@@ -623,19 +623,16 @@ where
         );
         let vis = self.vis.load(k, start, count);
         if V::PER_PIXEL {
-            let mut out = [[T::ZERO; LANES]; 3];
             // `h` per pixel: no test of a dark chunk.
-            for i in 0..LANES {
+            emit.emit(&lanes::colours(|i| {
                 let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
                 let inc = Shader::<D, S>::prepare(d.l(), self.view.v_at(lane(p, i)));
-                let c = if Vis::PRESENT {
+                if Vis::PRESENT {
                     Shader::<D, S>::shade_scaled(&m, &d.light, &inc, lane(n, i), vis[i].clamp01())
                 } else {
                     Shader::<D, S>::shade(&m, &d.light, &inc, lane(n, i))
-                };
-                set_lane(&mut out, i, c);
-            }
-            emit.emit(&out);
+                }
+            }));
             return;
         }
         // Each pixel's cosines once, for the test and the colours (computed apart, their
