@@ -92,25 +92,12 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         n: Vec3<T>,
         w: T,
     ) -> Rgb<T> {
-        Self::shade_scaled_with(m, light, inc, n, w, true)
+        Self::shade_scaled_cosines(m, light, inc, n, Self::cosines(inc, n), w, true)
     }
 
-    /// [`Shader::shade_scaled`], with the lobe only if `lobe`, as
-    /// [`Shader::shade_with`](Shader::shade) (`+0·w = +0` for the limited `w`).
-    #[inline(always)]
-    pub(crate) fn shade_scaled_with<T: Float>(
-        m: &Material<T, S::Params<T>>,
-        light: &Light<T>,
-        inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
-        w: T,
-        lobe: bool,
-    ) -> Rgb<T> {
-        Self::shade_scaled_cosines(m, light, inc, n, Self::cosines(inc, n), w, lobe)
-    }
-
-    /// [`Shader::shade_scaled_with`] given `cos`, [`Shader::cosines`] of the same `inc` and
-    /// `n` (as [`Shader::shade_cosines`]).
+    /// [`Shader::shade_scaled`] given `cos`, [`Shader::cosines`] of the same `inc` and `n`,
+    /// with the lobe only if `lobe`, as [`Shader::shade_cosines`] (`+0·w = +0` for the
+    /// limited `w`).
     #[inline(always)]
     pub(crate) fn shade_scaled_cosines<T: Float>(
         m: &Material<T, S::Params<T>>,

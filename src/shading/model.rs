@@ -103,23 +103,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         inc: &Incidence<T, S::Geometry>,
         n: Vec3<T>,
     ) -> Rgb<T> {
-        Self::shade_with(m, light, inc, n, true)
-    }
-
-    /// [`Shader::shade`], with the lobe only if `lobe` (a constant at every call, so each
-    /// caller's code has one form or the other). Without it: `saturate(Ia + Id)`, bit-equal to
-    /// `shade` wherever the lobe is `+0` or the light below the surface (the specular part is
-    /// then `Rs·Ls·0 = +0`, `Rs·Ls` being finite, and `Ia + Id` is never `−0`): the batch
-    /// kernels' dark chunks.
-    #[inline(always)]
-    pub(crate) fn shade_with<T: Float>(
-        m: &Material<T, S::Params<T>>,
-        light: &Light<T>,
-        inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
-        lobe: bool,
-    ) -> Rgb<T> {
-        Self::shade_cosines(m, light, inc, n, Self::cosines(inc, n), lobe)
+        Self::shade_cosines(m, light, inc, n, Self::cosines(inc, n), true)
     }
 
     /// A pixel's [`Cosines`] under incidence `inc`: what the per-light sums read of `n` but
@@ -132,9 +116,13 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         }
     }
 
-    /// [`Shader::shade_with`] given `cos`, [`Shader::cosines`] of the same `inc` and `n`: the
-    /// batch kernels compute the cosines once per pixel for their test of a dark chunk and
-    /// for the colours.
+    /// [`Shader::shade`] given `cos`, [`Shader::cosines`] of the same `inc` and `n` (the batch
+    /// kernels compute the cosines once per pixel, for their test of a dark chunk and for the
+    /// colours), with the lobe only if `lobe` (a constant at every call, so each caller's code
+    /// has one form or the other). Without it: `saturate(Ia + Id)`, bit-equal to `shade`
+    /// wherever the lobe is `+0` or the light below the surface (the specular part is then
+    /// `Rs·Ls·0 = +0`, `Rs·Ls` being finite, and `Ia + Id` is never `−0`): the batch kernels'
+    /// dark chunks.
     #[inline(always)]
     pub(crate) fn shade_cosines<T: Float>(
         m: &Material<T, S::Params<T>>,
@@ -243,7 +231,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         n: Vec3<T>,
     ) -> Rgb<T> {
         let (inc, w) = Self::point_geometry(pl, v, p);
-        Self::point_shade::<T, A>(m, &pl.light, &inc, n, w, false, false)
+        Self::point_shade::<T, A>(m, &pl.light, &inc, n, w, false)
     }
 
     /// One point light's part of [`Shader::shade_point_visible`] with the (unclamped)
@@ -265,7 +253,6 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
             n,
             Self::point_weight::<T, A>(vis, w),
             true,
-            false,
         )
     }
 
@@ -316,8 +303,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     }
 
     /// A point light's part from its geometry: [`Shader::shade_scaled`] by `w` where the
-    /// light is `visible`-weighted or has a falloff, else [`Shader::shade`]; with `dark` (every
-    /// lobe known to be `+0`) the same without the lobe.
+    /// light is `visible`-weighted or has a falloff, else [`Shader::shade`].
     #[inline(always)]
     pub(crate) fn point_shade<T: Float, A: Attenuation<T>>(
         m: &Material<T, S::Params<T>>,
@@ -326,13 +312,13 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         n: Vec3<T>,
         w: T,
         visible: bool,
-        dark: bool,
     ) -> Rgb<T> {
         let cos = Self::cosines(inc, n);
-        Self::point_shade_cosines::<T, A>(m, light, inc, n, cos, w, visible, dark)
+        Self::point_shade_cosines::<T, A>(m, light, inc, n, cos, w, visible, false)
     }
 
-    /// [`Shader::point_shade`] given `cos`, [`Shader::cosines`] of the same `inc` and `n`.
+    /// [`Shader::point_shade`] given `cos`, [`Shader::cosines`] of the same `inc` and `n`;
+    /// with `dark` (every lobe known to be `+0`) the same without the lobe.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn point_shade_cosines<T: Float, A: Attenuation<T>>(
