@@ -357,9 +357,10 @@ pub(crate) trait Kernel<T: Float> {
     }
     /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
     /// its normals `n` and positions `p`, given to `emit` (once); `TILE_PLAIN` where
-    /// [`Kernel::tile_plain`] said so. A kernel with a branch per chunk calls `emit` in each
-    /// branch: colours returned from two branches were merged through the stack, and an
-    /// array-of-structs sink then read them back across two stores.
+    /// [`Kernel::tile_plain`] said so. The directional pass calls `emit` in each of its two
+    /// branches (colours returned from both were merged through the stack, and an
+    /// array-of-structs sink then read them back across two stores); the point pass once,
+    /// after its branches (in each, its loop was slower).
     #[allow(clippy::too_many_arguments)]
     fn chunk<const TILE_PLAIN: bool>(
         &self,
