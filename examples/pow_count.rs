@@ -15,7 +15,10 @@
 //! The frame loops of `benches/frame/mod.rs` (`loops()`: the roof, the glam loops, the crate's
 //! batches) are workloads too: `pow_count <loop>` shades the 1024² frame once with it, and
 //! `pow_count frame-none` only builds that frame. `bash tools/instr_per_pixel.sh` runs every
-//! one of them under callgrind and prints instructions per pixel.
+//! one of them under callgrind and prints instructions per pixel. With `REPS=n` in the
+//! environment a frame loop shades the frame `n` times, for a sampling profiler where
+//! callgrind cannot run (AVX-512): `REPS=300 perf record target/native/release/examples/pow_count
+//! aos-dir-fast`, then `perf annotate`.
 
 #[path = "../benches/tier_kernels/mod.rs"]
 mod common;
@@ -40,7 +43,13 @@ fn main() {
         let s = frame::scene();
         let mut f = frame::frame(1024, 1024);
         if let Some((_, run)) = frame::loops().into_iter().find(|(name, _)| *name == w) {
-            run(&s, &mut f);
+            let reps: usize = std::env::var("REPS")
+                .ok()
+                .and_then(|r| r.parse().ok())
+                .unwrap_or(1);
+            for _ in 0..reps {
+                run(&s, &mut f);
+            }
         }
         black_box((&f.r, &f.out, &f.gout));
         println!("{w}: {} pixels", f.len());

@@ -10,7 +10,9 @@
 //! lights are the outer loop: what depends only on a light (a directional light's halfway
 //! vector for a fixed viewer) is prepared once per light and tile, the first light writes the
 //! output and the others add to it while the tile is in L1, so the buffers are read and
-//! written once whatever the number of lights. On the default x86-64 target (SSE2) both
+//! written once whatever the number of lights. Arrays of structs are gathered chunk by chunk
+//! with 4 lanes and split into component arrays a tile at a time with wider vectors (the
+//! same bits). On the default x86-64 target (SSE2) both
 //! directional and point-light loops compile to packed arithmetic, the fast and faithful
 //! tiers' `pow` included; the exact tier's `pow` is a scalar `libm` call, so loops with a
 //! specular term at that tier stay scalar in it. The G-buffer pass
@@ -137,9 +139,16 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         out: &mut [Rgb<T>],
     ) -> usize {
         let len = normals.len().min(out.len());
-        let mut out = &mut out[..len];
+        let mut out = lanes::AosOut(&mut out[..len]);
         let kernel = gbuffer::directional::<T, D, S, _>(m, v, Lit);
-        lanes::run(&kernel, lights, &normals, &Unread, &mut out, len);
+        lanes::run(
+            &kernel,
+            lights,
+            &lanes::Aos(normals),
+            &Unread,
+            &mut out,
+            len,
+        );
         len
     }
 
@@ -207,9 +216,16 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         out: &mut [Rgb<T>],
     ) -> usize {
         let len = positions.len().min(normals.len()).min(out.len());
-        let mut out = &mut out[..len];
+        let mut out = lanes::AosOut(&mut out[..len]);
         let kernel = gbuffer::point::<T, A, D, S, _>(m, v, Lit);
-        lanes::run(&kernel, lights, &normals, &positions, &mut out, len);
+        lanes::run(
+            &kernel,
+            lights,
+            &lanes::Aos(normals),
+            &lanes::Aos(positions),
+            &mut out,
+            len,
+        );
         len
     }
 
@@ -478,6 +494,28 @@ mod tests {
                 assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
                 invariants::energy_is_valid(want).unwrap();
             }
+            // Both array-of-structs forms, whichever this target's entry points use.
+            let kernel = gbuffer::directional::<T, D, S, _>(&m, v, Lit);
+            let (mut split_out, mut gathered) = (aos.clone(), aos.clone());
+            split_out.fill(Rgb::splat(T::NAN));
+            gathered.fill(Rgb::splat(T::NAN));
+            let lights = &dirs[..k.min(3)];
+            let out = &mut lanes::SplitOut(&mut split_out);
+            lanes::run(&kernel, lights, &lanes::Split(&ns), &Unread, out, len);
+            let out = &mut lanes::InterleavedOut(&mut gathered);
+            lanes::run(&kernel, lights, &lanes::Interleaved(&ns), &Unread, out, len);
+            for i in 0..len {
+                assert_eq!(
+                    bits(split_out[i]),
+                    bits(aos[i]),
+                    "split directional, {k}, {i}"
+                );
+                assert_eq!(
+                    bits(gathered[i]),
+                    bits(aos[i]),
+                    "gathered directional, {k}, {i}"
+                );
+            }
             let n = Shader::<D, S>::shade_point_slice(&m, &points[..k], v, &ps, &ns, &mut aos);
             let n2 = Shader::<D, S>::shade_point_soa(
                 &m,
@@ -493,6 +531,20 @@ mod tests {
                 assert_eq!(bits(aos[i]), bits(want), "AoS point, {k} lights, {i}");
                 assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
                 invariants::energy_is_valid(want).unwrap();
+            }
+            let kernel = gbuffer::point::<T, _, D, S, _>(&m, v, Lit);
+            let (mut split_out, mut gathered) = (aos.clone(), aos.clone());
+            split_out.fill(Rgb::splat(T::NAN));
+            gathered.fill(Rgb::splat(T::NAN));
+            let (sn, sp) = (lanes::Split(&ns), lanes::Split(&ps));
+            let out = &mut lanes::SplitOut(&mut split_out);
+            lanes::run(&kernel, &points[..k], &sn, &sp, out, len);
+            let (gn, gp) = (lanes::Interleaved(&ns), lanes::Interleaved(&ps));
+            let out = &mut lanes::InterleavedOut(&mut gathered);
+            lanes::run(&kernel, &points[..k], &gn, &gp, out, len);
+            for i in 0..len {
+                assert_eq!(bits(split_out[i]), bits(aos[i]), "split point, {k}, {i}");
+                assert_eq!(bits(gathered[i]), bits(aos[i]), "gathered point, {k}, {i}");
             }
         }
     }

@@ -42,9 +42,16 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
             k: lights.len(),
         };
         let len = normals.len().min(out.len()).min(vis.len(lights.len()));
-        let mut out = &mut out[..len];
+        let mut out = lanes::AosOut(&mut out[..len]);
         let kernel = gbuffer::directional::<T, D, S, _>(m, v, vis);
-        lanes::run(&kernel, lights, &normals, &Unread, &mut out, len);
+        lanes::run(
+            &kernel,
+            lights,
+            &lanes::Aos(normals),
+            &Unread,
+            &mut out,
+            len,
+        );
         len
     }
 
@@ -69,9 +76,16 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         };
         let len = positions.len().min(normals.len()).min(out.len());
         let len = len.min(vis.len(lights.len()));
-        let mut out = &mut out[..len];
+        let mut out = lanes::AosOut(&mut out[..len]);
         let kernel = gbuffer::point::<T, A, D, S, _>(m, v, vis);
-        lanes::run(&kernel, lights, &normals, &positions, &mut out, len);
+        lanes::run(
+            &kernel,
+            lights,
+            &lanes::Aos(normals),
+            &lanes::Aos(positions),
+            &mut out,
+            len,
+        );
         len
     }
 }

@@ -875,7 +875,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         let mut out = out;
         let len = g
             .geometry_len()
-            .min(lanes::Sink::len(&out))
+            .min(out.len())
             .min(g.visibility.len(lights.len()));
         let kernel = Directional::<T, D, S, V, Rd, Rs, Ex, Vis> {
             m,
@@ -946,7 +946,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         let mut out = out;
         let len = g
             .geometry_len()
-            .min(lanes::Sink::len(&out))
+            .min(out.len())
             .min(g.visibility.len(lights.len()));
         let kernel = (
             Point::<T, D, S, V, Rd, Rs, Ex, Vis> {

@@ -24,6 +24,14 @@
 //! instructions per chunk. Not tested: the near-mirror tiers and a per-pixel exponent (no cut),
 //! and the directional pass with a perspective viewer (its `h` per pixel).
 //!
+//! An array of structs (`&[Vec3<T>]` in, `&mut [Rgb<T>]` out) is read one of two ways, chosen
+//! by the target: with 4 lanes each chunk gathers its lanes from the interleaved components
+//! ([`Interleaved`], [`InterleavedOut`]), where the shuffles fold into the arithmetic; with 8
+//! or 16 they cost more than the arithmetic, so each tile of [`SPLIT_TILE`] pixels is split
+//! into component arrays on the stack first and its colours interleaved back after its last
+//! light ([`Split`], [`SplitOut`]), each in one loop the compiler vectorises. Both read and
+//! write the same lanes, so the results are the same bits; the tests run both on every target.
+//!
 //! A point light's chunk is *plain* when every offset from its positions to the light is
 //! (no scaling or overflow handling needed, the same bits without them:
 //! [`plain_score`](crate::scene::light::plain_score)). Where a pass asks for it
@@ -53,6 +61,12 @@ pub(crate) const LANES: usize = 8;
 pub(crate) const LANES: usize = 4;
 /// Pixels per tile (the lights loop inside it); a multiple of every `LANES`.
 pub(crate) const TILE: usize = 256;
+/// Pixels per tile where an array of structs is split into component arrays ([`Split`],
+/// [`SplitOut`]): a tile's split, its lights and its interleaving run one after another, and
+/// shorter phases overlap more in the processor (natively, AVX-512: 4.05 ns per pixel for a
+/// sun with tiles of 256, 3.3 with 128, 3.45 with 64; doc/performance.md).
+#[cfg_attr(not(any(test, target_feature = "avx")), allow(dead_code))]
+pub(crate) const SPLIT_TILE: usize = 128;
 
 /// The number of lights from which a pass that asks for its tiles' [`Bounds`] gets them: the
 /// fold is a pass over the tile's positions of its own, which costs more time than one light's
@@ -146,19 +160,36 @@ fn slice_bounds<T: Float>(s: &[T]) -> (T, T, bool) {
     (l, h, t.is_finite())
 }
 
-/// Where a chunk's vectors come from.
+/// Where a chunk's vectors come from: a tile's view of an [`Input`].
 pub(crate) trait Source<T: Float> {
     /// Elements `start..start + count` as lane arrays, zero-padded.
     fn load(&self, start: usize, count: usize) -> Lanes<T>;
     /// The [`Bounds`] of elements `from..to` (`from < to`, `to − from` a multiple of
     /// [`LANES`]).
     fn bounds(&self, from: usize, to: usize) -> Bounds<T>;
+}
+
+/// An entry point's vectors: what each tile's chunks read from them.
+pub(crate) trait Input<T: Float> {
+    /// The most pixels a tile may have.
+    const TILE: usize = TILE;
+    /// Room for a tile, made once per call and reused by every tile.
+    type Buf;
+    /// What a tile's chunks load from.
+    type Tile<'b>: Source<T>
+    where
+        Self: 'b;
     /// The first `len` elements (`len` at most the length): every slice then has the same
     /// length, so the compiler checks a chunk's bounds once for all of them.
     fn first(&self, len: usize) -> Self;
+    /// An empty [`Input::Buf`].
+    fn buf() -> Self::Buf;
+    /// The tile of elements `from..to` (`to − from` at most [`Input::TILE`]), read with the
+    /// same indices as the whole.
+    fn tile<'b>(&'b self, from: usize, to: usize, buf: &'b mut Self::Buf) -> Self::Tile<'b>;
 }
 
-/// Struct of arrays.
+/// Struct of arrays: its tiles read the slices themselves.
 impl<T: Float> Source<T> for crate::batch::Components<'_, T> {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
@@ -182,19 +213,39 @@ impl<T: Float> Source<T> for crate::batch::Components<'_, T> {
             finite: x.2 & y.2 & z.2,
         }
     }
+}
+
+impl<'a, T: Float> Input<T> for crate::batch::Components<'a, T> {
+    type Buf = ();
+    type Tile<'b>
+        = Self
+    where
+        Self: 'b;
     #[inline(always)]
     fn first(&self, len: usize) -> Self {
         Self::new(&self.x[..len], &self.y[..len], &self.z[..len])
     }
+    #[inline(always)]
+    fn buf() {}
+    #[inline(always)]
+    fn tile(&self, _: usize, _: usize, (): &mut ()) -> Self {
+        *self
+    }
 }
 
-/// Array of structs.
-impl<T: Float> Source<T> for &[Vec3<T>] {
+/// An array of structs whose chunks gather their lanes from the interleaved components: the
+/// form for narrow vectors (SSE2), where the gathers fold into the arithmetic (a [`Split`]
+/// tile there cost more instructions and more time).
+#[derive(Clone, Copy)]
+#[cfg_attr(not(any(test, not(target_feature = "avx"))), allow(dead_code))]
+pub(crate) struct Interleaved<'a, T>(pub(crate) &'a [Vec3<T>]);
+
+impl<T: Float> Source<T> for Interleaved<'_, T> {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
         let mut a = [[T::ZERO; LANES]; 3];
         if count == LANES {
-            if let Some(c) = self.get(start..start + LANES) {
+            if let Some(c) = self.0.get(start..start + LANES) {
                 for i in 0..LANES {
                     a[0][i] = c[i].x;
                     a[1][i] = c[i].y;
@@ -202,7 +253,7 @@ impl<T: Float> Source<T> for &[Vec3<T>] {
                 }
             }
         } else {
-            for (i, u) in self.iter().skip(start).take(count).enumerate() {
+            for (i, u) in self.0.iter().skip(start).take(count).enumerate() {
                 a[0][i] = u.x;
                 a[1][i] = u.y;
                 a[2][i] = u.z;
@@ -217,11 +268,106 @@ impl<T: Float> Source<T> for &[Vec3<T>] {
     fn bounds(&self, _: usize, _: usize) -> Bounds<T> {
         Bounds::UNKNOWN
     }
+}
+
+impl<T: Float> Input<T> for Interleaved<'_, T> {
+    type Buf = ();
+    type Tile<'b>
+        = Self
+    where
+        Self: 'b;
     #[inline(always)]
     fn first(&self, len: usize) -> Self {
-        &self[..len]
+        Self(&self.0[..len])
+    }
+    #[inline(always)]
+    fn buf() {}
+    #[inline(always)]
+    fn tile(&self, _: usize, _: usize, (): &mut ()) -> Self {
+        *self
     }
 }
+
+/// An array of structs split a tile at a time into one array per component, in one loop over
+/// the tile that the compiler vectorises as wide loads and shuffles; its chunks then load as
+/// from a struct of arrays. The form for wide vectors (AVX and up), where gathering each
+/// chunk's lanes from the interleaved components costs more (doc/performance.md).
+#[derive(Clone, Copy)]
+#[cfg_attr(not(any(test, target_feature = "avx")), allow(dead_code))]
+pub(crate) struct Split<'a, T>(pub(crate) &'a [Vec3<T>]);
+
+/// A [`Split`] tile: `c[j][i]` is component `j` of element `from + i`.
+#[cfg_attr(not(any(test, target_feature = "avx")), allow(dead_code))]
+pub(crate) struct SplitTile<'b, T> {
+    from: usize,
+    c: &'b [[T; SPLIT_TILE]; 3],
+}
+
+impl<T: Float> Source<T> for SplitTile<'_, T> {
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> Lanes<T> {
+        let i = start - self.from;
+        [
+            load(&self.c[0], i, count),
+            load(&self.c[1], i, count),
+            load(&self.c[2], i, count),
+        ]
+    }
+    #[inline(always)]
+    fn bounds(&self, from: usize, to: usize) -> Bounds<T> {
+        let (a, b) = (from - self.from, to - self.from);
+        let (x, y, z) = (
+            slice_bounds(&self.c[0][a..b]),
+            slice_bounds(&self.c[1][a..b]),
+            slice_bounds(&self.c[2][a..b]),
+        );
+        Bounds {
+            lo: Vec3::new(x.0, y.0, z.0),
+            hi: Vec3::new(x.1, y.1, z.1),
+            finite: x.2 & y.2 & z.2,
+        }
+    }
+}
+
+impl<T: Float> Input<T> for Split<'_, T> {
+    const TILE: usize = SPLIT_TILE;
+    type Buf = [[T; SPLIT_TILE]; 3];
+    type Tile<'b>
+        = SplitTile<'b, T>
+    where
+        Self: 'b;
+    #[inline(always)]
+    fn first(&self, len: usize) -> Self {
+        Self(&self.0[..len])
+    }
+    #[inline(always)]
+    fn buf() -> Self::Buf {
+        [[T::ZERO; SPLIT_TILE]; 3]
+    }
+    #[inline(always)]
+    fn tile<'b>(&'b self, from: usize, to: usize, buf: &'b mut Self::Buf) -> SplitTile<'b, T> {
+        let [x, y, z] = &mut *buf;
+        let src = self.0.get(from..to).unwrap_or(&[]);
+        for (((u, x), y), z) in src
+            .iter()
+            .zip(x.iter_mut())
+            .zip(y.iter_mut())
+            .zip(z.iter_mut())
+        {
+            (*x, *y, *z) = (u.x, u.y, u.z);
+        }
+        SplitTile { from, c: buf }
+    }
+}
+
+/// The array-of-structs input and output of the target (see above).
+#[cfg(not(target_feature = "avx"))]
+pub(crate) use self::{Interleaved as Aos, InterleavedOut as AosOut};
+/// The array-of-structs input and output of the target: [`Split`] and [`SplitOut`] where
+/// vectors are wide, else [`Interleaved`] and [`InterleavedOut`] (both pairs are tested on
+/// every target).
+#[cfg(target_feature = "avx")]
+pub(crate) use self::{Split as Aos, SplitOut as AosOut};
 
 /// A source that is not read (directional lights with a fixed viewer need no positions).
 #[derive(Clone, Copy)]
@@ -237,33 +383,62 @@ impl<T: Float> Source<T> for Unread {
     fn bounds(&self, _: usize, _: usize) -> Bounds<T> {
         Bounds::UNKNOWN
     }
+}
+
+impl<T: Float> Input<T> for Unread {
+    type Buf = ();
+    type Tile<'b> = Unread;
     #[inline(always)]
     fn first(&self, _: usize) -> Self {
         Unread
     }
+    #[inline(always)]
+    fn buf() {}
+    #[inline(always)]
+    fn tile(&self, _: usize, _: usize, (): &mut ()) -> Self {
+        Unread
+    }
 }
 
-/// Where a chunk's colours go.
+/// Where a chunk's colours go: a tile's view of an [`Output`].
 pub(crate) trait Sink<T: Float> {
-    /// The number of elements.
-    fn len(&self) -> usize;
     /// Elements `start..start + count` as lane arrays (to add to), zero-padded.
     fn load(&self, start: usize, count: usize) -> Lanes<T>;
     /// Writes the first `count` lanes to `start..start + count`.
     fn store(&mut self, start: usize, count: usize, c: &Lanes<T>);
-    /// The sink itself, shortened.
-    type First<'b>: Sink<T>
+    /// Hands the tile's colours on, once its lights are done.
+    #[inline(always)]
+    fn finish(self)
+    where
+        Self: Sized,
+    {
+    }
+}
+
+/// An entry point's colours: what each tile's chunks write to.
+pub(crate) trait Output<T: Float> {
+    /// The most pixels a tile may have.
+    const TILE: usize = TILE;
+    /// The output itself, shortened.
+    type First<'b>: Output<T>
     where
         Self: 'b;
-    /// The first `len` elements (as [`Source::first`]).
+    /// The first `len` elements (as [`Input::first`]).
     fn first(&mut self, len: usize) -> Self::First<'_>;
+    /// Room for a tile, made once per call and reused by every tile.
+    type Buf;
+    /// What a tile's chunks write to.
+    type Tile<'b>: Sink<T>
+    where
+        Self: 'b;
+    /// An empty [`Output::Buf`].
+    fn buf() -> Self::Buf;
+    /// The tile of elements `from..to` (`to − from` at most [`Output::TILE`]), written with
+    /// the same indices as the whole; its [`Sink::finish`] puts the colours in place.
+    fn tile<'b>(&'b mut self, from: usize, to: usize, buf: &'b mut Self::Buf) -> Self::Tile<'b>;
 }
 
 impl<T: Float> Sink<T> for crate::batch::Channels<'_, T> {
-    #[inline(always)]
-    fn len(&self) -> usize {
-        crate::batch::Channels::len(self)
-    }
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
         [
@@ -278,6 +453,10 @@ impl<T: Float> Sink<T> for crate::batch::Channels<'_, T> {
         store(self.g, start, count, &c[1]);
         store(self.b, start, count, &c[2]);
     }
+}
+
+/// Struct of arrays: its tiles write the slices themselves.
+impl<T: Float> Output<T> for crate::batch::Channels<'_, T> {
     type First<'b>
         = crate::batch::Channels<'b, T>
     where
@@ -286,18 +465,30 @@ impl<T: Float> Sink<T> for crate::batch::Channels<'_, T> {
     fn first(&mut self, len: usize) -> Self::First<'_> {
         crate::batch::Channels::new(&mut self.r[..len], &mut self.g[..len], &mut self.b[..len])
     }
+    type Buf = ();
+    type Tile<'b>
+        = crate::batch::Channels<'b, T>
+    where
+        Self: 'b;
+    #[inline(always)]
+    fn buf() {}
+    #[inline(always)]
+    fn tile<'b>(&'b mut self, _: usize, _: usize, (): &'b mut ()) -> Self::Tile<'b> {
+        crate::batch::Channels::new(self.r, self.g, self.b)
+    }
 }
 
-impl<T: Float> Sink<T> for &mut [Rgb<T>] {
-    #[inline(always)]
-    fn len(&self) -> usize {
-        <[Rgb<T>]>::len(self)
-    }
+/// Colours as an array of structs, each chunk's lanes written interleaved (see
+/// [`Interleaved`]).
+#[cfg_attr(not(any(test, not(target_feature = "avx"))), allow(dead_code))]
+pub(crate) struct InterleavedOut<'a, T>(pub(crate) &'a mut [Rgb<T>]);
+
+impl<T: Float> Sink<T> for InterleavedOut<'_, T> {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
         let mut a = [[T::ZERO; LANES]; 3];
         if count == LANES {
-            if let Some(c) = self.get(start..start + LANES) {
+            if let Some(c) = self.0.get(start..start + LANES) {
                 for i in 0..LANES {
                     a[0][i] = c[i].r;
                     a[1][i] = c[i].g;
@@ -305,7 +496,7 @@ impl<T: Float> Sink<T> for &mut [Rgb<T>] {
                 }
             }
         } else {
-            for (i, c) in self.iter().skip(start).take(count).enumerate() {
+            for (i, c) in self.0.iter().skip(start).take(count).enumerate() {
                 a[0][i] = c.r;
                 a[1][i] = c.g;
                 a[2][i] = c.b;
@@ -316,24 +507,106 @@ impl<T: Float> Sink<T> for &mut [Rgb<T>] {
     #[inline(always)]
     fn store(&mut self, start: usize, count: usize, c: &Lanes<T>) {
         if count == LANES {
-            if let Some(o) = self.get_mut(start..start + LANES) {
+            if let Some(o) = self.0.get_mut(start..start + LANES) {
                 for i in 0..LANES {
                     o[i] = Rgb::new(c[0][i], c[1][i], c[2][i]);
                 }
             }
         } else {
-            for (i, o) in self.iter_mut().skip(start).take(count).enumerate() {
+            for (i, o) in self.0.iter_mut().skip(start).take(count).enumerate() {
                 *o = Rgb::new(c[0][i], c[1][i], c[2][i]);
             }
         }
     }
+}
+
+impl<T: Float> Output<T> for InterleavedOut<'_, T> {
     type First<'b>
-        = &'b mut [Rgb<T>]
+        = InterleavedOut<'b, T>
     where
         Self: 'b;
     #[inline(always)]
     fn first(&mut self, len: usize) -> Self::First<'_> {
-        &mut self[..len]
+        InterleavedOut(&mut self.0[..len])
+    }
+    type Buf = ();
+    type Tile<'b>
+        = InterleavedOut<'b, T>
+    where
+        Self: 'b;
+    #[inline(always)]
+    fn buf() {}
+    #[inline(always)]
+    fn tile<'b>(&'b mut self, _: usize, _: usize, (): &'b mut ()) -> Self::Tile<'b> {
+        InterleavedOut(&mut *self.0)
+    }
+}
+
+/// Colours as an array of structs, a tile's summed in one array per channel while its lights
+/// run, then interleaved into place by [`Sink::finish`] in one loop (see [`Split`]).
+#[cfg_attr(not(any(test, target_feature = "avx")), allow(dead_code))]
+pub(crate) struct SplitOut<'a, T>(pub(crate) &'a mut [Rgb<T>]);
+
+/// A [`SplitOut`] tile: channel `j` of element `from + i` in `c[j][i]`, for `out`.
+#[cfg_attr(not(any(test, target_feature = "avx")), allow(dead_code))]
+pub(crate) struct SplitOutTile<'o, T> {
+    from: usize,
+    c: &'o mut [[T; SPLIT_TILE]; 3],
+    out: &'o mut [Rgb<T>],
+}
+
+impl<T: Float> Sink<T> for SplitOutTile<'_, T> {
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> Lanes<T> {
+        let i = start - self.from;
+        [
+            load(&self.c[0], i, count),
+            load(&self.c[1], i, count),
+            load(&self.c[2], i, count),
+        ]
+    }
+    #[inline(always)]
+    fn store(&mut self, start: usize, count: usize, c: &Lanes<T>) {
+        let i = start - self.from;
+        store(&mut self.c[0], i, count, &c[0]);
+        store(&mut self.c[1], i, count, &c[1]);
+        store(&mut self.c[2], i, count, &c[2]);
+    }
+    #[inline(always)]
+    fn finish(self) {
+        let [r, g, b] = &*self.c;
+        for (((o, r), g), b) in self.out.iter_mut().zip(r).zip(g).zip(b) {
+            *o = Rgb::new(*r, *g, *b);
+        }
+    }
+}
+
+impl<T: Float> Output<T> for SplitOut<'_, T> {
+    const TILE: usize = SPLIT_TILE;
+    type First<'b>
+        = SplitOut<'b, T>
+    where
+        Self: 'b;
+    #[inline(always)]
+    fn first(&mut self, len: usize) -> Self::First<'_> {
+        SplitOut(&mut self.0[..len])
+    }
+    type Buf = [[T; SPLIT_TILE]; 3];
+    type Tile<'b>
+        = SplitOutTile<'b, T>
+    where
+        Self: 'b;
+    #[inline(always)]
+    fn buf() -> Self::Buf {
+        [[T::ZERO; SPLIT_TILE]; 3]
+    }
+    #[inline(always)]
+    fn tile<'b>(&'b mut self, from: usize, to: usize, buf: &'b mut Self::Buf) -> Self::Tile<'b> {
+        SplitOutTile {
+            from,
+            c: buf,
+            out: self.0.get_mut(from..to).unwrap_or(&mut []),
+        }
     }
 }
 
@@ -384,28 +657,73 @@ pub(crate) trait Kernel<T: Float> {
 pub(crate) fn run<T: Float, K: Kernel<T>>(
     kernel: &K,
     lights: &[K::Light],
-    n: &impl Source<T>,
-    p: &impl Source<T>,
-    out: &mut impl Sink<T>,
+    n: &impl Input<T>,
+    p: &impl Input<T>,
+    out: &mut impl Output<T>,
     len: usize,
 ) {
-    let (n, p, out) = (&n.first(len), &p.first(len), &mut out.first(len));
+    run_first(
+        kernel,
+        lights,
+        &n.first(len),
+        &p.first(len),
+        &mut out.first(len),
+        len,
+    );
+}
+
+/// [`run`] on inputs and output of length `len`.
+#[inline(always)]
+fn run_first<T: Float, K: Kernel<T>, N: Input<T>, P: Input<T>, O: Output<T>>(
+    kernel: &K,
+    lights: &[K::Light],
+    n: &N,
+    p: &P,
+    out: &mut O,
+    len: usize,
+) {
+    let mut bufs = (N::buf(), P::buf(), O::buf());
+    let step = TILE.min(N::TILE).min(P::TILE).min(O::TILE);
     let full = len - len % LANES;
     let mut tile = 0;
     while tile < full {
-        let end = full.min(tile + TILE);
-        span(kernel, lights, n, p, out, tile, end, LANES);
+        let end = full.min(tile + step);
+        span(kernel, lights, n, p, out, &mut bufs, tile, end, LANES);
         tile = end;
     }
     if full < len {
-        span(kernel, lights, n, p, out, full, len, len - full);
+        span(kernel, lights, n, p, out, &mut bufs, full, len, len - full);
     }
 }
 
-/// The pixels `from..to` in chunks of `count` (`LANES`, or the tail's length once).
+/// The pixels `from..to` (one tile) in chunks of `count` (`LANES`, or the tail's length once).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn span<T: Float, K: Kernel<T>>(
+fn span<T: Float, K: Kernel<T>, N: Input<T>, P: Input<T>, O: Output<T>>(
+    kernel: &K,
+    lights: &[K::Light],
+    n: &N,
+    p: &P,
+    out: &mut O,
+    bufs: &mut (N::Buf, P::Buf, O::Buf),
+    from: usize,
+    to: usize,
+    count: usize,
+) {
+    let (nb, pb, ob) = bufs;
+    let (n, p, mut out) = (
+        &n.tile(from, to, nb),
+        &p.tile(from, to, pb),
+        out.tile(from, to, ob),
+    );
+    lit_span(kernel, lights, n, p, &mut out, from, to, count);
+    out.finish();
+}
+
+/// [`span`] on the tile's views of its inputs and output.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn lit_span<T: Float, K: Kernel<T>>(
     kernel: &K,
     lights: &[K::Light],
     n: &impl Source<T>,
