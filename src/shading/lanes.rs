@@ -360,12 +360,12 @@ impl<T: Float> Input<T> for Split<'_, T> {
     }
 }
 
-/// The array-of-structs input and output of the target (see above).
+/// The array-of-structs input and output of a target with 4 lanes: [`Interleaved`] and
+/// [`InterleavedOut`] (both pairs of forms are tested on every target).
 #[cfg(not(target_feature = "avx"))]
 pub(crate) use self::{Interleaved as Aos, InterleavedOut as AosOut};
-/// The array-of-structs input and output of the target: [`Split`] and [`SplitOut`] where
-/// vectors are wide, else [`Interleaved`] and [`InterleavedOut`] (both pairs are tested on
-/// every target).
+/// The array-of-structs input and output of a target with 8 or 16 lanes: [`Split`] and
+/// [`SplitOut`] (both pairs of forms are tested on every target).
 #[cfg(target_feature = "avx")]
 pub(crate) use self::{Split as Aos, SplitOut as AosOut};
 
