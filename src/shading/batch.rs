@@ -496,26 +496,15 @@ mod tests {
             }
             // Both array-of-structs forms, whichever this target's entry points use.
             let kernel = gbuffer::directional::<T, D, S, _>(&m, v, Lit);
-            let (mut split_out, mut gathered) = (aos.clone(), aos.clone());
-            split_out.fill(Rgb::splat(T::NAN));
-            gathered.fill(Rgb::splat(T::NAN));
             let lights = &dirs[..k.min(3)];
-            let out = &mut lanes::SplitOut(&mut split_out);
-            lanes::run(&kernel, lights, &lanes::Split(&ns), &Unread, out, len);
-            let out = &mut lanes::InterleavedOut(&mut gathered);
-            lanes::run(&kernel, lights, &lanes::Interleaved(&ns), &Unread, out, len);
-            for i in 0..len {
-                assert_eq!(
-                    bits(split_out[i]),
-                    bits(aos[i]),
-                    "split directional, {k}, {i}"
-                );
-                assert_eq!(
-                    bits(gathered[i]),
-                    bits(aos[i]),
-                    "gathered directional, {k}, {i}"
-                );
-            }
+            both_aos_forms(
+                &kernel,
+                lights,
+                &ns,
+                (&Unread, &Unread),
+                &aos,
+                "directional",
+            );
             let n = Shader::<D, S>::shade_point_slice(&m, &points[..k], v, &ps, &ns, &mut aos);
             let n2 = Shader::<D, S>::shade_point_soa(
                 &m,
@@ -533,19 +522,42 @@ mod tests {
                 invariants::energy_is_valid(want).unwrap();
             }
             let kernel = gbuffer::point::<T, _, D, S, _>(&m, v, Lit);
-            let (mut split_out, mut gathered) = (aos.clone(), aos.clone());
-            split_out.fill(Rgb::splat(T::NAN));
-            gathered.fill(Rgb::splat(T::NAN));
-            let (sn, sp) = (lanes::Split(&ns), lanes::Split(&ps));
-            let out = &mut lanes::SplitOut(&mut split_out);
-            lanes::run(&kernel, &points[..k], &sn, &sp, out, len);
-            let (gn, gp) = (lanes::Interleaved(&ns), lanes::Interleaved(&ps));
-            let out = &mut lanes::InterleavedOut(&mut gathered);
-            lanes::run(&kernel, &points[..k], &gn, &gp, out, len);
-            for i in 0..len {
-                assert_eq!(bits(split_out[i]), bits(aos[i]), "split point, {k}, {i}");
-                assert_eq!(bits(gathered[i]), bits(aos[i]), "gathered point, {k}, {i}");
-            }
+            let p = (&lanes::Split(&ps), &lanes::Interleaved(&ps));
+            both_aos_forms(&kernel, &points[..k], &ns, p, &aos, "point");
+        }
+    }
+
+    /// `kernel` run over the normals `ns` (and positions: `p`, split and gathered) in both
+    /// array-of-structs forms, [`lanes::Split`] / [`lanes::SplitOut`] and
+    /// [`lanes::Interleaved`] / [`lanes::InterleavedOut`], each equal to `want` bit for bit.
+    fn both_aos_forms<T: Float, K: lanes::Kernel<T>>(
+        kernel: &K,
+        lights: &[K::Light],
+        ns: &[Vec3<T>],
+        p: (&impl lanes::Input<T>, &impl lanes::Input<T>),
+        want: &[Rgb<T>],
+        what: &str,
+    ) {
+        let len = ns.len();
+        let (mut split, mut gathered) =
+            (vec![Rgb::splat(T::NAN); len], vec![Rgb::splat(T::NAN); len]);
+        let out = &mut lanes::SplitOut(&mut split);
+        lanes::run(kernel, lights, &lanes::Split(ns), p.0, out, len);
+        let out = &mut lanes::InterleavedOut(&mut gathered);
+        lanes::run(kernel, lights, &lanes::Interleaved(ns), p.1, out, len);
+        for i in 0..len {
+            assert_eq!(
+                bits(split[i]),
+                bits(want[i]),
+                "split {what}, {} lights, {i}",
+                lights.len()
+            );
+            assert_eq!(
+                bits(gathered[i]),
+                bits(want[i]),
+                "gathered {what}, {} lights, {i}",
+                lights.len()
+            );
         }
     }
 

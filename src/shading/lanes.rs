@@ -117,6 +117,33 @@ fn store_tail<T: Float>(s: &mut [T], start: usize, count: usize, a: &[T; LANES])
     }
 }
 
+/// Elements `start..start + count` of three slices (the components of vectors, or colour
+/// channels) as lane arrays, each as [`load`].
+#[inline(always)]
+fn load3<T: Float>(x: &[T], y: &[T], z: &[T], start: usize, count: usize) -> Lanes<T> {
+    [
+        load(x, start, count),
+        load(y, start, count),
+        load(z, start, count),
+    ]
+}
+
+/// The first `count` lanes of each of `c`'s arrays into the three slices from `start`, each as
+/// [`store`].
+#[inline(always)]
+fn store3<T: Float>(
+    x: &mut [T],
+    y: &mut [T],
+    z: &mut [T],
+    start: usize,
+    count: usize,
+    c: &Lanes<T>,
+) {
+    store(x, start, count, &c[0]);
+    store(y, start, count, &c[1]);
+    store(z, start, count, &c[2]);
+}
+
 /// What a tile's positions span: per component the least and the greatest, and whether every
 /// component of every position was finite (a NaN is skipped by the comparisons, so `lo` and
 /// `hi` bound the positions only where `finite`).
@@ -128,6 +155,18 @@ pub(crate) struct Bounds<T> {
 }
 
 impl<T: Float> Bounds<T> {
+    /// The bounds of the vectors whose components are `x`, `y`, `z` (of the same length, not
+    /// empty, a multiple of [`LANES`] long), folded component by component.
+    #[inline(always)]
+    fn of(x: &[T], y: &[T], z: &[T]) -> Self {
+        let (x, y, z) = (slice_bounds(x), slice_bounds(y), slice_bounds(z));
+        Bounds {
+            lo: Vec3::new(x.0, y.0, z.0),
+            hi: Vec3::new(x.1, y.1, z.1),
+            finite: x.2 & y.2 & z.2,
+        }
+    }
+
     /// Nothing known (not finite): for positions not read or not folded.
     const UNKNOWN: Self = Bounds {
         lo: Vec3::ZERO,
@@ -193,25 +232,12 @@ pub(crate) trait Input<T: Float> {
 impl<T: Float> Source<T> for crate::batch::Components<'_, T> {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
-        [
-            load(self.x, start, count),
-            load(self.y, start, count),
-            load(self.z, start, count),
-        ]
+        load3(self.x, self.y, self.z, start, count)
     }
     /// Component by component, a chunk at a time.
     #[inline(always)]
     fn bounds(&self, from: usize, to: usize) -> Bounds<T> {
-        let (x, y, z) = (
-            slice_bounds(&self.x[from..to]),
-            slice_bounds(&self.y[from..to]),
-            slice_bounds(&self.z[from..to]),
-        );
-        Bounds {
-            lo: Vec3::new(x.0, y.0, z.0),
-            hi: Vec3::new(x.1, y.1, z.1),
-            finite: x.2 & y.2 & z.2,
-        }
+        Bounds::of(&self.x[from..to], &self.y[from..to], &self.z[from..to])
     }
 }
 
@@ -306,26 +332,13 @@ pub(crate) struct SplitTile<'b, T> {
 impl<T: Float> Source<T> for SplitTile<'_, T> {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
-        let i = start - self.from;
-        [
-            load(&self.c[0], i, count),
-            load(&self.c[1], i, count),
-            load(&self.c[2], i, count),
-        ]
+        let [x, y, z] = self.c;
+        load3(x, y, z, start - self.from, count)
     }
     #[inline(always)]
     fn bounds(&self, from: usize, to: usize) -> Bounds<T> {
-        let (a, b) = (from - self.from, to - self.from);
-        let (x, y, z) = (
-            slice_bounds(&self.c[0][a..b]),
-            slice_bounds(&self.c[1][a..b]),
-            slice_bounds(&self.c[2][a..b]),
-        );
-        Bounds {
-            lo: Vec3::new(x.0, y.0, z.0),
-            hi: Vec3::new(x.1, y.1, z.1),
-            finite: x.2 & y.2 & z.2,
-        }
+        let ([x, y, z], a, b) = (self.c, from - self.from, to - self.from);
+        Bounds::of(&x[a..b], &y[a..b], &z[a..b])
     }
 }
 
@@ -441,17 +454,11 @@ pub(crate) trait Output<T: Float> {
 impl<T: Float> Sink<T> for crate::batch::Channels<'_, T> {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
-        [
-            load(self.r, start, count),
-            load(self.g, start, count),
-            load(self.b, start, count),
-        ]
+        load3(self.r, self.g, self.b, start, count)
     }
     #[inline(always)]
     fn store(&mut self, start: usize, count: usize, c: &Lanes<T>) {
-        store(self.r, start, count, &c[0]);
-        store(self.g, start, count, &c[1]);
-        store(self.b, start, count, &c[2]);
+        store3(self.r, self.g, self.b, start, count, c);
     }
 }
 
@@ -558,19 +565,13 @@ pub(crate) struct SplitOutTile<'o, T> {
 impl<T: Float> Sink<T> for SplitOutTile<'_, T> {
     #[inline(always)]
     fn load(&self, start: usize, count: usize) -> Lanes<T> {
-        let i = start - self.from;
-        [
-            load(&self.c[0], i, count),
-            load(&self.c[1], i, count),
-            load(&self.c[2], i, count),
-        ]
+        let [x, y, z] = &*self.c;
+        load3(x, y, z, start - self.from, count)
     }
     #[inline(always)]
     fn store(&mut self, start: usize, count: usize, c: &Lanes<T>) {
-        let i = start - self.from;
-        store(&mut self.c[0], i, count, &c[0]);
-        store(&mut self.c[1], i, count, &c[1]);
-        store(&mut self.c[2], i, count, &c[2]);
+        let [r, g, b] = &mut *self.c;
+        store3(r, g, b, start - self.from, count, c);
     }
     #[inline(always)]
     fn finish(self) {
