@@ -161,6 +161,13 @@ pub trait Float:
     /// NaN `x` give unspecified values.
     fn mul_rsqrt_fast(self, x: Self) -> Self;
 
+    /// A rough `1/√self` for a positive normal `self`: the bit-trick estimate the root
+    /// normalisations start from (one integer shift and subtraction), within 3.5 % relative
+    /// (measured below 3.45 % by the crate's tests: every `f32` in `[1, 4)`, over which the
+    /// error repeats in every pair of binades, and samples of `f64`). For tests that only need
+    /// a bound; zero, subnormal, negative, infinite or NaN `self` give unspecified values.
+    fn rsqrt_estimate(self) -> Self;
+
     /// Whether the value is neither infinite nor NaN.
     fn is_finite(self) -> bool;
     /// Whether the value is NaN.
@@ -231,7 +238,8 @@ macro_rules! impl_float {
         faithful_pow_one_minus: $faithpom:path,
         pow2_scale: $p2s:path,
         mul_rsqrt: $mulrsqrt:path,
-        mul_rsqrt_fast: $mulrsqrtfast:path $(,)?
+        mul_rsqrt_fast: $mulrsqrtfast:path,
+        rsqrt_estimate: $rsqrtest:path $(,)?
     ) => {
         impl Float for $t {
             const ZERO: Self = 0.0;
@@ -342,6 +350,10 @@ macro_rules! impl_float {
                 $mulrsqrtfast(self, x)
             }
             #[inline]
+            fn rsqrt_estimate(self) -> Self {
+                $rsqrtest(self)
+            }
+            #[inline]
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
@@ -377,6 +389,7 @@ impl_float! {
     pow2_scale: scale::pow2_scale_f32,
     mul_rsqrt: scale::mul_rsqrt_f32,
     mul_rsqrt_fast: scale::mul_rsqrt_fast_f32,
+    rsqrt_estimate: scale::rsqrt_estimate_f32,
 }
 
 impl_float! {
@@ -403,6 +416,7 @@ impl_float! {
     pow2_scale: scale::pow2_scale_f64,
     mul_rsqrt: scale::mul_rsqrt_f64,
     mul_rsqrt_fast: scale::mul_rsqrt_f64,
+    rsqrt_estimate: scale::rsqrt_estimate_f64,
 }
 
 /// The unit tests' sweeps draw from this xorshift64 generator: each call steps the state

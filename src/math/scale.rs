@@ -38,6 +38,25 @@ pub(crate) fn pow2_scale_f64(m: f64) -> (f64, f64) {
     )
 }
 
+/// The relative error bound of [`rsqrt_estimate_f32`] and [`rsqrt_estimate_f64`] against
+/// `1/√x`, as [`Float::rsqrt_estimate`](crate::math::Float::rsqrt_estimate) states it (measured
+/// below 0.0345 by the test).
+#[cfg(test)]
+pub(crate) const RSQRT_ESTIMATE_REL_ERROR: f64 = 0.035;
+
+/// `1/√x` for a positive normal `f32` `x`, within [`RSQRT_ESTIMATE_REL_ERROR`]: the estimate
+/// [`mul_rsqrt_f32`] starts from (magic constant `0x5f3759df`).
+#[inline(always)]
+pub(crate) fn rsqrt_estimate_f32(x: f32) -> f32 {
+    f32::from_bits(0x5f37_59dfu32.wrapping_sub(x.to_bits() >> 1))
+}
+
+/// As [`rsqrt_estimate_f32`], for `f64` (magic constant `0x5fe6eb50c7b537a9`).
+#[inline(always)]
+pub(crate) fn rsqrt_estimate_f64(x: f64) -> f64 {
+    f64::from_bits(0x5fe6_eb50_c7b5_37a9u64.wrapping_sub(x.to_bits() >> 1))
+}
+
 /// `y/√x` for a positive normal `f32` `x`: `1/√x` by a bit-trick estimate (relative error
 /// below `0.035`), two Newton steps in `f32` (`e → 1.5e²`: below `5·10⁻⁶` with the roundings)
 /// and one in `f64` (below `4·10⁻¹¹`), multiplied by `y` in `f64` and rounded once: within
@@ -47,7 +66,7 @@ pub(crate) fn pow2_scale_f64(m: f64) -> (f64, f64) {
 #[inline(always)]
 pub(crate) fn mul_rsqrt_f32(y: f32, x: f32) -> f32 {
     let h = 0.5 * x;
-    let mut r = f32::from_bits(0x5f37_59dfu32.wrapping_sub(x.to_bits() >> 1));
+    let mut r = rsqrt_estimate_f32(x);
     // `h·r` first: `r²` alone would underflow for `x` near `f32::MAX`.
     r = r * (1.5 - h * r * r);
     r = r * (1.5 - h * r * r);
@@ -65,7 +84,7 @@ pub(crate) fn mul_rsqrt_f32(y: f32, x: f32) -> f32 {
 /// instructions of [`mul_rsqrt_f32`] on SSE2 (no conversions to `f64`).
 #[inline(always)]
 pub(crate) fn mul_rsqrt_fast_f32(y: f32, x: f32) -> f32 {
-    let mut r = f32::from_bits(0x5f37_59dfu32.wrapping_sub(x.to_bits() >> 1));
+    let mut r = rsqrt_estimate_f32(x);
     // `x·r·r` halved afterwards (exactly): `x/2` is subnormal in the lowest binade.
     r = r * (1.5 - 0.5 * (x * r * r));
     r = r * (1.5 - 0.5 * (x * r * r));
@@ -88,6 +107,34 @@ pub(crate) fn mul_rsqrt_f64(y: f64, x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// [`rsqrt_estimate_f32`] within [`RSQRT_ESTIMATE_REL_ERROR`] of `1/√x` (from `f64`'s
+    /// correctly rounded root) for every `f32` in `[1, 4)` (the estimate's relative error
+    /// repeats in every pair of binades: halving the exponent field is exact there) and the
+    /// ends of the normal range; [`rsqrt_estimate_f64`] on `2²⁰` samples over every binade.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn rsqrt_estimates_within_their_bound() {
+        let rel = |r: f64, x: f64| (r * libm::sqrt(x) - 1.0).abs();
+        let mut worst = 0.0f64;
+        let (lo, hi) = (1.0f32.to_bits(), 4.0f32.to_bits());
+        for b in lo..hi {
+            let x = f32::from_bits(b);
+            worst = worst.max(rel(f64::from(rsqrt_estimate_f32(x)), f64::from(x)));
+        }
+        for x in [f32::MIN_POSITIVE, f32::MAX, 1e-30, 1e30] {
+            worst = worst.max(rel(f64::from(rsqrt_estimate_f32(x)), f64::from(x)));
+        }
+        let mut next = crate::math::xorshift(0x853c_49e6_748f_ea9b);
+        for _ in 0..1 << 20 {
+            // A random normal f64: exponent field in [1, 2046], random significand.
+            let bits = next();
+            let e = 1 + (bits >> 52) % 2046;
+            let x = f64::from_bits((e << 52) | (bits & ((1 << 52) - 1)));
+            worst = worst.max(rel(rsqrt_estimate_f64(x), x));
+        }
+        assert!(worst < 0.0345 && worst < RSQRT_ESTIMATE_REL_ERROR && worst > 0.03, "{worst}");
+    }
 
     /// Against `1/√x` in `f64` from the correctly rounded square root (within `2⁻⁵²`): within
     /// half an ulp plus the method's margin over every normal binade, 4096 samples per binade.

@@ -348,6 +348,26 @@ pub(crate) fn plain_score<T: Float>(d: Vec3<T>) -> T {
     tiny(ax) + tiny(ay) + tiny(az) + below + above
 }
 
+/// A bound of the sign of `n·l` for the direction `l = towards_plain(d, fast).0` (either
+/// `fast`) of a [`plain_offset`] `d`: negative only where the rounded `n·l` is `≤ 0` or NaN,
+/// so that a clamped diffuse term and every specular part are `+0` (a batch chunk of pixels
+/// that all face away from a light shades without its geometry). NaN where an input is.
+///
+/// Method: `n·d + A·16ε + T::MIN_POSITIVE` with `A = |nₓdₓ| + |n_y d_y| + |n_z d_z|`. Why:
+/// each `lᵢ` is `dᵢ·ρ` (`ρ > 0`) within `4.5u` relative (2.25 ulps; `u = ε/2`), never
+/// subnormal (`|dᵢ| ≥ 2⁻⁶⁰` or 0, `|d| ≤ 2²⁰`); the rounded `n·l` is within `γ₃ ≈
+/// 3u·Σ|nᵢlᵢ|` of its exact sum, plus `3u·T::MIN_POSITIVE` where its products underflow. So a
+/// positive `n·l` gives `n·d + 7.6u·Σ|nᵢdᵢ| + 3u·T::MIN_POSITIVE/ρ > 0`, with `1/ρ = √|d|² ≤
+/// 2²¹`; the bound is larger by more than the roundings of `n·d` and `A` (`3u` of `Σ|nᵢdᵢ|`,
+/// and `3u·T::MIN_POSITIVE` of underflow) and its own, so it is not negative. Selects only:
+/// loops over it vectorise.
+#[inline(always)]
+pub(crate) fn facing_bound<T: Float>(d: Vec3<T>, n: Vec3<T>) -> T {
+    let (a, b, c) = (n.x * d.x, n.y * d.y, n.z * d.z);
+    let margin = (a.abs() + b.abs() + c.abs()) * (T::EPSILON * T::from_f64(16.0)) + T::MIN_POSITIVE;
+    (a + b + c) + margin
+}
+
 /// Whether every offset `d = target − p` with `p` in the box `[lo, hi]` (componentwise;
 /// `lo` and `hi` finite) is a [`plain_offset`]: a sufficient test, once per tile of a batch,
 /// in place of [`plain_score`] per chunk. Each computed `d_c = fl(target_c − p_c)` lies in
@@ -697,5 +717,169 @@ mod tests {
             "{d}"
         );
         assert!((l.length() - 1.0).abs() < 4.0 * f32::EPSILON);
+    }
+
+    /// [`facing_bound`] is never negative where the `n·l` of [`towards_plain`] (either root)
+    /// is positive: random plain offsets against normals of every magnitude (subnormal to
+    /// huge), and normals nearly perpendicular to the offset (`n·l` near 0, either sign); and
+    /// it is negative wherever a normal of ordinary
+    /// length faces away by more than `10⁻³` of it, so the test can fail both ways.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn facing_bound_never_misses_a_facing_pixel() {
+        fn to64<T: Float>(v: Vec3<T>) -> Vec3<f64> {
+            Vec3::new(v.x.to_f64(), v.y.to_f64(), v.z.to_f64())
+        }
+        fn from64<T: Float>(v: Vec3<f64>) -> Vec3<T> {
+            Vec3::new(T::from_f64(v.x), T::from_f64(v.y), T::from_f64(v.z))
+        }
+        fn check<T: Float + core::fmt::Debug>(seed: u64) -> (usize, usize, usize) {
+            let mut next = crate::math::xorshift(seed);
+            let mut unit = move || (next() >> 11) as f64 / 9_007_199_254_740_992.0 * 2.0 - 1.0;
+            let (mut facing, mut away, mut close) = (0, 0, 0);
+            for k in 0..200_000u32 {
+                // A plain offset: each component 0 or of magnitude 2^[-60, 18).
+                let comp = |u: f64, w: f64| {
+                    if w < -0.8 {
+                        0.0
+                    } else {
+                        u.signum() * libm::exp2(-60.0 + 78.0 * (w * 0.5 + 0.5))
+                    }
+                };
+                let d = Vec3::new(
+                    T::from_f64(comp(unit(), unit())),
+                    T::from_f64(comp(unit(), unit())),
+                    T::from_f64(comp(unit(), unit())),
+                );
+                if !plain_offset(d) {
+                    continue;
+                }
+                // A normal: random, or perpendicular to d plus a small part along it.
+                let r = Vec3::new(
+                    T::from_f64(unit()),
+                    T::from_f64(unit()),
+                    T::from_f64(unit()),
+                );
+                let n = if k % 2 == 0 {
+                    r
+                } else {
+                    let (df, rf) = (to64(d), to64(r));
+                    let perp = rf - df * (rf.dot(df) / df.dot(df));
+                    let tilt = unit() * libm::exp2(-20.0 * (unit() * 0.5 + 0.5) - 4.0);
+                    let m = perp + df * (tilt / libm::sqrt(df.dot(df)));
+                    from64(m)
+                };
+                // Scaled by 2^[-140, 100] (f32: subnormal to huge; the products may
+                // underflow or overflow).
+                let scale = T::from_f64(libm::exp2(libm::floor(
+                    -140.0 + 240.0 * (unit() * 0.5 + 0.5),
+                )));
+                let n = if k % 3 == 0 { n } else { n * scale };
+                let bound = facing_bound(d, n);
+                for fast in [false, true] {
+                    let l = towards_plain(d, fast).0;
+                    let nl = n.dot(l);
+                    let unit_n = to64(n);
+                    let len = libm::sqrt(unit_n.dot(unit_n));
+                    if nl > T::ZERO {
+                        facing += 1;
+                        close += usize::from(nl.to_f64() < 1e-5 * len);
+                        assert!(
+                            bound >= T::ZERO || bound.is_nan(),
+                            "{d:?} {n:?} {fast}: n·l = {nl:?}, bound {bound:?}"
+                        );
+                    }
+                    // Unit-ish normals only (the margin's absolute part is below 2⁻¹²⁰ there).
+                    if len > 1e-10 && len < 1e30 && nl.to_f64() / len < -1e-3 {
+                        away += 1;
+                        assert!(
+                            bound < T::ZERO,
+                            "{d:?} {n:?}: n·l = {nl:?}, bound {bound:?}"
+                        );
+                    }
+                }
+            }
+            (facing, away, close)
+        }
+        for counts in [
+            check::<f32>(0x2545_f491_4f6c_dd1d),
+            check::<f64>(0x9e37_79b9_7f4a_7c15),
+        ] {
+            // Facing pixels, pixels facing away, and facing pixels within 10⁻⁵ of the edge.
+            assert!(
+                counts.0 > 100_000 && counts.1 > 50_000 && counts.2 > 1_000,
+                "{counts:?}"
+            );
+        }
+        // A NaN normal may face.
+        let d = Vec3::new(1.0f32, 0.0, 0.0);
+        assert!(facing_bound(d, Vec3::new(f32::NAN, 0.0, 0.0)).is_nan());
+        // A huge normal along a subnormal direction component (the root's absolute error in
+        // the subnormal range, times |n|): covered by the N·MIN_POSITIVE term.
+        let d = Vec3::new(1.0f32, 0.0, 0.0);
+        for e in 0..40 {
+            let n =
+                Vec3::new(-1e-20f32, 0.0, 0.0) + Vec3::new(0.0, 1.0, 0.0) * libm::exp2f(e as f32);
+            let l = towards_plain(d, false).0;
+            if n.dot(l) > 0.0 {
+                assert!(facing_bound(d, n) >= 0.0);
+            }
+        }
+    }
+
+    /// [`facing_bound`] at the edge, where its margin is what decides: integer offsets `d`
+    /// and normals `n = d × w − j·e_z` (`w` integer, so `d × w ⊥ d` exactly and `n·d = −j·d_z`
+    /// exactly, slightly negative: `j·d_z` within the rounding noise of `n·l`), for which the
+    /// rounding of `l` often makes `n·l` positive. Every positive one must have a bound that
+    /// is not negative (with a margin of `ε·A/4` instead of `16ε·A` this fails).
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn facing_bound_holds_at_the_edge() {
+        fn check<T: Float + core::fmt::Debug>(seed: u64, max: f64) -> usize {
+            let mut next = crate::math::xorshift(seed);
+            let mut int = move || {
+                libm::floor(((next() >> 11) as f64 / 9_007_199_254_740_992.0 - 0.5) * 2.0 * max)
+            };
+            let mut positive = 0;
+            for _ in 0..200_000 {
+                let (d, w) = (
+                    // `d_z` small, so that `j·d_z` can be below the noise.
+                    Vec3::new(int(), int(), int().abs() % 4.0 + 1.0),
+                    Vec3::new(int(), int(), int()),
+                );
+                let perp = d.cross(w);
+                // The rounding noise of `n·l` is about `u·Σ|nᵢdᵢ|·ρ`: `j·d_z·ρ` up to about it.
+                let sum = (perp.x * d.x).abs() + (perp.y * d.y).abs() + (perp.z * d.z).abs();
+                let noise = T::EPSILON.to_f64() * 0.5 * sum;
+                let j = libm::floor((int().abs() / max) * noise / d.z) + 1.0;
+                let n = perp - Vec3::new(0.0, 0.0, j);
+                let (d, n): (Vec3<T>, Vec3<T>) = (
+                    Vec3::new(T::from_f64(d.x), T::from_f64(d.y), T::from_f64(d.z)),
+                    Vec3::new(T::from_f64(n.x), T::from_f64(n.y), T::from_f64(n.z)),
+                );
+                if !plain_offset(d) {
+                    continue;
+                }
+                let bound = facing_bound(d, n);
+                for fast in [false, true] {
+                    let nl = n.dot(towards_plain(d, fast).0);
+                    if nl > T::ZERO {
+                        positive += 1;
+                        assert!(
+                            bound >= T::ZERO || bound.is_nan(),
+                            "{d:?} {n:?} {fast}: n·l = {nl:?}, bound {bound:?}"
+                        );
+                    }
+                }
+            }
+            positive
+        }
+        // Integers up to 2¹⁰ in f32 (`d × w` below 2²¹, exact), 2¹⁸ in f64 (below 2³⁷; `d`
+        // plain).
+        let (a, b) = (
+            check::<f32>(0x2545_f491_4f6c_dd1d, 1024.0),
+            check::<f64>(0x9e37_79b9_7f4a_7c15, 262_144.0),
+        );
+        assert!(a > 20_000 && b > 500, "{a} {b}");
     }
 }

@@ -461,6 +461,88 @@ mod tests {
         c.to_array().map(Float::to_bits_u64)
     }
 
+    /// The point-light batch's chunks left out before their halfway vectors (every pixel's
+    /// bound of the lobe's cosine below the cut) or facing away are exactly the dark ones:
+    /// random unit normals about the halfway direction, so that many chunks have their
+    /// largest cosine just above the cut (and many just below), and random normals facing
+    /// away, at exponents from 2 to 10⁴, against the scalar `shade_point` bit for bit; with
+    /// each test made slightly too eager (its cut raised by a tenth, or facing counted from
+    /// `n·l > 0.01`) this fails.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn point_chunks_left_out_are_dark() {
+        use crate::precision::{Faithful, Fast};
+        fn run<S: Specular<Params<f32> = crate::Exponent<f32>>>(alpha: f32, seed: u64) {
+            let m = Material::<f32>::new([0.01; 3], [0.6; 3], [0.5; 3], alpha).unwrap();
+            let light =
+                PointLight::new(Light::<f32>::white(1.0).unwrap(), [0.3, 0.4, 5.0]).unwrap();
+            let v = Vec3::new(0.0f32, 0.0, 1.0);
+            let cut = S::zero_cut::<f32>(m.lobe).to_f64();
+            let mut next = crate::math::xorshift(seed);
+            let mut unit = move || (next() >> 11) as f64 / 9_007_199_254_740_992.0 * 2.0 - 1.0;
+            let unit_of = |u: [f64; 3]| {
+                let r = libm::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+                [u[0] / r, u[1] / r, u[2] / r]
+            };
+            let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+            let len = 4096;
+            let (mut ps, mut ns) = (vec![Vec3::<f32>::ZERO; len], vec![Vec3::<f32>::ZERO; len]);
+            for i in 0..len {
+                let p = [
+                    unit() as f32 * 0.5,
+                    unit() as f32 * 0.5,
+                    unit() as f32 * 0.1,
+                ];
+                let q = light.position().to_array();
+                let l = unit_of([0, 1, 2].map(|k| f64::from(q[k]) - f64::from(p[k])));
+                let h = unit_of([l[0], l[1], l[2] + 1.0]);
+                // A unit normal at cosine `c` from `h` spread about the cut (or, for a quarter
+                // of the pixels, at a small negative cosine from `l`: facing away).
+                let (axis, c) = if i % 4 == 3 {
+                    (l, -0.2 * unit().abs())
+                } else {
+                    (h, (cut * (1.0 + 0.05 * unit())).clamp(-1.0, 1.0))
+                };
+                let w = [unit(), unit(), unit()];
+                let along = dot(w, axis);
+                let perp = unit_of([0, 1, 2].map(|k| w[k] - axis[k] * along));
+                let s = libm::sqrt(1.0 - c * c);
+                let n = [0, 1, 2].map(|k| (axis[k] * c + perp[k] * s) as f32);
+                ps[i] = Vec3::new(p[0], p[1], p[2]);
+                ns[i] = Vec3::new(n[0], n[1], n[2]);
+            }
+            let split =
+                |a: &[Vec3<f32>], k: usize| a.iter().map(|u| u.to_array()[k]).collect::<Vec<_>>();
+            let (px, py, pz) = (split(&ps, 0), split(&ps, 1), split(&ps, 2));
+            let (nx, ny, nz) = (split(&ns, 0), split(&ns, 1), split(&ns, 2));
+            let (mut r, mut g, mut b) = (vec![0.0f32; len], vec![0.0f32; len], vec![0.0f32; len]);
+            Shader::<Clamped, S>::shade_point_soa(
+                &m,
+                &[light],
+                v,
+                Components::new(&px, &py, &pz),
+                Components::new(&nx, &ny, &nz),
+                Channels::new(&mut r, &mut g, &mut b),
+            );
+            for i in 0..len {
+                let want = Shader::<Clamped, S>::shade_point(&m, &[light], v, ps[i], ns[i]);
+                assert_eq!(
+                    bits(Rgb::new(r[i], g[i], b[i])),
+                    bits(want),
+                    "α = {alpha}, pixel {i}"
+                );
+            }
+        }
+        for (k, alpha) in [2.0f32, 10.0, 100.0, 1000.0, 10_000.0]
+            .into_iter()
+            .enumerate()
+        {
+            run::<BlinnPhong<Faithful>>(alpha, 0x9e37_79b9 + k as u64);
+            run::<BlinnPhong<Fast>>(alpha, 0x7f4a_7c15 + k as u64);
+            run::<crate::Phong<Faithful>>(alpha, 0x2545_f491 + k as u64);
+        }
+    }
+
     /// Every batch form equals the scalar `shade_directional` / `shade_point` bit for bit, for
     /// 0, 1 and 3 lights (and [`BOUNDS_FROM`](crate::shading::lanes::BOUNDS_FROM) point lights,
     /// from which the tiles' bounds are folded), and the outputs are valid energies.

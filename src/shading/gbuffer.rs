@@ -11,10 +11,11 @@
 //! scalar sum it stands for.
 
 use crate::batch::{Channels, Components};
+use crate::geometry::halfway::{halfway_cosine_bound, halfway_part, MAY_REACH_MIN_CUT};
 use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
-use crate::scene::light::{plain_box, plain_score, towards};
+use crate::scene::light::{facing_bound, plain_box, plain_score, towards};
 use crate::shading::lanes::{self, lane, set_vec, Kernel, Lanes, Unread, LANES};
 use crate::shading::model::Cosines;
 use crate::terms::lambert::Diffuse;
@@ -680,8 +681,9 @@ pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
 }
 
 /// A chunk's point-light geometry in lane arrays, one per component (an array of incidences
-/// was not vectorised): `l`, `v`, `h` as stored, and the falloff; `plain` as in
-/// [`Shader::point_geometry_with`] (a constant at each call).
+/// was not vectorised): `l`, `v`, `h` as stored (the zero vector unless `halfway`), and the
+/// falloff; `plain` as in [`Shader::point_geometry_with`]. Both flags are constants at each
+/// call. With `halfway`, the parts of [`Shader::point_geometry_with`], bit for bit.
 #[allow(clippy::type_complexity, clippy::needless_range_loop)]
 #[inline(always)]
 fn point_lanes<T: Float, A: Attenuation<T>, D: Diffuse, S: Specular, V: View<T>>(
@@ -689,18 +691,54 @@ fn point_lanes<T: Float, A: Attenuation<T>, D: Diffuse, S: Specular, V: View<T>>
     view: &V,
     p: &Lanes<T>,
     plain: bool,
+    halfway: bool,
 ) -> (Lanes<T>, Lanes<T>, Lanes<T>, [T; LANES]) {
     let zero = [[T::ZERO; LANES]; 3];
     let (mut l, mut v, mut h, mut falloff) = (zero, zero, zero, [T::ZERO; LANES]);
     for i in 0..LANES {
         let p = lane(p, i);
-        let (inc, a) = Shader::<D, S>::point_geometry_with(pl, view.v_at(p), p, plain);
-        set_vec(&mut l, i, inc.l());
-        set_vec(&mut v, i, inc.v());
-        set_vec(&mut h, i, inc.h_stored());
+        let (li, a) = Shader::<D, S>::point_l_with(pl, p, plain);
+        let vi = view.v_at(p);
+        set_vec(&mut l, i, li);
+        set_vec(&mut v, i, vi);
+        if halfway {
+            set_vec(&mut h, i, halfway_lanes_at::<T, S>(li, vi));
+        }
         falloff[i] = a;
     }
     (l, v, h, falloff)
+}
+
+/// [`halfway_lanes_at`] of each lane, computed a component at a time across the lanes (per
+/// lane, after the chunk's other geometry, it was not vectorised).
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn halfway_lanes<T: Float, S: Specular>(l: &Lanes<T>, v: &Lanes<T>) -> Lanes<T> {
+    let mut s = [[T::ZERO; LANES]; 3];
+    for c in 0..3 {
+        for i in 0..LANES {
+            s[c][i] = l[c][i] + v[c][i];
+        }
+    }
+    let mut h = [[T::ZERO; LANES]; 3];
+    if S::NEEDS_HALFWAY {
+        let mut len2 = [T::ZERO; LANES];
+        for i in 0..LANES {
+            len2[i] = lane(&s, i).length_squared();
+        }
+        for c in 0..3 {
+            for i in 0..LANES {
+                h[c][i] = halfway_part(s[c][i], len2[i], S::FAST_GEOMETRY);
+            }
+        }
+    }
+    h
+}
+
+/// `h` as [`Incidence::for_lobe_with`] stores it for lobe `S` at its tier's geometry.
+#[inline(always)]
+fn halfway_lanes_at<T: Float, S: Specular>(l: Vec3<T>, v: Vec3<T>) -> Vec3<T> {
+    Incidence::<T, S::Geometry>::for_lobe_with(l, v, S::FAST_GEOMETRY).h_stored()
 }
 
 impl<T, A, D, S, V, Rd, Rs, Ex, Vis> Kernel<T>
@@ -768,11 +806,62 @@ where
             }
             odd == 0
         };
-        let (l, v, h, falloff) = if plain {
-            point_lanes::<T, A, D, S, V>(pl, &pass.view, p, true)
-        } else {
-            point_lanes::<T, A, D, S, V>(pl, &pass.view, p, false)
+        // Where `h` is normalised faithfully (dearer than a test of the chunk), the halfway
+        // vectors wait for a test of whether any pixel may be lit without them; the others
+        // come with the geometry.
+        let wait = S::NEEDS_HALFWAY && !S::FAST_GEOMETRY;
+        // Facing away: in every pixel `n·l` is at most 0 (`facing_bound` is only negative there), so
+        // where the diffuse term is then 0 the chunk is ambient only, and its geometry is left
+        // at zero (`n·l = 0` gives the same colours; the dark test below finds it dark).
+        let away = D::ZERO_FACING_AWAY && plain && {
+            // Each lane's bound first, into an array (reduced as it was computed, the lanes
+            // were shuffled into one another), then the lanes' test.
+            let mut bound = [T::ZERO; LANES];
+            for i in 0..LANES {
+                bound[i] = facing_bound(pl.position() - lane(p, i), lane(n, i));
+            }
+            let mut facing = 0u32;
+            for i in 0..LANES {
+                // NaN compares false: it may face.
+                let away = bound[i] < T::ZERO;
+                facing |= u32::from(!away);
+            }
+            facing == 0
         };
+        let (l, v, mut h, falloff) = if away {
+            let zero = [[T::ZERO; LANES]; 3];
+            (zero, zero, zero, [T::ZERO; LANES])
+        } else if plain {
+            point_lanes::<T, A, D, S, V>(pl, &pass.view, p, true, !wait)
+        } else {
+            point_lanes::<T, A, D, S, V>(pl, &pass.view, p, false, !wait)
+        };
+        // Dark before its halfway vectors: in every pixel the light is below the surface or
+        // `halfway_cosine_bound` rules the lobe's cosine out (below the cut only where the
+        // cosine the halfway vector would give is), so the chunk is dark as the test below
+        // would find it; `h` stays zero, unread in a dark chunk.
+        let early_dark = wait && {
+            // Below the least cut the test is not made: every lane counts as lit.
+            // (The cut is never NaN: `zero_cut` is finite.)
+            let untested = pass.cut < T::from_f64(MAY_REACH_MIN_CUT);
+            let (mut n_dot_l, mut bound) = ([T::ZERO; LANES], [T::ZERO; LANES]);
+            for i in 0..LANES {
+                let (li, ni) = (lane(&l, i), lane(n, i));
+                n_dot_l[i] = ni.dot(li);
+                bound[i] = halfway_cosine_bound(li, lane(&v, i), ni);
+            }
+            let mut lit = 0u32;
+            for i in 0..LANES {
+                // NaN compares false: it may reach the cut.
+                let below = bound[i] < pass.cut;
+                let may = !below;
+                lit |= u32::from((n_dot_l[i] > T::ZERO) & (may | untested));
+            }
+            lit == 0
+        };
+        if wait && !early_dark {
+            h = halfway_lanes::<T, S>(&l, &v);
+        }
         let at = |i: usize| {
             Incidence::<T, S::Geometry>::from_parts(lane(&l, i), lane(&v, i), lane(&h, i))
         };
@@ -780,13 +869,14 @@ where
         // without branches in the lanes (a bool `&=` became an early exit); not tested at all
         // without a cut.
         let cos = cosine_lanes::<T, D, S>(at, n);
-        let dark = pass.cut > T::ZERO && {
-            let mut lit = 0u32;
-            for i in 0..LANES {
-                lit |= u32::from(cos(i).may_be_lit(pass.cut));
-            }
-            lit == 0
-        };
+        let dark = early_dark
+            || pass.cut > T::ZERO && {
+                let mut lit = 0u32;
+                for i in 0..LANES {
+                    lit |= u32::from(cos(i).may_be_lit(pass.cut));
+                }
+                lit == 0
+            };
         // One loop per case, so that each is straight-line code in lanes.
         let weight = |i: usize| {
             if Vis::PRESENT {

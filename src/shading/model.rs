@@ -278,16 +278,26 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         p: Vec3<T>,
         plain: bool,
     ) -> (Incidence<T, S::Geometry>, T) {
+        let (l, falloff) = Self::point_l_with(pl, p, plain);
+        (Incidence::for_lobe_with(l, v, S::FAST_GEOMETRY), falloff)
+    }
+
+    /// The part of [`Shader::point_geometry_with`] before the viewer: `l` and the falloff.
+    #[inline(always)]
+    pub(crate) fn point_l_with<T: Float, A: Attenuation<T>>(
+        pl: &PointLight<T, A>,
+        p: Vec3<T>,
+        plain: bool,
+    ) -> (Vec3<T>, T) {
         let (l, d) = if plain {
             towards_plain(pl.position() - p, S::FAST_GEOMETRY)
         } else {
             towards_with(pl.position(), p, S::FAST_GEOMETRY)
         };
-        let inc = Incidence::for_lobe_with(l, v, S::FAST_GEOMETRY);
         if A::NEEDS_DISTANCE {
-            (inc, pl.attenuation_at(d))
+            (l, pl.attenuation_at(d))
         } else {
-            (inc, T::ONE)
+            (l, T::ONE)
         }
     }
 

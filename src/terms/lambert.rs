@@ -79,6 +79,13 @@ pub trait Diffuse: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// of it.
     const PRESENT: bool;
 
+    /// Whether [`Diffuse::cosine`] is `+0` wherever `n·l ≤ 0` or NaN, so that a pixel facing
+    /// away from a light gets only the light's ambient part (the specular part is 0 there in
+    /// every model): `true` for [`Clamped`] and [`NoDiffuse`], `false` by default and for
+    /// [`TwoSided`]. The point-light batches then leave out the geometry of a chunk of pixels
+    /// that all face away.
+    const ZERO_FACING_AWAY: bool = false;
+
     /// The cosine factor from `n·l`, in `[0, 1]` for every input.
     fn cosine<T: Float>(n_dot_l: T) -> T;
 
@@ -109,6 +116,7 @@ pub struct NoDiffuse;
 
 impl Diffuse for Clamped {
     const PRESENT: bool = true;
+    const ZERO_FACING_AWAY: bool = true;
     #[inline]
     fn cosine<T: Float>(n_dot_l: T) -> T {
         n_dot_l.clamp01()
@@ -125,6 +133,7 @@ impl Diffuse for TwoSided {
 
 impl Diffuse for NoDiffuse {
     const PRESENT: bool = false;
+    const ZERO_FACING_AWAY: bool = true;
     #[inline]
     fn cosine<T: Float>(_: T) -> T {
         T::ZERO
@@ -153,6 +162,30 @@ mod tests {
         assert_eq!(lambert(n, Vec3::Y), 0.0, "inf * 0 = NaN clamps to 0");
         assert_eq!(lambert_two_sided(-n, Vec3::X), 1.0);
         assert_eq!(lambert(Vec3::new(f32::NAN, 0.0, 0.0), Vec3::X), 0.0);
+    }
+
+    /// `ZERO_FACING_AWAY` holds where it is claimed: `+0` (the bits) from every `n·l ≤ 0`
+    /// and NaN; and it is not claimed for the two-sided term, which is not 0 there.
+    #[test]
+    fn zero_facing_away_where_claimed() {
+        fn zero_below<D: Diffuse>() -> bool {
+            [
+                0.0f32,
+                -0.0,
+                -1e-45,
+                -f32::MIN_POSITIVE,
+                -0.5,
+                -1.0,
+                -3.0,
+                f32::NEG_INFINITY,
+                f32::NAN,
+            ]
+            .into_iter()
+            .all(|x| D::cosine(x).to_bits() == 0 && D::cosine(f64::from(x)).to_bits() == 0)
+        }
+        assert!(Clamped::ZERO_FACING_AWAY && zero_below::<Clamped>());
+        assert!(NoDiffuse::ZERO_FACING_AWAY && zero_below::<NoDiffuse>());
+        assert!(!TwoSided::ZERO_FACING_AWAY && !zero_below::<TwoSided>());
     }
 
     #[test]
