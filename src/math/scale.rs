@@ -133,7 +133,8 @@ mod tests {
             let x = f64::from_bits((e << 52) | (bits & ((1 << 52) - 1)));
             worst = worst.max(rel(rsqrt_estimate_f64(x), x));
         }
-        assert!(worst < 0.0345 && worst < RSQRT_ESTIMATE_REL_ERROR && worst > 0.03, "{worst}");
+        assert!(worst < 0.0345 && worst > 0.03, "{worst}");
+        assert!(worst < RSQRT_ESTIMATE_REL_ERROR);
     }
 
     /// Against `1/√x` in `f64` from the correctly rounded square root (within `2⁻⁵²`): within
