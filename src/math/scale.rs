@@ -44,7 +44,7 @@ pub(crate) fn pow2_scale_f64(m: f64) -> (f64, f64) {
 #[cfg(test)]
 pub(crate) const RSQRT_ESTIMATE_REL_ERROR: f64 = 0.035;
 
-/// `1/√x` for a positive normal `f32` `x`, within [`RSQRT_ESTIMATE_REL_ERROR`]: the estimate
+/// `1/√x` for a positive normal `f32` `x`, within 3.5 % (`RSQRT_ESTIMATE_REL_ERROR`): the estimate
 /// [`mul_rsqrt_f32`] starts from (magic constant `0x5f3759df`).
 #[inline(always)]
 pub(crate) fn rsqrt_estimate_f32(x: f32) -> f32 {

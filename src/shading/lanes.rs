@@ -24,6 +24,16 @@
 //! instructions per chunk. Not tested: the near-mirror tiers and a per-pixel exponent (no cut),
 //! and the directional pass with a perspective viewer (its `h` per pixel).
 //!
+//! A point light's chunk is tested twice before that, where it pays. Where every pixel faces
+//! away from the light (a bound of `n·l` from the unnormalised offset,
+//! [`facing_bound`](crate::scene::light::facing_bound), is negative in every lane of a plain
+//! chunk) and the diffuse term is 0 there ([`Diffuse::ZERO_FACING_AWAY`](crate::Diffuse::ZERO_FACING_AWAY)),
+//! its colours are the ambient parts, computed without any geometry. Where the lobe reads
+//! a halfway vector normalised faithfully (not the fast tier's), a bound of its cosine from
+//! `l + v` unnormalised ([`halfway_cosine_bound`](crate::geometry::halfway::halfway_cosine_bound))
+//! finds most dark chunks before the halfway vectors are computed. Each bound errs only
+//! upwards, so a chunk left out is one the full test would find dark: the same bits.
+//!
 //! An array of structs (`&[Vec3<T>]` in, `&mut [Rgb<T>]` out) is read one of two ways, chosen
 //! by the target: with 4 lanes each chunk gathers its lanes from the interleaved components
 //! ([`Interleaved`], [`InterleavedOut`]), where the shuffles fold into the arithmetic; with 8
