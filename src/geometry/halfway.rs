@@ -170,9 +170,7 @@ mod tests {
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn halfway_cosine_bound_is_never_below_the_cosine() {
-        fn from64<T: Float>(v: Vec3<f64>) -> Vec3<T> {
-            Vec3::new(T::from_f64(v.x), T::from_f64(v.y), T::from_f64(v.z))
-        }
+        use crate::geometry::vec3::narrow;
         fn check<T: Float + core::fmt::Debug>(seed: u64) -> [usize; 3] {
             let mut next = crate::math::xorshift(seed);
             let mut unit = move || (next() >> 11) as f64 / 9_007_199_254_740_992.0 * 2.0 - 1.0;
@@ -196,8 +194,8 @@ mod tests {
                 } else {
                     (l, v)
                 };
-                let (l, v): (Vec3<T>, Vec3<T>) = (from64(l), from64(v));
-                let n: Vec3<T> = from64(n);
+                let (l, v): (Vec3<T>, Vec3<T>) = (narrow(l), narrow(v));
+                let n: Vec3<T> = narrow(n);
                 // Normals of every magnitude (f32: subnormal to huge).
                 let n = if k % 3 == 0 {
                     n

@@ -195,6 +195,18 @@ impl<T: Float> Vec3<T> {
     }
 }
 
+/// `u` in `f64`, exactly (the unit tests' references).
+#[cfg(test)]
+pub(crate) fn wide<T: Float>(u: Vec3<T>) -> Vec3<f64> {
+    Vec3::new(u.x.to_f64(), u.y.to_f64(), u.z.to_f64())
+}
+
+/// `u` rounded to `T` component by component (the unit tests' inputs).
+#[cfg(test)]
+pub(crate) fn narrow<T: Float>(u: Vec3<f64>) -> Vec3<T> {
+    Vec3::new(T::from_f64(u.x), T::from_f64(u.y), T::from_f64(u.z))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

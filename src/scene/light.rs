@@ -727,12 +727,7 @@ mod tests {
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn facing_bound_never_misses_a_facing_pixel() {
-        fn to64<T: Float>(v: Vec3<T>) -> Vec3<f64> {
-            Vec3::new(v.x.to_f64(), v.y.to_f64(), v.z.to_f64())
-        }
-        fn from64<T: Float>(v: Vec3<f64>) -> Vec3<T> {
-            Vec3::new(T::from_f64(v.x), T::from_f64(v.y), T::from_f64(v.z))
-        }
+        use crate::geometry::vec3::{narrow, wide};
         fn check<T: Float + core::fmt::Debug>(seed: u64) -> (usize, usize, usize) {
             let mut next = crate::math::xorshift(seed);
             let mut unit = move || (next() >> 11) as f64 / 9_007_199_254_740_992.0 * 2.0 - 1.0;
@@ -763,11 +758,11 @@ mod tests {
                 let n = if k % 2 == 0 {
                     r
                 } else {
-                    let (df, rf) = (to64(d), to64(r));
+                    let (df, rf) = (wide(d), wide(r));
                     let perp = rf - df * (rf.dot(df) / df.dot(df));
                     let tilt = unit() * libm::exp2(-20.0 * (unit() * 0.5 + 0.5) - 4.0);
                     let m = perp + df * (tilt / libm::sqrt(df.dot(df)));
-                    from64(m)
+                    narrow(m)
                 };
                 // Scaled by 2^[-140, 100] (f32: subnormal to huge; the products may
                 // underflow or overflow).
@@ -779,7 +774,7 @@ mod tests {
                 for fast in [false, true] {
                     let l = towards_plain(d, fast).0;
                     let nl = n.dot(l);
-                    let unit_n = to64(n);
+                    let unit_n = wide(n);
                     let len = libm::sqrt(unit_n.dot(unit_n));
                     if nl > T::ZERO {
                         facing += 1;
@@ -835,6 +830,7 @@ mod tests {
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn facing_bound_holds_at_the_edge() {
+        use crate::geometry::vec3::narrow;
         fn check<T: Float + core::fmt::Debug>(seed: u64, max: f64) -> usize {
             let mut next = crate::math::xorshift(seed);
             let mut int = move || {
@@ -853,10 +849,7 @@ mod tests {
                 let noise = T::EPSILON.to_f64() * 0.5 * sum;
                 let j = libm::floor((int().abs() / max) * noise / d.z) + 1.0;
                 let n = perp - Vec3::new(0.0, 0.0, j);
-                let (d, n): (Vec3<T>, Vec3<T>) = (
-                    Vec3::new(T::from_f64(d.x), T::from_f64(d.y), T::from_f64(d.z)),
-                    Vec3::new(T::from_f64(n.x), T::from_f64(n.y), T::from_f64(n.z)),
-                );
+                let (d, n): (Vec3<T>, Vec3<T>) = (narrow(d), narrow(n));
                 if !plain_offset(d) {
                     continue;
                 }

@@ -511,10 +511,8 @@ mod tests {
                 ps[i] = Vec3::new(p[0], p[1], p[2]);
                 ns[i] = Vec3::new(n[0], n[1], n[2]);
             }
-            let split =
-                |a: &[Vec3<f32>], k: usize| a.iter().map(|u| u.to_array()[k]).collect::<Vec<_>>();
-            let (px, py, pz) = (split(&ps, 0), split(&ps, 1), split(&ps, 2));
-            let (nx, ny, nz) = (split(&ns, 0), split(&ns, 1), split(&ns, 2));
+            let (px, py, pz) = split(&ps);
+            let (nx, ny, nz) = split(&ns);
             let (mut r, mut g, mut b) = (vec![0.0f32; len], vec![0.0f32; len], vec![0.0f32; len]);
             Shader::<Clamped, S>::shade_point_soa(
                 &m,
