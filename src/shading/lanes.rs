@@ -6,9 +6,10 @@
 //! outer loop and the chunks the inner one: what depends only on the light (a directional
 //! light's halfway vector for a fixed viewer) is prepared once per light and tile, the first
 //! light writes the output and the others add to it while the tile is still in L1, so the
-//! buffers are read and written once whatever the number of lights. A chunk is one vector
-//! register's width of `f32` lanes on the target ([`LANES`]: 4 with SSE2, 8 with AVX, 16
-//! with AVX-512).
+//! buffers are read and written once whatever the number of lights. A chunk is two vector
+//! registers' width of `f32` lanes on x86, so that each iteration runs two independent
+//! dependency chains ([`LANES`]: 8 with SSE2, 16 with AVX; 16 with AVX-512, one register), and
+//! 4 elsewhere.
 //!
 //! A chunk past the end (`len` not a multiple of [`LANES`]) is padded with zeros, computed in
 //! full, and only its first `count` lanes are stored. Each lane's result is exactly the scalar
@@ -56,18 +57,22 @@ use crate::math::Float;
 use crate::shading::model::saturate_channel;
 use crate::Rgb;
 
-/// Pixels per chunk: one vector register of `f32` where the target has wide ones (16 with
-/// AVX-512, 8 with AVX), else 4 (SSE2, the default x86-64 target: 8 lanes there ran two
-/// chains but spilled registers, measured 10 % slower for directional and point lights).
-/// A compile-time choice by the target's features; each lane's arithmetic is the same, so
-/// results are the same bits whatever the width.
-#[cfg(target_feature = "avx512f")]
+/// Pixels per chunk. On x86 two vector registers of `f32`: 8 lanes with SSE2 (the default
+/// x86-64 target), 16 with AVX or AVX2, and 16 (one register) with AVX-512. Each lane's work
+/// is one long dependency chain (normalisations, `pow`), so two registers' worth per chunk
+/// gives the processor two independent chains to overlap: measured faster for every batch
+/// loop on both SSE2 and AVX2 than one register's worth, despite the spilled registers; with
+/// AVX-512, 32 lanes gave nothing over 16 (doc/performance.md). Elsewhere (WebAssembly,
+/// Arm) one 128-bit register: 4 lanes, not measured wider. A compile-time choice by the
+/// target's features; each lane's arithmetic is the same, so results are the same bits
+/// whatever the width.
+#[cfg(target_feature = "avx")]
 pub(crate) const LANES: usize = 16;
 /// Pixels per chunk (see above).
-#[cfg(all(target_feature = "avx", not(target_feature = "avx512f")))]
+#[cfg(all(any(target_arch = "x86", target_arch = "x86_64"), not(target_feature = "avx")))]
 pub(crate) const LANES: usize = 8;
 /// Pixels per chunk (see above).
-#[cfg(not(target_feature = "avx"))]
+#[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
 pub(crate) const LANES: usize = 4;
 /// Pixels per tile (the lights loop inside it); a multiple of every `LANES`.
 pub(crate) const TILE: usize = 256;
