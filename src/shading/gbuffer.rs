@@ -828,10 +828,42 @@ where
             }
             facing == 0
         };
-        let (l, v, mut h, falloff) = if away {
-            let zero = [[T::ZERO; LANES]; 3];
-            (zero, zero, zero, [T::ZERO; LANES])
-        } else if plain {
+        // A pixel's colour from its incidence, cosines and falloff (`dark`: without the lobe).
+        let colour = |i: usize, inc: &Incidence<T, S::Geometry>, cos, falloff: T, dark: bool| {
+            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+            let w = if Vis::PRESENT {
+                Shader::<D, S>::point_weight::<T, A>(vis[i], falloff)
+            } else {
+                falloff
+            };
+            Shader::<D, S>::point_shade_cosines::<T, A>(
+                &m,
+                &pl.light,
+                inc,
+                lane(n, i),
+                cos,
+                w,
+                Vis::PRESENT,
+                dark,
+            )
+        };
+        if away {
+            // The colours of the zero geometry, without computing it: every lane's normal is
+            // finite here (`facing_bound` is NaN or `+∞` otherwise), so `n·l = n·0` is 0 and no
+            // lane may be lit; the tests below would find the chunk dark wherever they are made
+            // (the one before the halfway vectors always, the last with a cut).
+            let zero = Vec3::new(T::ZERO, T::ZERO, T::ZERO);
+            let inc = Incidence::<T, S::Geometry>::from_parts(zero, zero, zero);
+            let cos = |i: usize| Shader::<D, S>::cosines(&inc, lane(n, i));
+            // One loop per case, so that each is straight-line code in lanes.
+            emit.emit(&if wait || pass.cut > T::ZERO {
+                lanes::colours(|i| colour(i, &inc, cos(i), T::ZERO, true))
+            } else {
+                lanes::colours(|i| colour(i, &inc, cos(i), T::ZERO, false))
+            });
+            return;
+        }
+        let (l, v, mut h, falloff) = if plain {
             point_lanes::<T, A, D, S, V>(pl, &pass.view, p, true, !wait)
         } else {
             point_lanes::<T, A, D, S, V>(pl, &pass.view, p, false, !wait)
@@ -877,33 +909,12 @@ where
                 }
                 lit == 0
             };
-        // One loop per case, so that each is straight-line code in lanes.
-        let weight = |i: usize| {
-            if Vis::PRESENT {
-                Shader::<D, S>::point_weight::<T, A>(vis[i], falloff[i])
-            } else {
-                falloff[i]
-            }
-        };
-        let colour = |i: usize, dark: bool| {
-            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
-            let (inc, w) = (at(i), weight(i));
-            Shader::<D, S>::point_shade_cosines::<T, A>(
-                &m,
-                &pl.light,
-                &inc,
-                lane(n, i),
-                cos(i),
-                w,
-                Vis::PRESENT,
-                dark,
-            )
-        };
         // One emit for both cases (one in each, as in the directional pass, was slower here).
+        // One loop per case, so that each is straight-line code in lanes.
         emit.emit(&if dark {
-            lanes::colours(|i| colour(i, true))
+            lanes::colours(|i| colour(i, &at(i), cos(i), falloff[i], true))
         } else {
-            lanes::colours(|i| colour(i, false))
+            lanes::colours(|i| colour(i, &at(i), cos(i), falloff[i], false))
         });
     }
 }

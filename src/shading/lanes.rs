@@ -69,7 +69,10 @@ use crate::Rgb;
 #[cfg(target_feature = "avx")]
 pub(crate) const LANES: usize = 16;
 /// Pixels per chunk (see above).
-#[cfg(all(any(target_arch = "x86", target_arch = "x86_64"), not(target_feature = "avx")))]
+#[cfg(all(
+    any(target_arch = "x86", target_arch = "x86_64"),
+    not(target_feature = "avx")
+))]
 pub(crate) const LANES: usize = 8;
 /// Pixels per chunk (see above).
 #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
