@@ -3,16 +3,16 @@
 //!
 //! Each entry point evaluates exactly what [`Shader::shade_directional`] or
 //! [`Shader::shade_point`] evaluates for every element, in the same order, so the results are
-//! bit-equal to the scalar loop. The loops are lane-parallel: pixels are taken 4 at a time
-//! (8 with AVX, 16 with AVX-512) into arrays (one per component), every lane runs the scalar path's own per-light body
+//! bit-equal to the scalar loop. The loops are lane-parallel: pixels are taken 8 at a time
+//! with SSE2 (16 with AVX or AVX-512, 4 on other architectures) into arrays (one per
+//! component), every lane runs the scalar path's own per-light body
 //! (straight-line code with selects, no early exit, no division where an exact power-of-two
 //! scaling serves, no square-root instruction for `f32`), and over tiles of 256 pixels the
 //! lights are the outer loop: what depends only on a light (a directional light's halfway
 //! vector for a fixed viewer) is prepared once per light and tile, the first light writes the
 //! output and the others add to it while the tile is in L1, so the buffers are read and
 //! written once whatever the number of lights. Arrays of structs are gathered chunk by chunk
-//! with 4 lanes and split into component arrays a tile at a time with wider vectors (the
-//! same bits). On the default x86-64 target (SSE2) both
+//! without AVX and split into component arrays a tile at a time with it (the same bits). On the default x86-64 target (SSE2) both
 //! directional and point-light loops compile to packed arithmetic, the fast and faithful
 //! tiers' `pow` included; the exact tier's `pow` is a scalar `libm` call, so loops with a
 //! specular term at that tier stay scalar in it. The G-buffer pass

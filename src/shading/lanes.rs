@@ -36,9 +36,9 @@
 //! upwards, so a chunk left out is one the full test would find dark: the same bits.
 //!
 //! An array of structs (`&[Vec3<T>]` in, `&mut [Rgb<T>]` out) is read one of two ways, chosen
-//! by the target: with 4 lanes each chunk gathers its lanes from the interleaved components
-//! ([`Interleaved`], [`InterleavedOut`]), where the shuffles fold into the arithmetic; with 8
-//! or 16 they cost more than the arithmetic, so each tile of [`SPLIT_TILE`] pixels is split
+//! by the target: without AVX (8 lanes with SSE2, 4 elsewhere) each chunk gathers its lanes
+//! from the interleaved components ([`Interleaved`], [`InterleavedOut`]), where the shuffles
+//! fold into the arithmetic; with AVX's wider registers they cost more than the arithmetic, so each tile of [`SPLIT_TILE`] pixels is split
 //! into component arrays on the stack first and its colours interleaved back after its last
 //! light ([`Split`], [`SplitOut`]), each in one loop the compiler vectorises. Both read and
 //! write the same lanes, so the results are the same bits; the tests run both on every target.
@@ -391,11 +391,11 @@ impl<T: Float> Input<T> for Split<'_, T> {
     }
 }
 
-/// The array-of-structs input and output of a target with 4 lanes: [`Interleaved`] and
+/// The array-of-structs input and output of a target without AVX: [`Interleaved`] and
 /// [`InterleavedOut`] (both pairs of forms are tested on every target).
 #[cfg(not(target_feature = "avx"))]
 pub(crate) use self::{Interleaved as Aos, InterleavedOut as AosOut};
-/// The array-of-structs input and output of a target with 8 or 16 lanes: [`Split`] and
+/// The array-of-structs input and output of a target with AVX: [`Split`] and
 /// [`SplitOut`] (both pairs of forms are tested on every target).
 #[cfg(target_feature = "avx")]
 pub(crate) use self::{Split as Aos, SplitOut as AosOut};
