@@ -8,8 +8,7 @@
 //! light writes the output and the others add to it while the tile is still in L1, so the
 //! buffers are read and written once whatever the number of lights. A chunk is two vector
 //! registers' width of `f32` lanes on x86, so that each iteration runs two independent
-//! dependency chains ([`LANES`]: 8 with SSE2, 16 with AVX; 16 with AVX-512, one register), and
-//! 4 elsewhere.
+//! dependency chains ([`LANES`]: 8 with SSE2, 16 with AVX and up), and 4 elsewhere.
 //!
 //! A chunk past the end (`len` not a multiple of [`LANES`]) is padded with zeros, computed in
 //! full, and only its first `count` lanes are stored. Each lane's result is exactly the scalar
@@ -58,11 +57,12 @@ use crate::shading::model::saturate_channel;
 use crate::Rgb;
 
 /// Pixels per chunk. On x86 two vector registers of `f32`: 8 lanes with SSE2 (the default
-/// x86-64 target), 16 with AVX or AVX2, and 16 (one register) with AVX-512. Each lane's work
-/// is one long dependency chain (normalisations, `pow`), so two registers' worth per chunk
-/// gives the processor two independent chains to overlap: measured faster for every batch
-/// loop on both SSE2 and AVX2 than one register's worth, despite the spilled registers; with
-/// AVX-512, 32 lanes gave nothing over 16 (doc/performance.md). Elsewhere (WebAssembly,
+/// x86-64 target), 16 with AVX, AVX2 or AVX-512 (where LLVM keeps to 256-bit registers, as it
+/// does on the project's AVX-512 host). Each lane's work is one long dependency chain
+/// (normalisations, `pow`), so two registers' worth per chunk gives the processor two
+/// independent chains to overlap: measured faster for every batch loop on both SSE2 and AVX2
+/// than one register's worth, despite the spilled registers; with AVX-512, 32 lanes gave
+/// nothing over 16 (doc/performance.md). Elsewhere (WebAssembly,
 /// Arm) one 128-bit register: 4 lanes, not measured wider. A compile-time choice by the
 /// target's features; each lane's arithmetic is the same, so results are the same bits
 /// whatever the width.
