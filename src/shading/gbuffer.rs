@@ -15,7 +15,7 @@ use crate::geometry::halfway::{halfway_cosine_bound, halfway_part, MAY_REACH_MIN
 use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
-use crate::scene::light::{facing_bound, plain_box, plain_score, towards};
+use crate::scene::light::{facing_bound, plain_box, plain_score, towards, towards_plain};
 use crate::shading::lanes::{self, lane, set_vec, Kernel, Lanes, Unread, LANES};
 use crate::shading::model::Cosines;
 use crate::terms::lambert::Diffuse;
@@ -34,6 +34,19 @@ pub trait View<T: Float>: Copy + sealed::Sealed {
     const PER_PIXEL: bool;
     /// The unit direction from surface point `p` towards the viewer.
     fn v_at(&self, p: Vec3<T>) -> Vec3<T>;
+    /// Crate-internal (the batches' plain chunks): `0` where the offset from `p` to the
+    /// viewer's position is plain (as a point light's, [`plain_score`]), else positive; `0`
+    /// for a view without a position.
+    #[doc(hidden)]
+    fn plain_score_at(&self, p: Vec3<T>) -> T;
+    /// Crate-internal: whether the offset from every point of the box `[lo, hi]` to the
+    /// viewer's position is plain ([`plain_box`]); `true` for a view without a position.
+    #[doc(hidden)]
+    fn plain_box(&self, lo: Vec3<T>, hi: Vec3<T>) -> bool;
+    /// Crate-internal: [`View::v_at`] where [`View::plain_score_at`] is `0`, the same bits
+    /// without the scaling and overflow handling (unspecified elsewhere).
+    #[doc(hidden)]
+    fn v_at_plain(&self, p: Vec3<T>) -> Vec3<T>;
 }
 
 /// A viewer at infinity: the same unit direction `v` towards it from every surface point
@@ -59,6 +72,18 @@ impl<T: Float> View<T> for Orthographic<T> {
     const PER_PIXEL: bool = false;
     #[inline(always)]
     fn v_at(&self, _: Vec3<T>) -> Vec3<T> {
+        self.v
+    }
+    #[inline(always)]
+    fn plain_score_at(&self, _: Vec3<T>) -> T {
+        T::ZERO
+    }
+    #[inline(always)]
+    fn plain_box(&self, _: Vec3<T>, _: Vec3<T>) -> bool {
+        true
+    }
+    #[inline(always)]
+    fn v_at_plain(&self, _: Vec3<T>) -> Vec3<T> {
         self.v
     }
 }
@@ -90,6 +115,18 @@ impl<T: Float> View<T> for Perspective<T> {
     #[inline(always)]
     fn v_at(&self, p: Vec3<T>) -> Vec3<T> {
         towards(self.eye, p).0
+    }
+    #[inline(always)]
+    fn plain_score_at(&self, p: Vec3<T>) -> T {
+        plain_score(self.eye - p)
+    }
+    #[inline(always)]
+    fn plain_box(&self, lo: Vec3<T>, hi: Vec3<T>) -> bool {
+        plain_box(self.eye, lo, hi)
+    }
+    #[inline(always)]
+    fn v_at_plain(&self, p: Vec3<T>) -> Vec3<T> {
+        towards_plain(self.eye - p, false).0
     }
 }
 
@@ -682,8 +719,9 @@ pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
 
 /// A chunk's point-light geometry in lane arrays, one per component (an array of incidences
 /// was not vectorised): `l`, `v`, `h` as stored (the zero vector unless `halfway`), and the
-/// falloff; `plain` as in [`Shader::point_geometry_with`]. Both flags are constants at each
-/// call. With `halfway`, the parts of [`Shader::point_geometry_with`], bit for bit.
+/// falloff; `plain` as in [`Shader::point_geometry_with`], and then `v` by
+/// [`View::v_at_plain`] (every lane's offset to the eye plain too). Both flags are constants
+/// at each call. With `halfway`, the parts of [`Shader::point_geometry_with`], bit for bit.
 #[allow(clippy::type_complexity, clippy::needless_range_loop)]
 #[inline(always)]
 fn point_lanes<T: Float, A: Attenuation<T>, D: Diffuse, S: Specular, V: View<T>>(
@@ -698,7 +736,11 @@ fn point_lanes<T: Float, A: Attenuation<T>, D: Diffuse, S: Specular, V: View<T>>
     for i in 0..LANES {
         let p = lane(p, i);
         let (li, a) = Shader::<D, S>::point_l_with(pl, p, plain);
-        let vi = view.v_at(p);
+        let vi = if plain {
+            view.v_at_plain(p)
+        } else {
+            view.v_at(p)
+        };
         set_vec(&mut l, i, li);
         set_vec(&mut v, i, vi);
         if halfway {
@@ -756,13 +798,16 @@ where
 {
     type Light = PointLight<T, A>;
     /// Copies of the material and the light (see the directional pass), and whether the
-    /// offset from every position of the tile to the light is plain.
+    /// offset from every position of the tile to the light (and to a [`Perspective`] view's
+    /// eye) is plain.
     type Prep = (Material<T, S::Params<T>>, PointLight<T, A>, bool);
     const BOUNDS: bool = true;
 
     #[inline(always)]
     fn prepare(&self, pl: &PointLight<T, A>, bounds: Option<&lanes::Bounds<T>>) -> Self::Prep {
-        let plain = bounds.is_some_and(|b| b.finite && plain_box(pl.position(), b.lo, b.hi));
+        let plain = bounds.is_some_and(|b| {
+            b.finite && plain_box(pl.position(), b.lo, b.hi) && self.0.view.plain_box(b.lo, b.hi)
+        });
         (*self.0.m, *pl, plain)
     }
 
@@ -795,14 +840,21 @@ where
         // Each lane's geometry first, then (as in the directional pass) whether the chunk is
         // dark, then the colours.
         // In lane arrays, one per component (an array of incidences was not vectorised).
-        // Where every lane's offset to the light is plain (the common case), the geometry
-        // without the scaling and overflow handling: the same bits, one branch per chunk.
+        // Where every lane's offset to the light is plain (the common case), and with a
+        // `Perspective` view its offset to the eye, the geometry without the scaling and
+        // overflow handling: the same bits, one branch per chunk.
         // Known for a whole tile where `TILE_PLAIN` (from the bounds of its positions, see
         // `lanes`): then no chunk of it is tested.
         let plain = TILE_PLAIN || {
             let mut odd = 0u32;
             for i in 0..LANES {
-                odd |= u32::from(plain_score(pl.position() - lane(p, i)) != T::ZERO);
+                let light = plain_score(pl.position() - lane(p, i));
+                let score = if V::PER_PIXEL {
+                    light + pass.view.plain_score_at(lane(p, i))
+                } else {
+                    light
+                };
+                odd |= u32::from(score != T::ZERO);
             }
             odd == 0
         };
@@ -1126,7 +1178,8 @@ mod tests {
     }
 
     /// Per-pixel inputs: normals over the whole sphere and every edge vector and configuration
-    /// vector; positions on a plane (one at a light, one at the eye) then the edge vectors;
+    /// vector; positions on a plane (one at a light, one at the eye, one just beside the eye)
+    /// then the edge vectors;
     /// texels from the edge scalars (out of range, NaN and infinite among them) and the edge
     /// reflectances; exponents from the edge exponents and scalars; shadow factors from the
     /// edge scalars. `len` is not a multiple of the lane width, so the padded tail runs too.
@@ -1166,7 +1219,7 @@ mod tests {
             n.push(Vec3::Z);
         }
         let len = n.len();
-        let p: Vec<Vec3<T>> = [Vec3::ZERO, Vec3::new(f(0.0), f(0.0), f(4.0))]
+        let mut p: Vec<Vec3<T>> = [Vec3::ZERO, Vec3::new(f(0.0), f(0.0), f(4.0))]
             .into_iter()
             .chain((0..62).map(|i| {
                 let c = |x: usize| f(x as f64 * 0.25 - 1.0);
@@ -1175,6 +1228,11 @@ mod tests {
             .chain(edge::vectors().cycle())
             .take(len)
             .collect();
+        // A point `2⁻⁸⁰` beside the eye, in the first chunk: an offset to the eye too short to
+        // be plain (its square underflows in `f32`) where the chunk's offsets to the second
+        // light are plain, at a normal facing that light with its lobe lit.
+        p.insert(6, Vec3::new(f(libm::exp2(-80.0)), f(0.0), f(4.0)));
+        p.truncate(len);
         let texel = edge::reflectances()
             .chain(edge::scalars())
             .cycle()
