@@ -27,7 +27,7 @@ ir() {
 if [ $# -eq 0 ]; then
   set -- roof glam-dir glam-point soa-dir-fast aos-dir-fast soa-dir-default aos-dir-default \
     soa-point-fast aos-point-fast soa-point-default gbuffer-point-fast-perspective \
-    gbuffer-point-fast-textured \
+    gbuffer-point-fast-textured gbuffer-dir-fast-perspective \
     scalar-dir-fast scalar-dir-fast-4 scalar-point-fast scalar-point-fast-4 \
     soa-dir-fast-4 soa-dir-fast-16 soa-point-fast-4 soa-point-fast-16
 fi

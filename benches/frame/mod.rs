@@ -194,6 +194,10 @@ pub fn loops() -> Vec<(&'static str, Run)> {
             "gbuffer-point-fast-textured",
             gbuffer_point_textured::<Fast>,
         ),
+        (
+            "gbuffer-dir-fast-perspective",
+            gbuffer_dir_perspective::<Fast>,
+        ),
         ("scalar-dir-fast", dir_scalar::<Fast, 1>),
         ("scalar-dir-fast-4", dir_scalar::<Fast, 4>),
         ("scalar-point-fast", point_scalar::<Fast, 1>),
@@ -318,6 +322,20 @@ pub fn gbuffer_point_textured<P: Pow>(s: &Scene, f: &mut Frame) {
     )
     .with_diffuse(Colours::new(black_box(&f.tr), &f.tg, &f.tb));
     perspective_point_pass::<P, _>(s, lights, &g, Channels::new(&mut f.r, &mut f.g, &mut f.b));
+    black_box(&mut f.r);
+}
+
+/// The G-buffer pass, one sun, a camera at `(0, 0, 5)` (`v` and `h` per pixel).
+#[inline(never)]
+pub fn gbuffer_dir_perspective<P: Pow>(s: &Scene, f: &mut Frame) {
+    let lights = black_box(&s.suns[..1]);
+    let g = GBuffer::new(
+        Components::new(black_box(&f.px), &f.py, &f.pz),
+        Components::new(&f.nx, &f.ny, &f.nz),
+    );
+    let eye = Perspective::new(Vec3::new(0.0, 0.0, 5.0));
+    let out = Channels::new(&mut f.r, &mut f.g, &mut f.b);
+    M::<P>::shade_directional_gbuffer(&s.m, lights, eye, &g, out);
     black_box(&mut f.r);
 }
 
