@@ -660,22 +660,42 @@ where
             self.ex.load(start, count),
         );
         let vis = self.vis.load(k, start, count);
-        if V::PER_PIXEL {
-            // `h` per pixel: no test of a dark chunk.
-            emit.emit(&lanes::colours(|i| {
-                let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
-                let inc = Shader::<D, S>::prepare(d.l(), self.view.v_at(lane(p, i)));
-                if Vis::PRESENT {
-                    Shader::<D, S>::shade_scaled(&m, &d.light, &inc, lane(n, i), vis[i].clamp01())
-                } else {
-                    Shader::<D, S>::shade(&m, &d.light, &inc, lane(n, i))
+        // With a viewer per pixel, each lane's `v` and `h` in lane arrays, one per component
+        // (computed per lane with the colours, they were not vectorised); `v` without the
+        // scaling and overflow handling where every lane's offset to the eye is plain (the
+        // same bits), and `h` as `Shader::prepare` normalises it.
+        let zero = [[T::ZERO; LANES]; 3];
+        let (v, h) = if V::PER_PIXEL {
+            let mut odd = 0u32;
+            for i in 0..LANES {
+                odd |= u32::from(self.view.plain_score_at(lane(p, i)) != T::ZERO);
+            }
+            let mut v = zero;
+            if odd == 0 {
+                for i in 0..LANES {
+                    set_vec(&mut v, i, self.view.v_at_plain(lane(p, i)));
                 }
-            }));
-            return;
-        }
+            } else {
+                for i in 0..LANES {
+                    set_vec(&mut v, i, self.view.v_at(lane(p, i)));
+                }
+            }
+            let l = d.l();
+            let l = [[l.x; LANES], [l.y; LANES], [l.z; LANES]];
+            (v, halfway_lanes::<T, S>(&l, &v, false))
+        } else {
+            (zero, zero)
+        };
+        let at = |i: usize| {
+            if V::PER_PIXEL {
+                Incidence::<T, S::Geometry>::from_parts(d.l(), lane(&v, i), lane(&h, i))
+            } else {
+                *prep
+            }
+        };
         // Each pixel's cosines once, for the test and the colours (computed apart, their
         // normals were gathered twice from an array of structs).
-        let cos = cosine_lanes::<T, D, S>(|_| *prep, n);
+        let cos = cosine_lanes::<T, D, S>(at, n);
         // A dark chunk: in every pixel the light is below the surface or the lobe's cosine
         // below the cut, so every lobe is `+0`: the same colours without evaluating it. The
         // lanes' test runs even without a cut (a compare per lane beside the cosines: fewer
@@ -687,12 +707,12 @@ where
         let dark = (self.cut > T::ZERO) & (lit == 0);
         let colour = |i: usize, lobe: bool| {
             let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
-            let n = lane(n, i);
+            let (n, inc) = (lane(n, i), at(i));
             if Vis::PRESENT {
                 let w = vis[i].clamp01();
-                Shader::<D, S>::shade_scaled_cosines(&m, &d.light, prep, n, cos(i), w, lobe)
+                Shader::<D, S>::shade_scaled_cosines(&m, &d.light, &inc, n, cos(i), w, lobe)
             } else {
-                Shader::<D, S>::shade_cosines(&m, &d.light, prep, n, cos(i), lobe)
+                Shader::<D, S>::shade_cosines(&m, &d.light, &inc, n, cos(i), lobe)
             }
         };
         // One loop per case, so that each is straight-line code in lanes.
@@ -751,11 +771,12 @@ fn point_lanes<T: Float, A: Attenuation<T>, D: Diffuse, S: Specular, V: View<T>>
     (l, v, h, falloff)
 }
 
-/// [`halfway_lanes_at`] of each lane, computed a component at a time across the lanes (per
-/// lane, after the chunk's other geometry, it was not vectorised).
+/// The halfway vector of each lane as [`halfway_lanes_at`] stores it (with `fast` the lobe's
+/// `S::FAST_GEOMETRY`; with `false`, as [`Shader::prepare`] computes it), a component at a
+/// time across the lanes (per lane, after the chunk's other geometry, it was not vectorised).
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn halfway_lanes<T: Float, S: Specular>(l: &Lanes<T>, v: &Lanes<T>) -> Lanes<T> {
+fn halfway_lanes<T: Float, S: Specular>(l: &Lanes<T>, v: &Lanes<T>, fast: bool) -> Lanes<T> {
     let mut s = [[T::ZERO; LANES]; 3];
     for c in 0..3 {
         for i in 0..LANES {
@@ -770,7 +791,7 @@ fn halfway_lanes<T: Float, S: Specular>(l: &Lanes<T>, v: &Lanes<T>) -> Lanes<T> 
         }
         for c in 0..3 {
             for i in 0..LANES {
-                h[c][i] = halfway_part(s[c][i], len2[i], S::FAST_GEOMETRY);
+                h[c][i] = halfway_part(s[c][i], len2[i], fast);
             }
         }
     }
@@ -944,7 +965,7 @@ where
             lit == 0
         };
         if wait && !early_dark {
-            h = halfway_lanes::<T, S>(&l, &v);
+            h = halfway_lanes::<T, S>(&l, &v, S::FAST_GEOMETRY);
         }
         let at = |i: usize| {
             Incidence::<T, S::Geometry>::from_parts(lane(&l, i), lane(&v, i), lane(&h, i))

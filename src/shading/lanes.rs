@@ -21,8 +21,7 @@
 //! gives the same bits (the lobe would add `+0`); around a highlight of exponent 100 about a
 //! third of a sphere's pixels are in dark chunks at the default tier, about 70 % at the fast
 //! tier (whose results below `2⁻³²` are `+0`). Where every pixel is lit, the test costs a few
-//! instructions per chunk. Not tested: the near-mirror tiers and a per-pixel exponent (no cut),
-//! and the directional pass with a perspective viewer (its `h` per pixel).
+//! instructions per chunk. Not tested: the near-mirror tiers and a per-pixel exponent (no cut).
 //!
 //! A point light's chunk is tested twice before that, where it pays. Where every pixel faces
 //! away from the light (a bound of `n·l` from the unnormalised offset,
@@ -42,7 +41,8 @@
 //! light ([`Split`], [`SplitOut`]), each in one loop the compiler vectorises. Both read and
 //! write the same lanes, so the results are the same bits; the tests run both on every target.
 //!
-//! A point light's chunk is *plain* when every offset from its positions to the light is
+//! A point light's chunk is *plain* when every offset from its positions to the light is (and,
+//! with a camera position, to the eye; the directional pass tests the eye's alone)
 //! (no scaling or overflow handling needed, the same bits without them:
 //! [`plain_score`](crate::scene::light::plain_score)). Where a pass asks for it
 //! ([`Kernel::BOUNDS`]) and has at least [`BOUNDS_FROM`] lights, the least and greatest
