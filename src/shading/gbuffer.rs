@@ -670,16 +670,11 @@ where
             for i in 0..LANES {
                 odd |= u32::from(self.view.plain_score_at(lane(p, i)) != T::ZERO);
             }
-            let mut v = zero;
-            if odd == 0 {
-                for i in 0..LANES {
-                    set_vec(&mut v, i, self.view.v_at_plain(lane(p, i)));
-                }
+            let v = if odd == 0 {
+                view_lanes(&self.view, p, true)
             } else {
-                for i in 0..LANES {
-                    set_vec(&mut v, i, self.view.v_at(lane(p, i)));
-                }
-            }
+                view_lanes(&self.view, p, false)
+            };
             let l = d.l();
             let l = [[l.x; LANES], [l.y; LANES], [l.z; LANES]];
             (v, halfway_lanes::<T, S>(&l, &v, false))
@@ -769,6 +764,24 @@ fn point_lanes<T: Float, A: Attenuation<T>, D: Diffuse, S: Specular, V: View<T>>
         falloff[i] = a;
     }
     (l, v, h, falloff)
+}
+
+/// Each lane's `v` from `view`: by [`View::v_at_plain`] where `plain` (every lane's offset to
+/// the eye plain; a constant at each call), else by [`View::v_at`].
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn view_lanes<T: Float, V: View<T>>(view: &V, p: &Lanes<T>, plain: bool) -> Lanes<T> {
+    let mut v = [[T::ZERO; LANES]; 3];
+    for i in 0..LANES {
+        let p = lane(p, i);
+        let vi = if plain {
+            view.v_at_plain(p)
+        } else {
+            view.v_at(p)
+        };
+        set_vec(&mut v, i, vi);
+    }
+    v
 }
 
 /// The halfway vector of each lane as [`halfway_lanes_at`] stores it (with `fast` the lobe's
