@@ -18,7 +18,8 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 commit=$(git rev-parse --short HEAD)
 git diff --quiet HEAD -- src benches examples || commit="$commit with uncommitted changes"
-wide=$(rustc --print cfg -C target-cpu=native | grep -o 'avx512f\|avx2' | sort -u | tail -n 1)
+wide=$(rustc --print cfg -C target-cpu=native | grep -o 'avx512f\|avx2' | sort -u | tail -n 1 |
+  sed 's/avx512f/AVX-512/; s/avx2/AVX2/')
 echo "Commit $commit, $(date -u '+%Y-%m-%d %H:%M UTC'); $(nproc) cores of" \
   "$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)," \
   "whose widest vectors for \`-C target-cpu=native\` are ${wide:-SSE2} (16 lanes with AVX2" \
