@@ -55,6 +55,8 @@ def counts(path):
 times = {k: runs(os.path.join(root, k)) for k in ("default", "native")}
 instr = {k: counts(os.path.join(root, k)) for k in ("sse2", "avx2")}
 SMALL, BIG = "1024x1024", "3840x2160"
+# The two builds: the name of their runs' file and of their rows in the goals.
+TARGETS = (("default", "default target"), ("native", "native"))
 
 
 def med(target, size, loop, col="ns"):
@@ -104,7 +106,7 @@ for size in (SMALL, BIG):
             ]
             if small:
                 cells.append(fmt(instr[count].get(loop, float("nan")), 1))
-        print("| " + " | ".join(c if c != "nan" else "–" for c in cells) + " |")
+        print("| " + " | ".join(cells) + " |")
     print()
 
 
@@ -119,12 +121,12 @@ def goal(text, target, measured, ok):
     rows.append((text, target, measured, judge(ok)))
 
 
-for target, name in (("default", "default target"), ("native", "native")):
+for target, name in TARGETS:
     limit = 2.5 if target == "default" else 1.5
     r = [med(target, s, "soa-dir-fast", "roof") for s in (SMALL, BIG)]
     goal(f"directional SoA, fast: ≤ {limit}× the roof", name,
          f"{fmt(r[0])}× at 1024², {fmt(r[1])}× at 3840×2160", max(r) <= limit)
-for target, name in (("default", "default target"), ("native", "native")):
+for target, name in TARGETS:
     parts, worst = [], 0.0
     for aos, soa in (("aos-dir-fast", "soa-dir-fast"), ("aos-dir-default", "soa-dir-default"),
                      ("aos-point-fast", "soa-point-fast")):
@@ -138,7 +140,7 @@ goal("one point light, SoA, fast: ≥ 1.7× faster than the glam loop", "default
 t = [med("native", s, "soa-point-fast") for s in (SMALL, BIG)]
 goal("the same: ≤ 4 ns/px", "native", f"{fmt(t[0])} ns/px at 1024², {fmt(t[1])} at 3840×2160",
      max(t) <= 4.0)
-for target, name in (("default", "default target"), ("native", "native")):
+for target, name in TARGETS:
     parts, worst = [], float("inf")
     for loop in ("soa-dir-default", "aos-dir-default", "soa-point-default"):
         x = med(target, SMALL, loop, "glam")
@@ -147,7 +149,7 @@ for target, name in (("default", "default target"), ("native", "native")):
     goal("the default tier's buffers ≥ 1.5× faster than glam + `f32::powf` (1024²)", name,
          ", ".join(parts), worst >= 1.5)
 parts = []
-for target in ("default", "native"):
+for target, _ in TARGETS:
     q = [ratio(target, SMALL, f"{one}-4", one) for one in ("scalar-dir-fast", "scalar-point-fast")]
     parts.append(f"time ({target}) {fmt(q[0])}× for suns, {fmt(q[1])}× for point lights")
 i = [instr["sse2"].get(f"{one}-4", float("nan")) / instr["sse2"].get(one, float("nan"))
@@ -155,17 +157,16 @@ i = [instr["sse2"].get(f"{one}-4", float("nan")) / instr["sse2"].get(one, float(
 parts.insert(0, f"instructions (SSE2) {fmt(i[0])}× for suns, {fmt(i[1])}× for point lights")
 goal("4 lights through the scalar sums (`shade_directional`, `shade_point`) cost at most 4× "
      "one (judged on instructions)", "both", "; ".join(parts), max(i) <= 4.0)
-for target, name in (("default", "default target"), ("native", "native")):
+for target, name in TARGETS:
     parts, ok = [], True
     for loop in ("soa-dir-fast", "soa-point-fast"):
         q = med(target, BIG, loop) / med(target, SMALL, loop)
         ok &= q <= 1.1
         parts.append(f"{loop} 3840×2160 / 1024² {fmt(q)}")
-    for one, many, k in (("soa-dir-fast", "soa-dir-fast-16", 16),
-                         ("soa-point-fast", "soa-point-fast-16", 16)):
-        q = ratio(target, SMALL, many, one) / k
+    for one in ("soa-dir-fast", "soa-point-fast"):
+        q = ratio(target, SMALL, f"{one}-16", one) / 16
         ok &= q <= 1.1
-        parts.append(f"{many} / ({k} × {one}) {fmt(q)}")
+        parts.append(f"{one}-16 / (16 × {one}) {fmt(q)}")
     goal("cost per pixel flat in the frame's size and the lights (within 10 %)", name,
          "; ".join(parts), ok)
 

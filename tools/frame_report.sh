@@ -34,7 +34,8 @@ done
 uptime
 echo '```'
 echo
-bash tools/instr_per_pixel.sh >"$out/sse2" 2>/dev/null
+# Their builds and any failure (valgrind missing, say) go to standard error.
+bash tools/instr_per_pixel.sh >"$out/sse2"
 RUSTFLAGS="-C target-cpu=x86-64-v3" CARGO_TARGET_DIR=target/v3 \
-  bash tools/instr_per_pixel.sh >"$out/avx2" 2>/dev/null
+  bash tools/instr_per_pixel.sh >"$out/avx2"
 python3 tools/frame_report.py "$out" "$reps"
