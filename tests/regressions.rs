@@ -115,3 +115,94 @@ fn schlick_is_monotone_in_c_up_to_one_ulp() {
         "{at_lo} > {at_hi}"
     );
 }
+
+/// The real direction of `d` (exact `f64` differences of `f32` points) and the relative error
+/// of `got`'s components against it, in `u = 2⁻²⁴`.
+fn direction_err_u(got: Vec3<f32>, d: [f64; 3]) -> f64 {
+    let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    got.to_array()
+        .into_iter()
+        .zip(d)
+        .map(|(c, e)| (f64::from(c) - e / len).abs() / (e / len).abs() * 16_777_216.0)
+        .fold(0.0, f64::max)
+}
+
+/// Found by an independent reference check: `PointLight::l_at` documented each component
+/// within `3u` of the exact direction, but the `f32` subtraction `position − p` is a rounding
+/// that budget left out: here z is 3.77u from the direction between the given points. The doc
+/// now states `3.5u` against the direction of the rounded offset (here 1.95u) and `5.5u`
+/// against the direction between the points.
+#[test]
+fn point_light_direction_bound_counts_the_subtraction() {
+    let f = f32::from_bits;
+    let q = Vec3::new(f(0xc0cf_ee8a), f(0x4004_26f7), f(0x3fb9_a319));
+    let p = Vec3::new(f(0x411e_077e), f(0x4094_8811), f(0x3e9f_ab52));
+    let light = PointLight::new(Light::<f32>::white(1.0).unwrap(), q).unwrap();
+    let l = light.l_at(p);
+    let real = [0, 1, 2].map(|i| f64::from(q.to_array()[i]) - f64::from(p.to_array()[i]));
+    let off = (q - p).to_array().map(f64::from);
+    let (e_real, e_off) = (direction_err_u(l, real), direction_err_u(l, off));
+    assert!(
+        e_real > 3.0 && e_real <= 5.5,
+        "{e_real} u against the points"
+    );
+    assert!(e_off <= 3.5, "{e_off} u against the rounded offset");
+}
+
+/// Found by an independent reference check: `Vec3::lerp` documented 1.5 ulps, also for `t`
+/// outside `[0, 1]`, where the rounding of `o − self` is multiplied by `|t|`: here 1.805 ulps of
+/// `M = |self| + |o − self|·|t|` from the real `−7.549595740039935`. The doc now says 2 ulps of
+/// `M` for every `t`.
+#[test]
+fn lerp_bound_outside_the_unit_interval() {
+    let f = f32::from_bits;
+    let (s, o, t) = (f(0x3d51_9ac1), f(0x4085_a7ee), f(0xbfeb_d23b));
+    let got = f64::from(Vec3::splat(s).lerp(Vec3::splat(o), t).x);
+    let (s, o, t) = (f64::from(s), f64::from(o), f64::from(t));
+    let want = s + (o - s) * t;
+    let m = s.abs() + (o - s).abs() * t.abs();
+    let ulp = f64::from(f32::EPSILON) * 2f64.powi(m.log2().floor() as i32);
+    let err = (got - want).abs() / ulp;
+    assert!(err > 1.5 && err <= 2.0, "{err} ulps of M");
+}
+
+/// Found by an independent reference check: `Vec3::distance` said `length` is within 2 ulps,
+/// but gave 0x3e7220e2 here, 3 floats from the correctly rounded 0x3e7220df (the subtraction's
+/// roundings and the old scaled length's together). The length is now glam's root of the sum
+/// of squares where that is ordinary (1 float off here), and its one documented bound, `2.5u`
+/// of `|fl(a − b)|`, `3.5u` of the real distance, is checked by `tests/geometry.rs`.
+#[test]
+fn distance_within_its_bound() {
+    let f = f32::from_bits;
+    let a = Vec3::new(f(0x3919_327f), f(0x3e67_ed68), f(0xbb89_eadb));
+    let b = Vec3::new(f(0xbaa1_89d3), f(0xbc20_9389), f(0x3b90_8159));
+    let d = a.distance(b);
+    let real = [0, 1, 2].map(|i| f64::from(a.to_array()[i]) - f64::from(b.to_array()[i]));
+    let len = (real[0] * real[0] + real[1] * real[1] + real[2] * real[2]).sqrt();
+    let cr = len as f32;
+    assert_eq!(cr.to_bits(), 0x3e72_20df);
+    assert!(d.to_bits().abs_diff(cr.to_bits()) <= 2, "{:x}", d.to_bits());
+    assert!(
+        (f64::from(d) - len).abs() <= 3.5 * len / 16_777_216.0,
+        "{d}"
+    );
+}
+
+/// Found by an independent reference check: at the eye (`v = 0`) the G-buffer docs said
+/// Blinn-Phong's halfway vector "is `l`"; it is `l` renormalised, one float off in about a
+/// third of unit `l`. The docs now say so; the bound is `halfway`'s.
+#[test]
+fn halfway_at_the_eye_is_l_renormalised() {
+    let mut moved = 0;
+    for k in 0..1000 {
+        let k = f64::from(k);
+        let w = [(1.7 * k).sin(), (2.3 * k).cos(), (0.37 * k).sin() + 1.5];
+        let n = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+        let l = Vec3::new((w[0] / n) as f32, (w[1] / n) as f32, (w[2] / n) as f32);
+        let h = phong::halfway(l, Vec3::ZERO);
+        moved += usize::from(h != l);
+        let e = direction_err_u(h, l.to_array().map(f64::from));
+        assert!(e <= 3.5, "{l:?}: {e} u");
+    }
+    assert!(moved > 100, "{moved}");
+}

@@ -13,10 +13,18 @@ use crate::Vec3;
 /// `T::MIN_POSITIVE` or overflows beyond `T::MAX` (non-unit input only), or any component is
 /// infinite or NaN, the result is the zero vector, so `n·h = 0` and the Blinn-Phong lobe is 0
 /// for every exponent; nearly opposite `l` and `v` give a unit `h` whose direction is dominated
-/// by rounding. Error: each component within 3 ulps of the exact bisector of the given
-/// vectors, `h·l = h·v` to within a few ulps. Each
-/// component is divided by the length by [`Float::mul_rsqrt`] (for `f32` no square-root
-/// instruction and one rounding), so loops that compute `h` per pixel vectorise.
+/// by rounding. With `v` the zero vector (a camera at the surface point) `h` is `l`
+/// renormalised, `l/|l|` with this bound, not `l` bit for bit.
+///
+/// Error: where `|l + v|² ≥ 2⁸·T::MIN_POSITIVE/ε²` (`2⁻⁷²` in `f32`; `|l + v| ≥ 2⁻³⁶`), each
+/// component within `3.5u` relative (`u = ε/2`) of the exact direction of the rounded sum
+/// `fl(l + v)` and within `5.5u` of the exact bisector of the given vectors (the sum rounds
+/// each component by up to `u`, which turns the direction by up to `2u`); measured on unit
+/// vectors: 3.4u, against 3.85u for glam's `(l + v).normalize()` on the same pairs
+/// (`tests/geometry.rs`).
+/// Method: glam's arithmetic, `s/√(s·s)` for `s = l + v`, the correctly rounded root and one
+/// division per component (glam multiplies by the reciprocal: one rounding more). The same at
+/// every precision tier, and the batch forms compute the same bits.
 ///
 /// ```
 /// use phong::{halfway, Vec3};
@@ -30,27 +38,35 @@ pub fn halfway<T: Float>(l: Vec3<T>, v: Vec3<T>) -> Vec3<T> {
     halfway_with(l, v, false)
 }
 
-/// [`halfway`], normalised by [`Float::mul_rsqrt_fast`] where `fast` (a constant at every
-/// call): each component within 4 ulps of the exact bisector of the given vectors; the same
-/// degenerate cases give the zero vector.
+/// [`halfway`]; `fast` (a tier's [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY))
+/// is not read: every tier takes the same halfway vector (its root and divisions cost fewer
+/// instructions than the fast tier's Newton steps did, and are more accurate).
 #[inline(always)]
 pub(crate) fn halfway_with<T: Float>(l: Vec3<T>, v: Vec3<T>, fast: bool) -> Vec3<T> {
+    let _ = fast;
     let s = l + v;
     let len2 = s.length_squared();
-    s.map(|c| halfway_part(c, len2, fast))
+    // A branch here (one unsigned comparison of the bits, as `ordinary`); the batches run
+    // `halfway_part` with its selects, which gives the same bits.
+    let (lo, hi) = (T::MIN_POSITIVE.to_bits_u64(), T::MAX.to_bits_u64());
+    if len2.to_bits_u64().wrapping_sub(lo) <= hi - lo {
+        let len = len2.sqrt();
+        s.map(|c| c / len)
+    } else {
+        Vec3::ZERO
+    }
 }
 
-/// A component of [`halfway_with`] from the same component `c` of `l + v` and `len2 = |l + v|²`.
+/// A component of [`halfway_with`] from the same component `c` of `l + v`, `len2 = |l + v|²`
+/// and `len = √len2` (the batches compute the roots of a chunk apart).
 #[inline(always)]
-pub(crate) fn halfway_part<T: Float>(c: T, len2: T, fast: bool) -> T {
+pub(crate) fn halfway_part<T: Float>(c: T, len2: T, len: T) -> T {
     // Selects, not branches, so batch loops vectorise; NaN compares false.
     let ok = (len2 >= T::MIN_POSITIVE) & (len2 <= T::MAX);
-    if !ok {
-        T::ZERO
-    } else if fast {
-        c.mul_rsqrt_fast(len2)
+    if ok {
+        c / len
     } else {
-        c.mul_rsqrt(len2)
+        T::ZERO
     }
 }
 
@@ -107,8 +123,9 @@ mod tests {
 
     /// [`halfway_with`] against the exact bisector of the given (rounded) unit vectors, from
     /// `f64` (exact sums of `f32`, root and quotients within `2⁻⁵²`): random pairs whose sum is
-    /// not shorter than `10⁻³`, each component within `3` (faithful root) or `4` (fast root)
-    /// ulps of the exact component.
+    /// not shorter than `10⁻³`, each component within `5.5` ulps of the exact component (the
+    /// documented `5.5u` relative; `tests/geometry.rs` measures it in `u`), with either `fast`
+    /// (not read: the same bits).
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn halfway_within_its_bounds() {
@@ -142,7 +159,10 @@ mod tests {
                 }
             }
         }
-        assert!(worst[0] <= 3.0 && worst[1] <= 4.0, "{worst:?}");
+        assert!(
+            worst[0] <= 5.5 && worst[1] <= 5.5 && worst[0] == worst[1],
+            "{worst:?}"
+        );
     }
 
     #[test]

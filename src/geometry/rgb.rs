@@ -53,7 +53,7 @@ impl<T: Float> Rgb<T> {
 /// shared with [`Vec3`](crate::Vec3).)
 impl<T: Float> core::ops::Mul for Rgb<T> {
     type Output = Self;
-    #[inline]
+    #[inline(always)]
     fn mul(self, o: Self) -> Self {
         self.zip_map(o, |p, q| p * q)
     }

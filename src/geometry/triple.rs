@@ -26,7 +26,11 @@ macro_rules! triple {
             }
 
             /// Applies `f` to each component independently.
-            #[inline]
+            ///
+            /// Always inlined (as every per-component helper here): three calls of a small
+            /// closure, which a release build otherwise left as a call of its own in large
+            /// callers.
+            #[inline(always)]
             #[must_use]
             pub fn map(self, mut f: impl FnMut(T) -> T) -> Self {
                 Self {
@@ -37,7 +41,7 @@ macro_rules! triple {
             }
 
             /// Combines two values component by component.
-            #[inline]
+            #[inline(always)]
             #[must_use]
             pub fn zip_map(self, other: Self, mut f: impl FnMut(T, T) -> T) -> Self {
                 Self {
@@ -48,7 +52,7 @@ macro_rules! triple {
             }
 
             /// Whether every component is finite (neither infinite nor NaN).
-            #[inline]
+            #[inline(always)]
             #[must_use]
             pub fn is_finite(self) -> bool {
                 self.$a.is_finite() && self.$b.is_finite() && self.$c.is_finite()
@@ -85,14 +89,14 @@ macro_rules! triple {
 
         impl<T: Float> core::ops::Add for $name<T> {
             type Output = Self;
-            #[inline]
+            #[inline(always)]
             fn add(self, o: Self) -> Self {
                 self.zip_map(o, |p, q| p + q)
             }
         }
 
         impl<T: Float> core::ops::AddAssign for $name<T> {
-            #[inline]
+            #[inline(always)]
             fn add_assign(&mut self, o: Self) {
                 *self = *self + o;
             }
@@ -100,7 +104,7 @@ macro_rules! triple {
 
         impl<T: Float> core::ops::Mul<T> for $name<T> {
             type Output = Self;
-            #[inline]
+            #[inline(always)]
             fn mul(self, s: T) -> Self {
                 self.map(|p| p * s)
             }
@@ -113,14 +117,14 @@ macro_rules! triple {
         $crate::geometry::triple::triple_scalar_op!($name, Div, div, /);
 
         impl<T: Float> core::ops::MulAssign<T> for $name<T> {
-            #[inline]
+            #[inline(always)]
             fn mul_assign(&mut self, s: T) {
                 *self = *self * s;
             }
         }
 
         impl<T: Float> core::ops::DivAssign<T> for $name<T> {
-            #[inline]
+            #[inline(always)]
             fn div_assign(&mut self, s: T) {
                 *self = *self / s;
             }
@@ -128,7 +132,7 @@ macro_rules! triple {
 
         impl<T: Float> core::ops::Neg for $name<T> {
             type Output = Self;
-            #[inline]
+            #[inline(always)]
             fn neg(self) -> Self {
                 self.map(|p| -p)
             }
@@ -152,7 +156,7 @@ macro_rules! triple {
         /// `s · value`, the same as `value · s` (IEEE multiplication commutes).
         impl core::ops::Mul<$name<f32>> for f32 {
             type Output = $name<f32>;
-            #[inline]
+            #[inline(always)]
             fn mul(self, v: $name<f32>) -> $name<f32> {
                 v * self
             }
@@ -161,7 +165,7 @@ macro_rules! triple {
         /// `s · value`, the same as `value · s` (IEEE multiplication commutes).
         impl core::ops::Mul<$name<f64>> for f64 {
             type Output = $name<f64>;
-            #[inline]
+            #[inline(always)]
             fn mul(self, v: $name<f64>) -> $name<f64> {
                 v * self
             }
@@ -175,14 +179,14 @@ macro_rules! triple_op {
         /// Component by component, each an IEEE operation (correctly rounded).
         impl<T: Float> core::ops::$tr for $name<T> {
             type Output = Self;
-            #[inline]
+            #[inline(always)]
             fn $f(self, o: Self) -> Self {
                 self.zip_map(o, |p, q| p $op q)
             }
         }
 
         impl<T: Float> core::ops::$tra for $name<T> {
-            #[inline]
+            #[inline(always)]
             fn $fa(&mut self, o: Self) {
                 *self = *self $op o;
             }
@@ -196,7 +200,7 @@ macro_rules! triple_scalar_op {
         /// Applied to each component with the scalar, each an IEEE operation.
         impl<T: Float> core::ops::$tr<T> for $name<T> {
             type Output = Self;
-            #[inline]
+            #[inline(always)]
             fn $f(self, s: T) -> Self {
                 self.map(|p| p $op s)
             }

@@ -48,18 +48,22 @@ impl<T: Float> Vec3<T> {
     pub const NEG_Z: Self = Self::new(T::ZERO, T::ZERO, T::NEG_ONE);
 
     /// [`Vec3::try_normalize`], or the zero vector where that fails (zero or non-finite input):
-    /// glam's `normalize_or_zero`, with this crate's robust normalisation (7 ulps per
-    /// component, no overflow or underflow for any finite input). The zero vector makes every
-    /// shading cosine 0, so a degenerate direction shades as no light.
+    /// glam's `normalize_or_zero`, with this crate's normalisation (each component within
+    /// `3.5u` relative of the real direction, `u = ε/2`, at glam's cost where `|v|²` is an
+    /// ordinary number; no overflow or underflow for any finite input). The zero vector makes
+    /// every shading cosine 0, so a degenerate direction shades as no light.
     #[inline]
     #[must_use]
     pub fn normalize_or_zero(self) -> Self {
         self.normalize_or(Self::ZERO)
     }
 
-    /// The distance `|self − o|` between two points, with [`Vec3::length`] (2 ulps, no
-    /// intermediate overflow or underflow of the squares); `+∞` where the difference overflows
-    /// (points near `±T::MAX` on opposite sides), NaN for a NaN component.
+    /// The distance `|self − o|` between two points: [`Vec3::length`] of the rounded
+    /// difference, so within `2.5u` relative of `|fl(self − o)|` (`u = ε/2`) and, with the
+    /// roundings of the difference (each component within `u` of its own, which moves the
+    /// length by at most `u` relative), within `3.5u` relative of the real distance between
+    /// the given points: at most 3.5 ulps of it (measured: 2.8u, `tests/geometry.rs`). `+∞` where the difference overflows (points near
+    /// `±T::MAX` on opposite sides), NaN for a NaN component.
     #[inline]
     #[must_use]
     pub fn distance(self, o: Self) -> T {
@@ -68,8 +72,11 @@ impl<T: Float> Vec3<T> {
 
     /// Linear interpolation `self + (o − self)·t` (glam's form): `self` at `t = 0`, exactly `o`
     /// at `t = 1` only where `o − self` and the sum round exactly; not clamped, so `t` outside
-    /// `[0, 1]` extrapolates. Each component within 1.5 ulps of `|self| + |o − self|·|t|`
-    /// (three roundings of half an ulp).
+    /// `[0, 1]` extrapolates. Each component within 2 ulps of `M = |self| + |o − self|·|t|`
+    /// (an ulp of `M`'s binade), for every `t`: the product and the sum round by at most half
+    /// an ulp of `M` each, and the rounding of `o − self` (at most `u·|o − self|`, `u = ε/2`)
+    /// is multiplied by `|t|`, which makes it up to `u·M`, nearly an ulp of `M` (outside
+    /// `[0, 1]`, or where `|o − self|` sits just above a power of two that `M` is below).
     #[inline]
     #[must_use]
     pub fn lerp(self, o: Self, t: T) -> Self {
@@ -80,14 +87,14 @@ impl<T: Float> Vec3<T> {
     ///
     /// Overflows to `±∞` (or NaN) for components beyond about `sqrt(T::MAX)`; shading terms clamp
     /// the result, so that never reaches an energy.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn dot(self, o: Self) -> T {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
     /// The cross product `a × b`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn cross(self, o: Self) -> Self {
         Self::new(
@@ -99,27 +106,50 @@ impl<T: Float> Vec3<T> {
 
     /// `|v|²`. Overflows to `∞` for components beyond about `sqrt(T::MAX)` and underflows to 0
     /// below about `sqrt(T::MIN_POSITIVE)`; use [`Vec3::length`] for a result that does neither.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn length_squared(self) -> T {
         self.dot(self)
     }
 
-    /// `|v|`, without overflow or underflow for any finite vector: the components are scaled by
-    /// the largest magnitude first. Within 4.5 ulps of the real length (`4.5u` relative by the
-    /// operation count; an ulp of the real value's binade, the smallest subnormal in the
-    /// subnormal range), and within 2 floats of the correctly rounded length (measured by
-    /// `tests/campaign.rs`: at most 2.8 ulps against the real value); `+∞` only where the
-    /// true length exceeds `T::MAX` (components above about `T::MAX/√3`). A NaN component
-    /// gives NaN (also alongside an infinite one); otherwise an infinite component gives `+∞`.
+    /// `|v|`, without overflow or underflow for any finite vector, within `2.5u` relative of
+    /// the real length (`u = ε/2`; so within 2.5 ulps of it, an ulp of its binade; in the
+    /// subnormal range within 1.75 of the smallest subnormal; measured: 2.1u in `f32`, 2.3u in
+    /// `f64`, `tests/geometry.rs`): the one statement of this bound, which the functions built
+    /// on it refer to. `+∞` only where the true length exceeds `T::MAX`
+    /// (components above about `T::MAX/√3`). A NaN component gives NaN (also alongside an
+    /// infinite one); otherwise an infinite component gives `+∞`.
+    ///
+    /// Method: where `v·v` is an ordinary number (in `[2⁸·T::MIN_POSITIVE/ε², T::MAX]`: every
+    /// scene in metres or pixels) `√(v·v)`, glam's arithmetic: `v·v` within `3u` relative,
+    /// halved by the correctly rounded root, plus the root's rounding. Elsewhere the same on
+    /// `s·v`, `s` the power of two that brings the largest component into `[1, 4)` (exact), scaled back
+    /// by `1/s` (exact but for a subnormal result); both give the same bits wherever the first
+    /// applies, so the result does not depend on which ran.
     #[inline]
     #[must_use]
     pub fn length(self) -> T {
-        let m = self.max_abs();
+        let len2 = self.length_squared();
+        if ordinary(len2) {
+            len2.sqrt()
+        } else {
+            Self::length_scaled(self.x, self.y, self.z)
+        }
+    }
+
+    /// [`Vec3::length`] of `(x, y, z)` where `v·v` is not [`ordinary`]: the scaled route. (The
+    /// components as arguments: they travel in registers, so the hot path keeps no copy of the
+    /// vector for the call.)
+    #[inline(never)]
+    #[cold]
+    fn length_scaled(x: T, y: T, z: T) -> T {
+        let v = Self::new(x, y, z);
+        let m = v.max_abs();
         if m > T::ZERO && m.is_finite() {
-            // Division keeps a subnormal `m` from overflowing `1/m`; NaN components propagate.
-            m * self.map(|c| c / m).length_squared().sqrt()
-        } else if self.x.is_nan() || self.y.is_nan() || self.z.is_nan() {
+            let (s, inv_s) = m.pow2_scale();
+            // NaN components propagate.
+            (v * s).length_squared().sqrt() * inv_s
+        } else if x.is_nan() || y.is_nan() || z.is_nan() {
             T::NAN
         } else {
             m
@@ -128,7 +158,7 @@ impl<T: Float> Vec3<T> {
 
     /// The largest absolute component, `max(|x|, |y|, |z|)`; NaN components are ignored unless
     /// all are NaN.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn max_abs(self) -> T {
         self.x.abs().max(self.y.abs()).max(self.z.abs())
@@ -137,14 +167,16 @@ impl<T: Float> Vec3<T> {
     /// The unit vector in the direction of `self`, for any finite non-zero input, including
     /// subnormal components and magnitudes up to `T::MAX`.
     ///
-    /// The components are first divided by the largest magnitude (exact for that component), so
-    /// the sum of squares lies in `[1, 3]` and can neither overflow nor underflow; each component
-    /// of the result is then within `6.5u` relative of the true direction's (`u = ε/2`: the
-    /// division, the sum of squares, the square root, the reciprocal and the product), so within
-    /// 7 ulps; `tests/reference.rs` measures at most 3 ulps in `f32` against the correctly
-    /// rounded result.
-    /// A plain `v / sqrt(v·v)` gives 0 for `(1e20, 0, 0)` and ∞ or NaN for `(1e-25, 0, 0)` in
-    /// `f32`; this does not.
+    /// Each component within `3.5u` relative of the real direction's (`u = ε/2`; so within 3.5
+    /// ulps; measured: 2.9u in `f32`, 2.7u in `f64`, `tests/geometry.rs`; a component below `T::MIN_POSITIVE` within half the smallest subnormal more), the
+    /// same at every magnitude (`2^k·v` gives the same bits wherever it is exact). Method: where
+    /// `v·v` is an ordinary number (in `[2⁸·T::MIN_POSITIVE/ε², T::MAX]`) `v/√(v·v)`, each
+    /// component divided by the correctly rounded root (glam's arithmetic, with a division
+    /// in place of its reciprocal and product, which saves a rounding): `v·v` within `3u`,
+    /// halved by the root, plus the root's and the division's roundings. Elsewhere the same on
+    /// `s·v`, `s` the power of two that brings the largest component into `[1, 4)` (exact),
+    /// which gives the same bits wherever the first applies. A plain `v / sqrt(v·v)` gives 0
+    /// for `(1e20, 0, 0)` and ∞ or NaN for `(1e-25, 0, 0)` in `f32`; this does not.
     ///
     /// # Errors
     /// [`Error::ZeroVector`] for `(±0, ±0, ±0)`; [`Error::NonFiniteVector`] if any component is
@@ -160,39 +192,102 @@ impl<T: Float> Vec3<T> {
     /// ```
     #[inline]
     pub fn try_normalize(self) -> Result<Self, Error> {
+        let len2 = self.length_squared();
+        if ordinary(len2) {
+            return Ok(unit_and_length(self, len2).0);
+        }
         if !self.is_finite() {
             return Err(Error::NonFiniteVector {
                 field: "vector",
                 vector: ErrorValue::of3(self),
             });
         }
-        let m = self.max_abs();
-        if m == T::ZERO {
+        if self.max_abs() == T::ZERO {
             return Err(Error::ZeroVector {
                 field: "vector",
                 vector: ErrorValue::of3(self),
             });
         }
-        // Division (not multiplication by 1/m) keeps subnormal `m` from overflowing `1/m`.
-        let u = self.map(|c| c / m);
-        Ok(u * (T::ONE / u.length_squared().sqrt()))
+        Ok(self.unit_scaled())
     }
 
-    /// [`Vec3::try_normalize`], or `fallback` where that fails (zero or non-finite input).
-    ///
-    /// The same operations as [`Vec3::try_normalize`], so bit-equal to it where it succeeds, but
-    /// written with selects instead of early returns so that loops over it (point lights in the
-    /// [`batch`](crate::batch) entry points) can vectorise.
+    /// [`Vec3::try_normalize`], or `fallback` where that fails (zero or non-finite input):
+    /// the same operations, so bit-equal to it where it succeeds.
     #[inline]
     #[must_use]
     pub fn normalize_or(self, fallback: Self) -> Self {
-        let m = self.max_abs();
-        // `&` (not `&&`): evaluate both, no branch. NaN components fail `is_finite`.
-        let ok = self.is_finite() & (m > T::ZERO);
-        let u = self.map(|c| c / m);
-        let unit = u * (T::ONE / u.length_squared().sqrt());
-        unit.zip_map(fallback, |a, b| if ok { a } else { b })
+        let len2 = self.length_squared();
+        if ordinary(len2) {
+            unit_and_length(self, len2).0
+        } else {
+            Self::normalize_or_scaled(self.x, self.y, self.z, fallback)
+        }
     }
+
+    /// [`Vec3::normalize_or`] of `(x, y, z)` where `v·v` is not [`ordinary`] (the components
+    /// as arguments, as for [`Vec3::length_scaled`]).
+    #[inline(never)]
+    #[cold]
+    fn normalize_or_scaled(x: T, y: T, z: T, fallback: Self) -> Self {
+        let v = Self::new(x, y, z);
+        // NaN components fail `is_finite`.
+        if v.is_finite() & (v.max_abs() > T::ZERO) {
+            v.unit_scaled()
+        } else {
+            fallback
+        }
+    }
+
+    /// The unit vector of a finite non-zero `self` by the scaled route: `s·self` over its
+    /// length, `s` from [`Float::pow2_scale`] of the largest magnitude (the largest scaled
+    /// component in `[1, 4)`, `v·v` in `[1, 48)`: no overflow, no underflow that matters).
+    #[inline(always)]
+    fn unit_scaled(self) -> Self {
+        let (s, _) = self.max_abs().pow2_scale();
+        let u = self * s;
+        unit_and_length(u, u.length_squared()).0
+    }
+}
+
+/// The bound of [`Vec3::lerp`] in ulps of `|self| + |o − self|·|t|`.
+#[cfg(test)]
+pub(crate) const LERP_ULPS: f64 = 2.0;
+
+/// Whether a squared length `len2 = v·v` (as [`Vec3::length_squared`] rounds it) is
+/// *ordinary*: in `[2⁸·T::MIN_POSITIVE/ε², T::MAX]` (`[2⁻⁷², MAX]` for `f32`, `[2⁻⁹¹⁰, MAX]`
+/// for `f64`). One comparison (of the bits; NaN fails it): the cheap range check of the per-hit
+/// normalisations, which send only extreme magnitudes (overflow, underflow, zero, non-finite)
+/// to the scaled route.
+///
+/// Why the scaled route gives the same bits there. No square overflowed. The largest square is
+/// at least `len2/3`, so a square that underflowed (below `T::MIN_POSITIVE`, rounded to the
+/// subnormal grid instead of to `p` bits) is less than half an ulp of any partial sum it is
+/// added to that holds the largest square or a square of at least `2^(p+1)·T::MIN_POSITIVE`
+/// (`2⁻¹⁰¹` in `f32`), with and without the scaling (relatively below `2⁻ᵖ⁻¹`), and vanishes
+/// from it; a partial sum without either is below half an ulp of the largest square (the bound
+/// `2⁸·T::MIN_POSITIVE/ε²` makes it so) and vanishes in turn. Every other square and sum is
+/// normal in both, so it scales exactly; the root of `4ᵏ·x` is `2ᵏ·√x` exactly and the
+/// quotients are the same real numbers.
+#[inline(always)]
+pub(crate) fn ordinary<T: Float>(len2: T) -> bool {
+    let lo = T::MIN_POSITIVE * T::from_f64(256.0) / (T::EPSILON * T::EPSILON);
+    // One unsigned comparison of the bits (positive floats order as their bits; a NaN's or a
+    // negative number's bits lie above `T::MAX`'s): one instruction fewer than two
+    // comparisons of floats on x86-64.
+    let (lo, max) = (lo.to_bits_u64(), T::MAX.to_bits_u64());
+    len2.to_bits_u64().wrapping_sub(lo) <= max - lo
+}
+
+/// `(d/√len2, √len2)` for `len2 = d·d` (as [`Vec3::length_squared`] rounds it): the root by the
+/// math backend (correctly rounded: `libm`'s `sqrtf`/`sqrt`, one `sqrtss`/`sqrtsd` on x86-64),
+/// each component divided by it. For an [`ordinary`] `len2`, each component within `3.5u`
+/// relative (`u = ε/2`) of the real direction of `d`, the root within `2.5u` of `|d|`: glam's
+/// arithmetic (its `normalize` is `d·(1/√len2)`, one rounding more). Where `len2` is zero,
+/// infinite or NaN the results are too (callers select them away).
+#[inline(always)]
+pub(crate) fn unit_and_length<T: Float>(d: Vec3<T>, len2: T) -> (Vec3<T>, T) {
+    let len = len2.sqrt();
+    (d.map(|c| c / len), len)
 }
 
 /// `u` in `f64`, exactly (the unit tests' references).

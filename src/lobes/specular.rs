@@ -117,8 +117,8 @@ impl<T: Float, G: Geometry> Incidence<T, G> {
         }
     }
 
-    /// [`Incidence::for_lobe`] with `h` normalised by [`Float::mul_rsqrt_fast`] where `fast`
-    /// (a constant at every call): a point light's per-pixel geometry.
+    /// [`Incidence::for_lobe`] for a point light's per-pixel geometry; `fast` (the tier's
+    /// `Pow::FAST_GEOMETRY`) is not read: every tier takes the same `h`.
     #[inline(always)]
     pub(crate) fn for_lobe_with(l: Vec3<T>, v: Vec3<T>, fast: bool) -> Self {
         Self {
@@ -223,10 +223,13 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     type Geometry: Geometry;
     /// Whether [`Specular::lobe_at`] reads [`Incidence::h`] (from [`Specular::Geometry`]).
     const NEEDS_HALFWAY: bool = <Self::Geometry as Geometry>::HALFWAY;
-    /// Whether the directions computed per pixel for this lobe (a point light's `l` and `h`
-    /// in [`Shader::shade_point`](crate::Shader::shade_point) and the batches) are normalised
-    /// with [`Float::mul_rsqrt_fast`]: the tier's [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY)
-    /// for [`Phong`](crate::Phong) and [`BlinnPhong`](crate::BlinnPhong), `false` by default.
+    /// The tier's [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY) for
+    /// [`Phong`](crate::Phong) and [`BlinnPhong`](crate::BlinnPhong), `false` by default. The
+    /// batches read it to order their work (whether a chunk's halfway vectors wait for its
+    /// dark test); the directions themselves are the same at every tier (a point light's `l`
+    /// and `h` in [`Shader::shade_point`](crate::Shader::shade_point) and the batches: glam's
+    /// root and divisions where the squared length is ordinary, see
+    /// [`PointLight::l_at`](crate::PointLight::l_at)).
     const FAST_GEOMETRY: bool = false;
     /// The lobe's parameters, validated when built: [`Exponent`] for [`Phong`](crate::Phong),
     /// [`BlinnPhong`](crate::BlinnPhong) and [`NoSpecular`] (which does not read it, so a

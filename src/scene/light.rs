@@ -1,5 +1,6 @@
 //! Validated light values: intensities, a light's three colours, and where the light is.
 
+use crate::geometry::vec3::{ordinary, unit_and_length};
 use crate::math::Float;
 use crate::scene::attenuation::{Attenuation, NoFalloff};
 #[allow(unused_imports)] // for the docs
@@ -232,29 +233,37 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// For any other finite `p` the result is unit length, also where `position − p` overflows
     /// (both near `±T::MAX`): the difference is then taken of the halved points.
     ///
-    /// Method: the offset is scaled by the power of two that brings its largest
-    /// component into `[1, 4)` (exact: no division), then divided by the root of its squared
-    /// length ([`Float::mul_rsqrt`]); each component is within `3u` relative (`u = ε/2`) of
-    /// the exact direction's (the squared length carries `2.5u`, halved by the root; then one
-    /// rounding for `f32`, two for `f64`), the result is within `3ε` of unit length, and an
-    /// axis-aligned offset gives the axis exactly. Branch-free, so the batch loops run it in
-    /// lanes.
+    /// Error: each component within `3.5u` relative (`u = ε/2`) of the exact direction of the
+    /// rounded offset `fl(position − p)` (as [`Vec3::try_normalize`]; a component below
+    /// `T::MIN_POSITIVE` within half the smallest subnormal more), and within `5.5u` of the
+    /// exact direction from `p` to the light: the subtraction rounds each component of the
+    /// offset by up to `u` relative, which turns the direction by up to `2u` relative per
+    /// component (glam's `(position − p).normalize()`: `6.5u`). Measured (`tests/geometry.rs`):
+    /// 3.0u and 4.0u in `f32`, glam's 4.0u on the same points. An axis-aligned offset gives the axis exactly.
+    ///
+    /// Method: glam's arithmetic where the squared length `|d|²` of `d = position − p` is an
+    /// ordinary number (in `[2⁸·T::MIN_POSITIVE/ε², T::MAX]`, one comparison): `d/√|d|²`, the
+    /// correctly rounded root (`sqrtss` on x86-64) and one division per component; elsewhere
+    /// (huge, tiny, zero or non-finite offsets) the same on the offset scaled by the power of
+    /// two that brings its largest component into `[1, 4)` (exact), which gives the same bits
+    /// wherever both apply. The same at every precision tier; the batch forms compute the same
+    /// bits.
     #[inline(always)]
     #[must_use]
     pub fn l_at(&self, p: impl Into<Vec3<T>>) -> Vec3<T> {
-        towards(self.position, p.into()).0
+        towards_unit(self.position, p.into())
     }
 
     /// What a shadow ray and a falloff need at surface point `p`: `(l, d)`, the unit direction
     /// towards the light (bit-equal to [`PointLight::l_at`]) and the distance `d = |position − p|`.
     ///
-    /// `d` is the root of the exactly scaled offset's squared length `s²` (as `s²/√s²`), scaled
-    /// back exactly: within 2 ulps of the real distance (the `2.5u` of `s²` halved by the root,
-    /// plus one rounding for `f32`, two for `f64`; no overflow or underflow of the squares);
-    /// where the
-    /// offset itself overflows the true distance exceeds `T::MAX` and `d` is `+∞` (so
-    /// [`InverseSquare`] and [`Gl`] give 0 there). At the light's own position `(0, 0)`: the zero `l` shades as
-    /// no light. A non-finite `p` gives the zero `l` and a NaN or infinite `d`.
+    /// `d` is the root of the offset's squared length (of the exactly scaled offset, scaled
+    /// back exactly, where the squares would overflow or underflow), as [`Vec3::length`]: within
+    /// `2.5u` relative of `|fl(position − p)|` (`u = ε/2`) and within `3.5u` relative (3.5
+    /// ulps) of the real distance between `p` and the light; where the offset itself overflows the true
+    /// distance exceeds `T::MAX` and `d` is `+∞` (so [`InverseSquare`] and [`Gl`] give 0
+    /// there). At the light's own position `(0, 0)`: the zero `l` shades as no light. A
+    /// non-finite `p` gives the zero `l` and a NaN or infinite `d`.
     #[inline(always)]
     #[must_use]
     pub fn incident_at(&self, p: impl Into<Vec3<T>>) -> (Vec3<T>, T) {
@@ -265,33 +274,64 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
 /// `(u, d)`: the unit direction `u` from `p` towards `target` and the distance `d`, for finite
 /// points; the kernel of [`PointLight::incident_at`] (and of a camera's per-pixel viewer).
 ///
-/// The offset `target − p` is taken of the halved points where it overflows (exact for the huge
-/// components that overflowed; `d` is doubled back). It is multiplied by the power of two
-/// [`Float::pow2_scale`] of its largest magnitude (exact), so the squared length `s²` lies in
-/// `[1, 48)` and neither overflows nor underflows; `u` is the scaled offset over `√s²`
-/// ([`Float::mul_rsqrt`]), `d` is `s²/√s²` times the inverse scale (exact). Where there
-/// is no direction (`target = p`, or a non-finite `p`) `u` is the zero vector and `d` is 0
-/// (same point), NaN (a NaN component) or `+∞`. Selects only: no branch, no division and (for
-/// `f32`) no square-root instruction, so loops over it vectorise.
+/// Where the squared length of `target − p` is [`ordinary`], [`towards_plain`] of it (glam's
+/// arithmetic: a root and three divisions); elsewhere [`towards_scaled`], which gives the same
+/// bits wherever both apply. A branch: loops over it (the batches' chunks that are not plain)
+/// run it per lane.
 #[inline(always)]
 pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {
-    towards_with(target, p, false)
+    let d = target - p;
+    let len2 = d.length_squared();
+    if ordinary(len2) {
+        unit_and_length(d, len2)
+    } else {
+        // The components as arguments: they travel in registers, so the hot path keeps no
+        // copy of the points for the call.
+        towards_scaled(target.x, target.y, target.z, p.x, p.y, p.z)
+    }
 }
 
-/// [`towards`], the scaled offset divided by its length with [`Float::mul_rsqrt_fast`] where
-/// `fast` (a constant at every call): each component of `u` within `4u` relative of the exact
-/// direction (`u = ε/2`; `3u` of [`towards`] plus the fast root's `1.64u`, less the rounding
-/// they share), `d` within 3.5 ulps of the distance; the same degenerate cases. For a point
-/// light's per-pixel `l` at the [`Fast`](crate::precision::Fast) tier.
+/// [`towards`]'s direction alone (the same bits; the distance is not returned through the
+/// scaled route's call, which saves the hot path a copy).
+#[inline(always)]
+pub(crate) fn towards_unit<T: Float>(target: Vec3<T>, p: Vec3<T>) -> Vec3<T> {
+    let d = target - p;
+    let len2 = d.length_squared();
+    if ordinary(len2) {
+        unit_and_length(d, len2).0
+    } else {
+        towards_scaled_unit(target.x, target.y, target.z, p.x, p.y, p.z)
+    }
+}
+
+/// [`towards_scaled`]'s direction.
+#[inline(never)]
+#[cold]
+fn towards_scaled_unit<T: Float>(tx: T, ty: T, tz: T, px: T, py: T, pz: T) -> Vec3<T> {
+    towards_scaled(tx, ty, tz, px, py, pz).0
+}
+
+/// [`towards`]; `fast` (a tier's [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY))
+/// is not read: the root and divisions of [`towards`] cost fewer instructions than the fast
+/// tier's Newton steps did and are more accurate, so every tier takes the same direction
+/// (and the `l` a shadow test gets from [`PointLight::incident_at`] is the one the shading uses).
 #[inline(always)]
 pub(crate) fn towards_with<T: Float>(target: Vec3<T>, p: Vec3<T>, fast: bool) -> (Vec3<T>, T) {
-    let div = |y: T, x: T| {
-        if fast {
-            y.mul_rsqrt_fast(x)
-        } else {
-            y.mul_rsqrt(x)
-        }
-    };
+    let _ = fast;
+    towards(target, p)
+}
+
+/// [`towards`] by the scaled route, for any points (`target` and `p` by components): the offset `target − p` is taken of the
+/// halved points where it overflows (exact for the huge components that overflowed; `d` is
+/// doubled back), multiplied by the power of two [`Float::pow2_scale`] of its largest magnitude
+/// (exact), so the squared length `s²` lies in `[1, 48)` and neither overflows nor underflows;
+/// `u` is the scaled offset over `√s²`, `d` is `√s²` times the inverse scale (exact). Where
+/// there is no direction (`target = p`, or a non-finite `p`) `u` is the zero vector and `d` is
+/// 0 (same point), NaN (a NaN component) or `+∞`. Out of line: only extreme offsets come here.
+#[inline(never)]
+#[cold]
+pub(crate) fn towards_scaled<T: Float>(tx: T, ty: T, tz: T, px: T, py: T, pz: T) -> (Vec3<T>, T) {
+    let (target, p) = (Vec3::new(tx, ty, tz), Vec3::new(px, py, pz));
     let full = target - p;
     let fits = full.x.is_finite() & full.y.is_finite() & full.z.is_finite();
     // Halving is exact for the huge components that overflowed.
@@ -301,9 +341,9 @@ pub(crate) fn towards_with<T: Float>(target: Vec3<T>, p: Vec3<T>, fast: bool) ->
     let ok = d.x.is_finite() & d.y.is_finite() & d.z.is_finite() & (m > T::ZERO);
     let (s, inv_s) = m.pow2_scale();
     let u = d * s;
-    let len2 = u.length_squared();
-    let unit = u.map(|c| if ok { div(c, len2) } else { T::ZERO });
-    let len = div(len2, len2) * inv_s;
+    let (unit, len) = unit_and_length(u, u.length_squared());
+    let unit = unit.map(|c| if ok { c } else { T::ZERO });
+    let len = len * inv_s;
     let len = if fits { len } else { len * T::TWO };
     // No direction: 0 at the point itself, else the NaN or `+∞` of the non-finite offset.
     // (Not `m == 0`: the largest magnitude skips a NaN component, so `(NaN, 0, 0)` would
@@ -319,13 +359,13 @@ pub(crate) fn towards_with<T: Float>(target: Vec3<T>, p: Vec3<T>, fast: bool) ->
 
 /// Whether an offset `d = target − p` is *plain*: each component `0` or of magnitude in
 /// `[2⁻⁶⁰, 2²⁰]`, not all `0`. Then [`towards_plain`] of it is bit-equal to [`towards_with`]:
-/// the offset is finite, its squares and every scaled component are normal numbers (`≥ 2⁻¹²⁰`,
-/// `≤ 2⁴²`), and a power-of-two scaling `s` (with `s²` an even power) changes neither the
-/// roundings of the squares and sums, nor the root's estimate (`√(s²x)` has the bits of
-/// `√x` shifted by the exponent) and Newton steps, nor the products; so scaling by `s` and
-/// back is the identity. A batch tests it once per chunk to skip the scaling and overflow
-/// handling where the whole chunk is plain (points within a million units of the light, not
-/// closer than `2⁻⁶⁰` in any axis they differ in: any scene in metres or pixels).
+/// the offset is finite, its squares are normal numbers (`≥ 2⁻¹²⁰`) and its squared length is
+/// at most `3·2⁴⁰`, so [`towards`] takes its unscaled branch, or (below `2⁻⁷²`) the scaled one,
+/// which gives the same bits where no square underflows (a power-of-two scaling `s` changes
+/// neither the roundings of the squares and sums, nor the root, `√(s²x) = s·√x`, nor the
+/// quotients). A batch tests it once per chunk to skip the range check and the scaled route
+/// where the whole chunk is plain (points within a million units of the light, not closer
+/// than `2⁻⁶⁰` in any axis they differ in: any scene in metres or pixels).
 #[cfg(test)]
 pub(crate) fn plain_offset<T: Float>(d: Vec3<T>) -> bool {
     plain_score(d) == T::ZERO
@@ -407,19 +447,14 @@ pub(crate) fn plain_box<T: Float>(target: Vec3<T>, lo: Vec3<T>, hi: Vec3<T>) -> 
 const PLAIN_LO: f64 = 8.673_617_379_884_035e-19;
 const PLAIN_HI: f64 = 1_048_576.0;
 
-/// [`towards_with`] for a [`plain_offset`] `d`, without the scaling and the overflow and
-/// zero-length handling: the same bits there (unspecified elsewhere).
+/// [`towards`] for a [`plain_offset`] `d` (as the batches' plain chunks take it), without the
+/// range check: the same bits there (a plain offset's squared length lies in `[2⁻¹²⁰, 3·2⁴⁰]`
+/// with every square normal, so either branch of [`towards`] gives these bits; unspecified
+/// elsewhere). `fast` is not read (see [`towards_with`]).
 #[inline(always)]
 pub(crate) fn towards_plain<T: Float>(d: Vec3<T>, fast: bool) -> (Vec3<T>, T) {
-    let div = |y: T, x: T| {
-        if fast {
-            y.mul_rsqrt_fast(x)
-        } else {
-            y.mul_rsqrt(x)
-        }
-    };
-    let len2 = d.length_squared();
-    (d.map(|c| div(c, len2)), div(len2, len2))
+    let _ = fast;
+    unit_and_length(d, d.length_squared())
 }
 
 #[cfg(test)]
@@ -651,8 +686,8 @@ mod tests {
     /// [`towards_with`] against the exact direction and distance (from `f64`, whose offset of
     /// two `f32` points is exact and whose root and quotients are within `2⁻⁵²`): random
     /// offsets over the whole `f32` range (components of mixed binades and signs, some zero),
-    /// each component within `3u` (faithful root) or `4u` (fast root) relative, the distance
-    /// within `2` or `3.5` ulps.
+    /// each component within `3.5u` relative, the distance within `2.5u` (2.5 ulps), with
+    /// either `fast` (which is not read: the same bits).
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn towards_within_its_bounds() {
@@ -693,8 +728,8 @@ mod tests {
                 worst[2 + k] = worst[2 + k].max((f64::from(dist) - len).abs() / ulp);
             }
         }
-        assert!(worst[0] <= 3.0 && worst[1] <= 4.0, "{worst:?}");
-        assert!(worst[2] <= 2.0 && worst[3] <= 3.5, "{worst:?}");
+        assert!(worst[0] <= 3.5 && worst[1] <= 3.5, "{worst:?}");
+        assert!(worst[2] <= 2.5 && worst[3] <= 2.5, "{worst:?}");
     }
 
     #[test]

@@ -15,7 +15,7 @@ use crate::geometry::halfway::{halfway_cosine_bound, halfway_part, MAY_REACH_MIN
 use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
-use crate::scene::light::{facing_bound, plain_box, plain_score, towards, towards_plain};
+use crate::scene::light::{facing_bound, plain_box, plain_score, towards_plain, towards_unit};
 use crate::shading::lanes::{self, lane, set_vec, Kernel, Lanes, Unread, LANES};
 use crate::shading::model::Cosines;
 use crate::terms::lambert::Diffuse;
@@ -90,10 +90,13 @@ impl<T: Float> View<T> for Orthographic<T> {
 
 /// A camera at position `eye`: `v = (eye − p)/|eye − p|` per surface point `p`.
 ///
-/// `v` is computed as a point light's `l` ([`PointLight::l_at`]: exact power-of-two scaling,
-/// each component within `3u` relative of the exact direction, `u = ε/2`), also where
-/// `eye − p` overflows. Degenerate input: a surface point at the eye itself (or a non-finite
-/// one) gets the zero `v`: Phong's lobe is 0 there and Blinn-Phong's halfway vector is `l`.
+/// `v` is computed as a point light's `l` ([`PointLight::l_at`]: glam's arithmetic where
+/// `|eye − p|²` is an ordinary number, exact power-of-two scaling elsewhere; each component
+/// within `3.5u` relative of the exact direction of `fl(eye − p)` and `5.5u` of the exact
+/// direction from `p` to the eye, `u = ε/2`), also where `eye − p` overflows. Degenerate
+/// input: a surface point at the eye itself (or a non-finite one) gets the zero `v`: Phong's
+/// lobe is 0 there and Blinn-Phong's halfway vector is `l` renormalised
+/// ([`halfway`](crate::halfway)`(l, 0)`, `l/|l|` within its bound, not `l` bit for bit).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Perspective<T> {
     /// The camera position (finite, not checked).
@@ -114,7 +117,7 @@ impl<T: Float> View<T> for Perspective<T> {
     const PER_PIXEL: bool = true;
     #[inline(always)]
     fn v_at(&self, p: Vec3<T>) -> Vec3<T> {
-        towards(self.eye, p).0
+        towards_unit(self.eye, p)
     }
     #[inline(always)]
     fn plain_score_at(&self, p: Vec3<T>) -> T {
@@ -784,12 +787,13 @@ fn view_lanes<T: Float, V: View<T>>(view: &V, p: &Lanes<T>, plain: bool) -> Lane
     v
 }
 
-/// The halfway vector of each lane as [`halfway_lanes_at`] stores it (with `fast` the lobe's
-/// `S::FAST_GEOMETRY`; with `false`, as [`Shader::prepare`] computes it), a component at a
-/// time across the lanes (per lane, after the chunk's other geometry, it was not vectorised).
+/// The halfway vector of each lane as [`halfway_lanes_at`] stores it (and as
+/// [`Shader::prepare`] computes it: the same at every tier, `_fast` is not read), a component
+/// at a time across the lanes (per lane, after the chunk's other geometry, it was not
+/// vectorised).
 #[allow(clippy::needless_range_loop)]
 #[inline(always)]
-fn halfway_lanes<T: Float, S: Specular>(l: &Lanes<T>, v: &Lanes<T>, fast: bool) -> Lanes<T> {
+fn halfway_lanes<T: Float, S: Specular>(l: &Lanes<T>, v: &Lanes<T>, _fast: bool) -> Lanes<T> {
     let mut s = [[T::ZERO; LANES]; 3];
     for c in 0..3 {
         for i in 0..LANES {
@@ -798,13 +802,18 @@ fn halfway_lanes<T: Float, S: Specular>(l: &Lanes<T>, v: &Lanes<T>, fast: bool) 
     }
     let mut h = [[T::ZERO; LANES]; 3];
     if S::NEEDS_HALFWAY {
-        let mut len2 = [T::ZERO; LANES];
+        let (mut len2, mut len) = ([T::ZERO; LANES], [T::ZERO; LANES]);
         for i in 0..LANES {
             len2[i] = lane(&s, i).length_squared();
         }
+        // The roots apart: one per lane (a square-root instruction does not run in lanes), the
+        // divisions in lanes.
+        for i in 0..LANES {
+            len[i] = len2[i].sqrt();
+        }
         for c in 0..3 {
             for i in 0..LANES {
-                h[c][i] = halfway_part(s[c][i], len2[i], fast);
+                h[c][i] = halfway_part(s[c][i], len2[i], len[i]);
             }
         }
     }

@@ -192,12 +192,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// [`NoFalloff`](crate::NoFalloff) no distance is computed.
     ///
     /// `l` and `d` are those of [`PointLight::incident_at`] and `h` that of
-    /// [`halfway`](crate::halfway), except at a tier with
-    /// [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY)
-    /// ([`Fast`](crate::precision::Fast)), which normalises them with [`Float::mul_rsqrt_fast`]:
-    /// each component of `l` within `4u` relative (`u = 2⁻²⁴` for `f32`), `d` within 3.5 ulps,
-    /// each component of `h` within 4 ulps; an axis-aligned offset need not give an exactly
-    /// axis-aligned `l` there.
+    /// [`halfway`](crate::halfway), at every tier (bit for bit: glam's root and divisions
+    /// where the squared lengths are ordinary, with their bounds).
     ///
     /// A plain loop, always inlined: the batch entry points run the same per-light body in
     /// lanes, and an iterator `fold` stayed an out-of-line call (measured about 4× slower).
