@@ -610,14 +610,22 @@ fn vectors<T: F>(t: &mut Tally, rng: &mut Rng, n: u64) {
             } else {
                 err.abs() / T::ulp_real(real)
             };
+            // `2.5u` relative (`u = ε/2`), or 1.75 of the smallest subnormal below the normal
+            // range (both at most 2.5 ulps of the real value).
+            let rel_u = if real == 0.0 {
+                0.0
+            } else {
+                err.abs() / (real * eps::<T>() / 2.0)
+            };
+            let sub = T::MIN_POSITIVE.to_f64() * eps::<T>();
             t.claim(
-                &name("length within 2 floats of the correctly rounded length"),
-                floats <= 2,
-                || format!("{}: {len:e} vs {cr:e} ({floats})", d()),
+                &name("length within 2.5u of the real length"),
+                rel_u <= 2.5 || (real < T::MIN_POSITIVE.to_f64() && err.abs() <= 1.75 * sub),
+                || format!("{}: {rel_u} u", d()),
             );
             t.claim(
-                &name("length within 4.5 ulps of the real length"),
-                ulps_real <= 4.5,
+                &name("length within 2.5 ulps of the real length"),
+                ulps_real <= 2.5,
                 || format!("{}: {ulps_real}", d()),
             );
             t.measure(
@@ -649,8 +657,8 @@ fn vectors<T: F>(t: &mut Tally, rng: &mut Rng, n: u64) {
                         worst = worst.max((g.to_f64() - r).abs() / T::ulp_real(r));
                     }
                     t.claim(
-                        &name("try_normalize components within 7 ulps"),
-                        worst <= 7.0,
+                        &name("try_normalize components within 3.5 ulps"),
+                        worst <= 3.5,
                         || format!("{}: {worst}", d()),
                     );
                     t.measure(

@@ -128,11 +128,11 @@ impl NextUp for f32 {
     }
 }
 
-/// Claim 4, restated with its measure: `Vec3::length` is within 2 floats of the correctly
-/// rounded length and within 4.5 ulps of the real length (4.5u relative by its operation
-/// count); these inputs are 2.65 and 2.62 ulps from the real value.
+/// Claim 4, restated with one measure: `Vec3::length` is within `2.5u` relative of the real
+/// length (`u = ε/2`: the root of glam's sum of squares); these inputs were 2.65 and 2.62 ulps
+/// from the real value with the old scaled length, and are within the bound now.
 #[test]
-fn length_within_two_floats_of_correctly_rounded() {
+fn length_within_its_one_bound() {
     let v = Vec3::new(
         f32::from_bits(0x87b9_1bc9),
         f32::from_bits(0x08f0_4fb5),
@@ -140,10 +140,11 @@ fn length_within_two_floats_of_correctly_rounded() {
     );
     let real = (f64::from(v.x).powi(2) + f64::from(v.y).powi(2) + f64::from(v.z).powi(2)).sqrt();
     let len = v.length();
-    assert!(ulps_between(len, real as f32) <= 2);
-    let ulp = f64::from(f32::EPSILON) * libm::exp2(real.log2().floor());
-    let real_ulps = (f64::from(len) - real).abs() / ulp;
-    assert!(real_ulps > 2.0 && real_ulps <= 4.5, "{real_ulps}");
+    let u = f64::from(f32::EPSILON) / 2.0;
+    assert!(
+        (f64::from(len) - real).abs() <= 2.5 * u * real,
+        "{len} {real}"
+    );
 
     let v = Vec3::new(
         f64::from_bits(0x7bba_7de6_cdb4_9980),
@@ -152,11 +153,8 @@ fn length_within_two_floats_of_correctly_rounded() {
     );
     let (s, corr, scale) = length_dd(v);
     let got = v.length() * scale; // exact: a power of two
-    let cr = s + corr;
-    assert!(ulps_between(got, cr) <= 2);
-    let ulp = f64::EPSILON * libm::exp2(s.log2().floor());
-    let real_ulps = ((got - s) - corr).abs() / ulp;
-    assert!(real_ulps > 2.0 && real_ulps <= 4.5, "{real_ulps}");
+    let err = ((got - s) - corr).abs() / s;
+    assert!(err <= 2.5 * f64::EPSILON / 2.0, "{err}");
 }
 
 /// Claim 5, restated: `l = v = n` gives 1 for every `α` only where the computed cosine is

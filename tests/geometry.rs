@@ -304,7 +304,7 @@ fn point_light_direction_and_distance_within_their_bounds() {
 #[test]
 fn halfway_within_its_bound() {
     let mut rng = Rng::new(0x5eed_0005);
-    let mut unit = |rng: &mut Rng| loop {
+    let unit = |rng: &mut Rng| loop {
         let v = [
             rng.unit() * 2.0 - 1.0,
             rng.unit() * 2.0 - 1.0,

@@ -425,6 +425,36 @@ mod glam_like_tests {
         );
     }
 
+    /// [`Vec3::lerp`] within [`LERP_ULPS`] ulps of `M = |self| + |o − self|·|t|` against the
+    /// exact `f64` value (`f32` products and sums are exact there but for one rounding each,
+    /// far below the `f32` ulp), for random operands and `t` in `[0, 1]` and in `[−4, 4]`; and
+    /// more than 1.5 (the old claim) for `t` outside `[0, 1]`.
+    #[test]
+    fn lerp_within_its_bound() {
+        let mut next = crate::math::xorshift(0x6a09_e667_f3bc_c908);
+        let mut unit = move || (next() >> 11) as f64 / 9_007_199_254_740_992.0;
+        let mut worst = [0.0f64; 2];
+        for k in 0..400_000 {
+            let a = ((unit() - 0.5) * libm::exp2(libm::floor(unit() * 8.0))) as f32;
+            let b = ((unit() - 0.5) * libm::exp2(libm::floor(unit() * 8.0))) as f32;
+            let t = if k % 2 == 0 {
+                unit()
+            } else {
+                (unit() - 0.5) * 8.0
+            } as f32;
+            let got = f64::from(Vec3::splat(a).lerp(Vec3::splat(b), t).x);
+            let (a, b, t) = (f64::from(a), f64::from(b), f64::from(t));
+            let m = a.abs() + (b - a).abs() * t.abs();
+            if m == 0.0 {
+                continue;
+            }
+            let err = (got - (a + (b - a) * t)).abs() / crate::math::f32_ulp_at(m);
+            worst[k % 2] = worst[k % 2].max(err);
+        }
+        assert!(worst[0] <= LERP_ULPS && worst[1] <= LERP_ULPS, "{worst:?}");
+        assert!(worst[1] > 1.5, "{worst:?}");
+    }
+
     #[test]
     fn lerp_ends_and_midpoint() {
         let (a, b) = (Vec3::new(1.0f64, -2.0, 4.0), Vec3::new(3.0, 2.0, -4.0));

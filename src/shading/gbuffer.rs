@@ -751,6 +751,39 @@ fn point_lanes<T: Float, A: Attenuation<T>, D: Diffuse, S: Specular, V: View<T>>
 ) -> (Lanes<T>, Lanes<T>, Lanes<T>, [T; LANES]) {
     let zero = [[T::ZERO; LANES]; 3];
     let (mut l, mut v, mut h, mut falloff) = (zero, zero, zero, [T::ZERO; LANES]);
+    if plain {
+        // `Shader::point_l_with`'s plain `l` and falloff (`towards_plain`: the offset over the
+        // root of its squared length) a step at a time across the lanes: the roots (scalar
+        // `sqrtss`, inline assembly) in a loop of their own, so that the rest runs in lanes.
+        let mut d = zero;
+        for i in 0..LANES {
+            set_vec(&mut d, i, pl.position() - lane(p, i));
+        }
+        let (mut len2, mut len) = ([T::ZERO; LANES], [T::ZERO; LANES]);
+        for i in 0..LANES {
+            len2[i] = lane(&d, i).length_squared();
+        }
+        for i in 0..LANES {
+            len[i] = len2[i].sqrt();
+        }
+        for c in 0..3 {
+            for i in 0..LANES {
+                l[c][i] = d[c][i] / len[i];
+            }
+        }
+        for i in 0..LANES {
+            falloff[i] = if A::NEEDS_DISTANCE {
+                pl.attenuation_at(len[i])
+            } else {
+                T::ONE
+            };
+        }
+        let v = view_lanes(view, p, true);
+        if halfway {
+            h = halfway_lanes::<T, S>(&l, &v, S::FAST_GEOMETRY);
+        }
+        return (l, v, h, falloff);
+    }
     for i in 0..LANES {
         let p = lane(p, i);
         let (li, a) = Shader::<D, S>::point_l_with(pl, p, plain);
@@ -901,9 +934,10 @@ where
             }
             odd == 0
         };
-        // Where `h` is normalised faithfully (dearer than a test of the chunk), the halfway
-        // vectors wait for a test of whether any pixel may be lit without them; the others
-        // come with the geometry.
+        // Except at the fast tier (`S::FAST_GEOMETRY`), the halfway vectors wait for a test
+        // of whether any pixel may be lit without them; at the fast tier they come with the
+        // geometry (fewer instructions per pixel there, measured both ways with
+        // `tools/instr_per_pixel.sh`: the same directions, so the same bits either way).
         let wait = S::NEEDS_HALFWAY && !S::FAST_GEOMETRY;
         // Facing away: in every pixel `n·l` is at most 0 (`facing_bound` is only negative there), so
         // where the diffuse term is then 0 the chunk is ambient only, and its geometry is left
