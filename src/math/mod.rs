@@ -148,13 +148,16 @@ pub trait Float:
     /// normal powers of two with `s·(1/s) = 1`. Bit operations only, no branch.
     fn pow2_scale(self) -> (Self, Self);
 
-    /// `self/√x` for a positive normal `x`, by arithmetic that vectorises: `f32` by a
+    /// `self/√x` for a positive normal `x`, by arithmetic that vectorises (the crate's own
+    /// normalisations use the correctly rounded [`Float::sqrt`] and a division instead, which
+    /// cost fewer instructions and round less): `f32` by a
     /// bit-trick estimate of `1/√x` and Newton steps (two in `f32`, one in `f64`), multiplied in
     /// `f64` and rounded once (within `0.5 + 2⁻¹⁰` ulps); `f64` as `self/sqrt(x)` (`libm`,
     /// within 1 ulp). Zero, subnormal, negative, infinite or NaN `x` give unspecified values.
     fn mul_rsqrt(self, x: Self) -> Self;
 
-    /// [`Float::mul_rsqrt`] for the fast tier's per-pixel directions: `f32` without the step
+    /// [`Float::mul_rsqrt`] without `f64` arithmetic (what the fast tier's per-pixel directions
+    /// used before every tier took [`Float::sqrt`] and a division): `f32` without the step
     /// in `f64` (a third Newton step in `f32`, within 2.25 ulps instead of `0.5 + 2⁻¹⁰`, and
     /// `y/√(y²)` within 2 ulps of `±1` instead of exactly; about a third of the instructions on
     /// SSE2); `f64` the same as [`Float::mul_rsqrt`]. Zero, subnormal, negative, infinite or

@@ -28,7 +28,7 @@
 //! [`facing_bound`](crate::scene::light::facing_bound), is negative in every lane of a plain
 //! chunk) and the diffuse term is 0 there ([`Diffuse::ZERO_FACING_AWAY`](crate::Diffuse::ZERO_FACING_AWAY)),
 //! its colours are the ambient parts, computed without any geometry. Where the lobe reads
-//! a halfway vector normalised faithfully (not the fast tier's), a bound of its cosine from
+//! a halfway vector (at every tier but the fast one, where it measured dearer), a bound of its cosine from
 //! `l + v` unnormalised ([`halfway_cosine_bound`](crate::geometry::halfway::halfway_cosine_bound))
 //! finds most dark chunks before the halfway vectors are computed. Each bound errs only
 //! upwards, so a chunk left out is one the full test would find dark: the same bits.
