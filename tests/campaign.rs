@@ -615,7 +615,7 @@ fn vectors<T: F>(t: &mut Tally, rng: &mut Rng, n: u64) {
             let rel_u = if real == 0.0 {
                 0.0
             } else {
-                err.abs() / (real * eps::<T>() / 2.0)
+                err.abs() / real / (eps::<T>() / 2.0)
             };
             let sub = T::MIN_POSITIVE.to_f64() * eps::<T>();
             t.claim(
@@ -666,14 +666,23 @@ fn vectors<T: F>(t: &mut Tally, rng: &mut Rng, n: u64) {
                         worst,
                     );
                 }
-                // Independent of scale: 2^k·v gives the same bits where the scaling is exact.
+                // Independent of scale: 2^k·v gives the same bits where the scaling is exact,
+                // but for subnormal result components, within one subnormal step.
                 let k = rng.below(40) as i32 - 20;
                 let s = T::from_f64(libm::exp2(f64::from(k)));
                 let sv = v * s;
                 if (sv * (T::ONE / s)) == v && sv.is_finite() {
                     t.claim(
                         &name("try_normalize scale-independent"),
-                        sv.try_normalize().map(bits) == Ok(bits(u)),
+                        sv.try_normalize().is_ok_and(|su| {
+                            let step = T::MIN_POSITIVE * T::EPSILON;
+                            su.to_array().into_iter().zip(u.to_array()).all(|(a, b)| {
+                                a.to_bits_u64() == b.to_bits_u64()
+                                    || (a.abs() < T::MIN_POSITIVE
+                                        && b.abs() < T::MIN_POSITIVE
+                                        && (a - b).abs() <= step)
+                            })
+                        }),
                         d,
                     );
                 }

@@ -169,13 +169,16 @@ impl<T: Float> Vec3<T> {
     ///
     /// Each component within `3.5u` relative of the real direction's (`u = ε/2`; so within 3.5
     /// ulps; measured: 2.9u in `f32`, 2.7u in `f64`, `tests/geometry.rs`; a component below `T::MIN_POSITIVE` within half the smallest subnormal more), the
-    /// same at every magnitude (`2^k·v` gives the same bits wherever it is exact). Method: where
+    /// same at every magnitude (`2^k·v` gives the same bits wherever it is exact, but for a
+    /// result component in the subnormal range, a component below `T::MIN_POSITIVE·|v|`,
+    /// which the scaled route rounds twice and may move by one subnormal step). Method: where
     /// `v·v` is an ordinary number (in `[2⁸·T::MIN_POSITIVE/ε², T::MAX]`) `v/√(v·v)`, each
     /// component divided by the correctly rounded root (glam's arithmetic, with a division
     /// in place of its reciprocal and product, which saves a rounding): `v·v` within `3u`,
     /// halved by the root, plus the root's and the division's roundings. Elsewhere the same on
     /// `s·v`, `s` the power of two that brings the largest component into `[1, 4)` (exact),
-    /// which gives the same bits wherever the first applies. A plain `v / sqrt(v·v)` gives 0
+    /// which gives the same bits wherever the first applies (but for a result component in the
+    /// subnormal range, as said). A plain `v / sqrt(v·v)` gives 0
     /// for `(1e20, 0, 0)` and ∞ or NaN for `(1e-25, 0, 0)` in `f32`; this does not.
     ///
     /// # Errors
@@ -267,7 +270,9 @@ pub(crate) const LERP_ULPS: f64 = 2.0;
 /// from it; a partial sum without either is below half an ulp of the largest square (the bound
 /// `2⁸·T::MIN_POSITIVE/ε²` makes it so) and vanishes in turn. Every other square and sum is
 /// normal in both, so it scales exactly; the root of `4ᵏ·x` is `2ᵏ·√x` exactly and the
-/// quotients are the same real numbers.
+/// quotients are the same real numbers, except where a scaled component is subnormal (below
+/// `T::MIN_POSITIVE` times the largest): the scaled route has rounded it once already, so
+/// that quotient, a result in the subnormal range, may differ by one subnormal step.
 #[inline(always)]
 pub(crate) fn ordinary<T: Float>(len2: T) -> bool {
     let lo = T::MIN_POSITIVE * T::from_f64(256.0) / (T::EPSILON * T::EPSILON);
@@ -430,6 +435,7 @@ mod glam_like_tests {
     /// far below the `f32` ulp), for random operands and `t` in `[0, 1]` and in `[−4, 4]`; and
     /// more than 1.5 (the old claim) for `t` outside `[0, 1]`.
     #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn lerp_within_its_bound() {
         let mut next = crate::math::xorshift(0x6a09_e667_f3bc_c908);
         let mut unit = move || (next() >> 11) as f64 / 9_007_199_254_740_992.0;

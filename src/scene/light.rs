@@ -246,7 +246,8 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// correctly rounded root (`sqrtss` on x86-64) and one division per component; elsewhere
     /// (huge, tiny, zero or non-finite offsets) the same on the offset scaled by the power of
     /// two that brings its largest component into `[1, 4)` (exact), which gives the same bits
-    /// wherever both apply. The same at every precision tier; the batch forms compute the same
+    /// wherever both apply (but for a component in the subnormal range, which it may move by
+    /// one subnormal step). The same at every precision tier; the batch forms compute the same
     /// bits.
     #[inline(always)]
     #[must_use]
@@ -276,7 +277,7 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
 ///
 /// Where the squared length of `target − p` is [`ordinary`], [`towards_plain`] of it (glam's
 /// arithmetic: a root and three divisions); elsewhere [`towards_scaled`], which gives the same
-/// bits wherever both apply. A branch: loops over it (the batches' chunks that are not plain)
+/// bits wherever both apply but for subnormal components (see [`ordinary`]). A branch: loops over it (the batches' chunks that are not plain)
 /// run it per lane.
 #[inline(always)]
 pub(crate) fn towards<T: Float>(target: Vec3<T>, p: Vec3<T>) -> (Vec3<T>, T) {

@@ -18,7 +18,7 @@
 //! | function | finite input: unit, subnormal, `1e±30`, `±MAX` | zero vector | `±∞` component | NaN component |
 //! |---|---|---|---|---|
 //! | [`Vec3::length`] | within `2.5u` relative of the real length (2.5 ulps of its binade; 1.75 of the smallest subnormal in the subnormal range); `+∞` only if the true length exceeds `MAX` | 0 | `+∞` | NaN |
-//! | [`Vec3::try_normalize`], [`Vec3::normalize_or`] | `Ok`: unit (length within `2ε` of 1), each component within `3.5u` relative of the true direction (3.5 ulps; 2.9u measured), independent of scale (`2^k·u` gives the same bits where it is exact) | `Err(ZeroVector)` / fallback | `Err(NonFiniteVector)` / fallback | `Err(NonFiniteVector)` / fallback |
+//! | [`Vec3::try_normalize`], [`Vec3::normalize_or`] | `Ok`: unit (length within `2ε` of 1), each component within `3.5u` relative of the true direction (3.5 ulps; 2.9u measured), independent of scale (`2^k·u` gives the same bits where it is exact, subnormal result components within one subnormal step) | `Err(ZeroVector)` / fallback | `Err(NonFiniteVector)` / fallback | `Err(NonFiniteVector)` / fallback |
 //! | [`Vec3::dot`], [`Vec3::length_squared`] | IEEE: `∞` beyond `√MAX`, 0 below `√MIN_POSITIVE` | 0 | IEEE | NaN |
 //! | [`reflect`](crate::reflect)`(l, n)`, [`reflect_incident`](crate::reflect_incident)`(−l, n)` (equal bit for bit) | reflection law within 8ε for unit `n`, `l`; `l = n` → `n`, `l = −n` → `−n`; finite for unit `n` and `\|l\| ≤ MAX/4` | zero `l` → zero | IEEE | NaN |
 //! | [`halfway`](crate::halfway)`(l, v)` | unit within 5ε, bisects `l` and `v`; `l = −v` (also `l = −n, v = n`) → zero vector; `\|l + v\|²` outside `[MIN_POSITIVE, MAX]` → zero vector | zero vector | zero vector | zero vector |
