@@ -13,17 +13,19 @@
 //! cargo run --release --features glam --example raytrace_glam -- DIR 160 # DIR, 160 px high
 //! ```
 //!
-//! The light loop is the one a ray tracer writes: ambient once per hit
-//! ([`Shader::ambient`]), then per light its `l` and distance ([`PointLight::incident_at`]), a
-//! shadow ray, and the light's direct part ([`Shader::direct`]) scaled by visibility and
-//! falloff. glam values go into phong directly (`.into()`, feature `glam`). Pixels are linear
-//! radiance, clamped to `[0, 1]` and encoded to sRGB with `palette`.
+//! The classic panels' light loop is one call per hit: the sky, the sun and both lamps in one
+//! slice of [`SceneLight`]s, the hit's point, normal and viewer named ([`phong::Hit`]), and
+//! the shadow ray as the closure of [`Shader::shade_lights_visible`], which gets each light's
+//! `l` and distance once and shades with the same. glam values go into phong directly
+//! (feature `glam`). Pixels are linear radiance, clamped to `[0, 1]` and encoded to sRGB with
+//! `palette`.
 
 use glam::Vec3 as G;
 use palette::{LinSrgb, Srgb};
+use phong::hit::{At, Normal, ToViewer};
 use phong::{
     reflectance, BlinnPhong, Clamped, DirectionalLight, Finish, Gl, Intensity, InverseSquare,
-    Light, Material, Phong, PointLight, Reflectance, Rgb, Shader, Specular,
+    Light, Material, Phong, PointLight, Reflectance, Rgb, SceneLight, Shader, Specular,
 };
 use std::error::Error;
 use std::fs::{self, File};
@@ -46,6 +48,8 @@ struct Scene {
     lamp: PointLight<f32, InverseSquare>,
     lamp_gl: PointLight<f32, Gl<f32>>,
     sky: Intensity<f32>,
+    /// The sky, the sun and both lamps, for the one call per hit.
+    lights: [SceneLight<f32>; 4],
 }
 
 /// A hit: point, unit normal, base colour and finish.
@@ -67,25 +71,30 @@ impl Scene {
             colour,
             finish,
         };
+        let sun = DirectionalLight::new(
+            Light::new([0.0; 3], [0.9, 0.85, 0.8], [0.9, 0.85, 0.8])?,
+            // glam vectors straight into phong's constructors.
+            G::new(-0.4, 1.0, 0.6),
+        )?;
+        let lamp = PointLight::new(Light::white(3.0)?, G::new(1.5, 2.2, 2.0))?
+            .with_attenuation(InverseSquare);
+        let lamp_gl = PointLight::new(
+            Light::new([0.0; 3], [1.5, 0.9, 0.5], [1.5, 0.9, 0.5])?,
+            G::new(-2.5, 1.2, 1.5),
+        )?
+        .with_attenuation(Gl::new(1.0, 0.35, 0.44)?);
+        let sky = Intensity::new([0.08, 0.09, 0.12])?;
         Ok(Self {
             spheres: vec![
                 sphere(-1.3, 0.6, 0.0, 0.6, [0.8, 0.15, 0.1], Finish::Plastic),
                 sphere(0.0, 0.8, -0.6, 0.8, [0.2, 0.5, 0.8], Finish::Shiny),
                 sphere(1.4, 0.5, 0.3, 0.5, [0.9, 0.8, 0.3], Finish::Metal),
             ],
-            // glam vectors straight into phong's constructors.
-            sun: DirectionalLight::new(
-                Light::new([0.0; 3], [0.9, 0.85, 0.8], [0.9, 0.85, 0.8])?,
-                G::new(-0.4, 1.0, 0.6),
-            )?,
-            lamp: PointLight::new(Light::white(3.0)?, G::new(1.5, 2.2, 2.0))?
-                .with_attenuation(InverseSquare),
-            lamp_gl: PointLight::new(
-                Light::new([0.0; 3], [1.5, 0.9, 0.5], [1.5, 0.9, 0.5])?,
-                G::new(-2.5, 1.2, 1.5),
-            )?
-            .with_attenuation(Gl::new(1.0, 0.35, 0.44)?),
-            sky: Intensity::new([0.08, 0.09, 0.12])?,
+            sun,
+            lamp,
+            lamp_gl,
+            sky,
+            lights: [sky.into(), sun.into(), lamp.into(), lamp_gl.into()],
         })
     }
 
@@ -149,8 +158,8 @@ enum Mode {
     Physical,
 }
 
-/// The classic model with lobe `S`: ambient once, then each light's direct part × visibility
-/// × falloff.
+/// The classic model with lobe `S`: one call per hit for every light, the sky's ambient
+/// once, the shadow ray as the closure (asked only about lights that face the surface).
 fn classic<S: Specular>(scene: &Scene, hit: &Hit, v: G) -> Rgb<f32> {
     type M<S> = Shader<Clamped, S>;
     // A texture-like colour: `saturating` accepts any sample (here always in range).
@@ -162,18 +171,10 @@ fn classic<S: Specular>(scene: &Scene, hit: &Hit, v: G) -> Rgb<f32> {
         lobe: M::<S>::finish(hit.finish),
     }
     .for_lobe::<S>();
-    let (n, v) = (hit.n.into(), v.into());
-    let mut c = M::<S>::ambient(&m, scene.sky);
-    let l = scene.sun.l();
-    let vis = scene.visibility(hit.p, hit.n, l.into(), f32::INFINITY);
-    c += M::<S>::direct(&m, &scene.sun.light, &M::<S>::prepare(l, v), n) * vis;
-    let (l, d) = scene.lamp.incident_at(hit.p);
-    let w = scene.visibility(hit.p, hit.n, l.into(), d) * scene.lamp.attenuation_at(d);
-    c += M::<S>::direct(&m, &scene.lamp.light, &M::<S>::prepare(l, v), n) * w;
-    let (l, d) = scene.lamp_gl.incident_at(hit.p);
-    let w = scene.visibility(hit.p, hit.n, l.into(), d) * scene.lamp_gl.attenuation_at(d);
-    c += M::<S>::direct(&m, &scene.lamp_gl.light, &M::<S>::prepare(l, v), n) * w;
-    c
+    let at = phong::Hit::new(At(hit.p), Normal(hit.n), ToViewer(v));
+    M::<S>::shade_lights_visible(&m, &scene.lights, &at, |l, d| {
+        scene.visibility(hit.p, hit.n, l.into(), d) > 0.0
+    })
 }
 
 /// The physically based mode: `Σ f · E · max(0, n·l) · visibility`, with each light's
@@ -192,7 +193,7 @@ fn physical(scene: &Scene, hit: &Hit, v: G) -> Result<Rgb<f32>, Box<dyn Error>> 
     }
     .energy_conserving()?;
     let pi = core::f32::consts::PI;
-    let (n, v) = (hit.n.into(), v.into());
+    let (n, v) = (hit.n, v);
     let mut c = M::ambient(&m, scene.sky);
     let l = scene.sun.l();
     let vis = scene.visibility(hit.p, hit.n, l.into(), f32::INFINITY);

@@ -36,6 +36,12 @@
 //!   their `_slice` batch forms);
 //!   [`PointLight::incident_at`] gives `l` and the distance, [`Attenuation`] chooses the falloff by
 //!   type ([`NoFalloff`], [`InverseSquare`], [`Gl`]), [`Spot`] adds a cone.
+//! - **One call per hit** ([`hit`]): a [`Hit`] names the surface point, normal and viewer;
+//!   [`Shader::shade_lights`] and [`Shader::shade_lights_visible`] (the renderer's shadow test
+//!   as a closure) shade any mix of lights ([`SceneLight`], or a slice of one
+//!   [`LightSource`] type), each light turned into one [`Incident`] value; vectors go in as
+//!   [`IntoVec3`] (glam, nalgebra, mint with their features). Classic gains above 1:
+//!   [`Material::with_gains`]; per-hit colours: [`Material::with_diffuse`].
 //! - **Constant tables**: [`reflectance!`], [`intensity!`], [`exponent!`] check a `static`
 //!   material at compile time ([`constants`]).
 //! - **Energy conservation**: [`normalized`] BRDF factors, [`albedo`] quadrature,
@@ -90,6 +96,7 @@ mod testing;
 pub use crate::energy::conversion::{blinn_phong_to_phong, phong_to_blinn_phong};
 pub use crate::energy::{albedo, normalized};
 pub use crate::geometry::halfway::halfway;
+pub use crate::geometry::into::IntoVec3;
 pub use crate::geometry::reflect::{reflect, reflect_incident};
 pub use crate::geometry::rgb::Rgb;
 pub use crate::geometry::vec3::Vec3;
@@ -106,8 +113,11 @@ pub use crate::scene::attenuation::{Attenuation, Gl, InverseSquare, NoFalloff};
 pub use crate::scene::constants;
 pub use crate::scene::error::{Error, ErrorValue};
 pub use crate::scene::light::{DirectionalLight, Intensity, Light, PointLight};
+pub use crate::scene::lights::{Incident, LightSource, SceneLight};
 pub use crate::scene::material::{Exponent, Finish, Material, Reflectance};
 pub use crate::shading::batch;
+pub use crate::shading::hit;
+pub use crate::shading::hit::Hit;
 pub use crate::shading::lighting::Spot;
 pub use crate::shading::model::{blinn_phong, phong, Shader};
 pub use crate::terms::ambient::ambient;

@@ -252,3 +252,37 @@ fn every_batch_form_is_registered() {
         }
     }
 }
+
+#[test]
+fn every_scene_light_variant_is_registered() {
+    // The variants of `pub enum SceneLight` in src/scene/lights.rs, against the registry.
+    let src =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/scene/lights.rs"))
+            .unwrap();
+    let body = &src[src
+        .find("pub enum SceneLight<T> {")
+        .expect("the scan is blind")..];
+    let body = &body[..body.find("\n}").unwrap()];
+    let variants: Vec<String> = body
+        .lines()
+        .skip(1)
+        .map(str::trim)
+        .filter(|l| !l.starts_with("//") && !l.is_empty())
+        .map(|l| l.chars().take_while(|c| c.is_alphanumeric()).collect())
+        .collect();
+    assert!(variants.len() >= 3, "the scan is blind: {variants:?}");
+    assert_eq!(
+        variants,
+        registry::SCENE_LIGHTS,
+        "registry::SCENE_LIGHTS against SceneLight"
+    );
+    // Every type with a `LightSource` impl is a variant's payload or the enum itself.
+    let sources = implementors("scene", "LightSource<T>");
+    for s in &sources {
+        assert!(
+            s == "SceneLight" || body.contains(&format!("({s}<")),
+            "{s} implements LightSource but is no SceneLight variant"
+        );
+    }
+    assert!(sources.len() >= 4, "{sources:?}");
+}

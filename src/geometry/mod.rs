@@ -3,6 +3,7 @@
 //! model, [`reflect`](crate::reflect) and [`halfway`](crate::halfway).
 
 pub(crate) mod halfway;
+pub(crate) mod into;
 pub(crate) mod reflect;
 pub(crate) mod rgb;
 pub(crate) mod triple;

@@ -4,7 +4,7 @@ use crate::math::Float;
 use crate::scene::attenuation::{Attenuation, NoFalloff};
 #[allow(unused_imports)] // for the docs
 use crate::scene::attenuation::{Gl, InverseSquare};
-use crate::{Error, ErrorValue, Rgb, Vec3};
+use crate::{Error, ErrorValue, IntoVec3, Rgb, Vec3};
 
 use crate::scene::channels::{channel_names, validated_rgb};
 
@@ -130,8 +130,8 @@ impl<T: Float> DirectionalLight<T> {
     /// # Errors
     /// [`Error::ZeroVector`] or [`Error::NonFiniteVector`] for a direction that has none, with
     /// the field `"direction towards the directional light"` and the vector.
-    pub fn new(light: Light<T>, towards_light: impl Into<Vec3<T>>) -> Result<Self, Error> {
-        let l = towards_light.into().try_normalize();
+    pub fn new(light: Light<T>, towards_light: impl IntoVec3<T>) -> Result<Self, Error> {
+        let l = towards_light.into_vec3().try_normalize();
         Ok(Self {
             light,
             l: l.map_err(|e| e.for_field("direction towards the directional light"))?,
@@ -176,8 +176,8 @@ impl<T: Float> PointLight<T> {
     /// # Errors
     /// [`Error::NonFiniteVector`] for a position with an infinite or NaN component, with the
     /// field `"position of the point light"` and the vector.
-    pub fn new(light: Light<T>, position: impl Into<Vec3<T>>) -> Result<Self, Error> {
-        let position = position.into();
+    pub fn new(light: Light<T>, position: impl IntoVec3<T>) -> Result<Self, Error> {
+        let position = position.into_vec3();
         if position.is_finite() {
             Ok(Self {
                 light,

@@ -10,5 +10,7 @@ pub(crate) mod attenuation;
 mod channels;
 pub mod constants;
 pub(crate) mod error;
+mod gains;
 pub(crate) mod light;
+pub(crate) mod lights;
 pub(crate) mod material;

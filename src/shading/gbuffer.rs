@@ -101,11 +101,14 @@ pub struct Perspective<T> {
 }
 
 impl<T> Perspective<T> {
-    /// The view from the camera position `eye`.
+    /// The view from the camera position `eye` (a [`Vec3`], an array, or a glam or nalgebra
+    /// point: [`IntoVec3`](crate::IntoVec3)).
     #[inline]
     #[must_use]
-    pub const fn new(eye: Vec3<T>) -> Self {
-        Self { eye }
+    pub fn new(eye: impl crate::IntoVec3<T>) -> Self {
+        Self {
+            eye: eye.into_vec3(),
+        }
     }
 }
 

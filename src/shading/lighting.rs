@@ -42,7 +42,8 @@ use crate::shading::model::{saturate, Cosines};
 use crate::terms::lambert::Diffuse;
 use crate::ErrorValue;
 use crate::{
-    DirectionalLight, Error, Intensity, Light, Material, NoFalloff, PointLight, Rgb, Shader, Vec3,
+    DirectionalLight, Error, Intensity, IntoVec3, Light, Material, NoFalloff, PointLight, Rgb,
+    Shader, Vec3,
 };
 
 impl<D: Diffuse, S: Specular> Shader<D, S> {
@@ -68,8 +69,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let n = n.into_vec3();
         let cos = Self::cosines(inc, n);
         let id = D::diffuse(m.diffuse, light.diffuse, cos.n_dot_l);
         saturate(if S::PRESENT {
@@ -89,9 +91,10 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
+        n: impl IntoVec3<T>,
         w: T,
     ) -> Rgb<T> {
+        let n = n.into_vec3();
         Self::shade_scaled_cosines(m, light, inc, n, Self::cosines(inc, n), w, true)
     }
 
@@ -129,10 +132,12 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     pub fn shade_directional_visible<T: Float>(
         m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
-        v: Vec3<T>,
-        n: Vec3<T>,
+        v: impl IntoVec3<T>,
+        n: impl IntoVec3<T>,
         visibility: &[T],
     ) -> Rgb<T> {
+        let v = v.into_vec3();
+        let n = n.into_vec3();
         let mut acc = Rgb::BLACK;
         for (k, d) in lights.iter().enumerate() {
             let w = visibility.get(k).map_or(T::ONE, |&w| w.clamp01());
@@ -150,11 +155,14 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     pub fn shade_point_visible<T: Float, A: Attenuation<T>>(
         m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
-        v: Vec3<T>,
-        p: Vec3<T>,
-        n: Vec3<T>,
+        v: impl IntoVec3<T>,
+        p: impl IntoVec3<T>,
+        n: impl IntoVec3<T>,
         visibility: &[T],
     ) -> Rgb<T> {
+        let v = v.into_vec3();
+        let p = p.into_vec3();
+        let n = n.into_vec3();
         let mut acc = Rgb::BLACK;
         for (k, pl) in lights.iter().enumerate() {
             let vis = visibility.get(k).map_or(T::ONE, |&w| w);

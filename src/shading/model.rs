@@ -5,7 +5,9 @@ use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
 use crate::scene::light::{towards_plain, towards_with};
 use crate::terms::lambert::{Clamped, Diffuse};
-use crate::{BlinnPhong, DirectionalLight, Light, Material, Phong, PointLight, Rgb, Vec3};
+use crate::{
+    BlinnPhong, DirectionalLight, IntoVec3, Light, Material, Phong, PointLight, Rgb, Vec3,
+};
 use core::marker::PhantomData;
 
 /// A full shading model, `I = Ia + Id + Is` per colour channel, composed by type from a
@@ -86,7 +88,12 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// only if `S` reads it. For a directional light and a fixed viewer call it once per light.
     #[inline]
     #[must_use]
-    pub fn prepare<T: Float>(l: Vec3<T>, v: Vec3<T>) -> Incidence<T, S::Geometry> {
+    pub fn prepare<T: Float>(
+        l: impl IntoVec3<T>,
+        v: impl IntoVec3<T>,
+    ) -> Incidence<T, S::Geometry> {
+        let l = l.into_vec3();
+        let v = v.into_vec3();
         Incidence::for_lobe::<S>(l, v)
     }
 
@@ -101,8 +108,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let n = n.into_vec3();
         Self::shade_cosines(m, light, inc, n, Self::cosines(inc, n), true)
     }
 
@@ -175,9 +183,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     pub fn shade_directional<T: Float>(
         m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
-        v: Vec3<T>,
-        n: Vec3<T>,
+        v: impl IntoVec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let v = v.into_vec3();
+        let n = n.into_vec3();
         let mut acc = Rgb::BLACK;
         for d in lights {
             acc = saturate(acc + Self::shade(m, &d.light, &Self::prepare(d.l(), v), n));
@@ -209,10 +219,13 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     pub fn shade_point<T: Float, A: Attenuation<T>>(
         m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
-        v: Vec3<T>,
-        p: Vec3<T>,
-        n: Vec3<T>,
+        v: impl IntoVec3<T>,
+        p: impl IntoVec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let v = v.into_vec3();
+        let p = p.into_vec3();
+        let n = n.into_vec3();
         let mut acc = Rgb::BLACK;
         for pl in lights {
             acc = saturate(acc + Self::point_part(m, pl, v, p, n));

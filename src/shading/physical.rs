@@ -7,7 +7,7 @@ use crate::math::Float;
 use crate::normalized::lambert_normalization;
 use crate::shading::model::saturate;
 use crate::terms::lambert::Diffuse;
-use crate::{Intensity, Material, Rgb, Shader, Vec3};
+use crate::{Intensity, IntoVec3, Material, Rgb, Shader};
 
 impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// The normalised BRDF `f(l, v) = Rd/π + Rs·N(α)·S(n, l, v)^α` per channel, with the lobe's
@@ -22,8 +22,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     pub fn brdf<T: Float>(
         m: &Material<T, S::Params<T>>,
         inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let n = n.into_vec3();
         let fd = if D::PRESENT {
             m.diffuse.rgb() * lambert_normalization::<T>()
         } else {
@@ -52,8 +53,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         m: &Material<T, S::Params<T>>,
         e: Intensity<T>,
         inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let n = n.into_vec3();
         let n_dot_l = n.dot(inc.l());
         let e = e.rgb();
         let kd = if D::PRESENT {

@@ -352,6 +352,22 @@ pub enum LightKind {
 /// Every light kind, once.
 pub const LIGHT_KINDS: &[LightKind] = &[LightKind::Directional, LightKind::Point];
 
+/// Every variant of [`SceneLight`](crate::SceneLight), once, in declaration order (its
+/// [`SceneLight::name`](crate::SceneLight::name)): the light kinds the one-call shading
+/// ([`Shader::shade_lights`](crate::Shader::shade_lights)) takes in one slice, each through
+/// its own [`LightSource::incident`](crate::LightSource::incident). The coverage test checks
+/// the enum against it, and the one-call tests shade one light of each.
+pub const SCENE_LIGHTS: &[&str] = &[
+    "Ambient",
+    "Directional",
+    "Point",
+    "PointInverseSquare",
+    "PointGl",
+    "Spot",
+    "SpotInverseSquare",
+    "SpotGl",
+];
+
 /// How a batch entry point lays out its per-pixel data.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Layout {
