@@ -208,6 +208,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// component), where [`Shader::shade_point`] normalises with the fast root (`4u`), so the
     /// `l` a shadow test gets is always the one shaded with.
     ///
+    /// A light whose direct part is exactly 0 adds its ambient part `Ia` without being shaded
+    /// (no halfway vector, no power), the same bits: a weight that is not positive (an ambient
+    /// light, outside a spot's cone) or, for the diffuse terms that are `+0` facing away
+    /// ([`Diffuse::ZERO_FACING_AWAY`]), `n·l ≤ 0` (see [`Shader::shade_lights_visible`]).
+    ///
     /// Preconditions and degenerate input: those of [`Hit`] and [`Shader::shade`].
     #[inline(always)]
     #[must_use]
@@ -216,12 +221,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         lights: &[L],
         hit: &Hit<T>,
     ) -> Rgb<T> {
-        let mut acc = Rgb::BLACK;
-        for light in lights {
-            let incident = light.incident(hit.point);
-            acc = saturate(acc + Self::shade_incident(m, &incident, hit));
-        }
-        acc
+        Self::shade_lights_visible(m, lights, hit, |_, _| true)
     }
 
     /// [`Shader::shade_lights`] with the renderer's shadow test: `visible(l, d)` is asked
@@ -235,10 +235,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// falloff of 0, NaN) or, for the diffuse terms that are `+0` facing away
     /// ([`Diffuse::ZERO_FACING_AWAY`]: [`Clamped`](crate::Clamped),
     /// [`NoDiffuse`](crate::NoDiffuse)), `n·l ≤ 0` or NaN. So a ray tracer casts no shadow
-    /// ray towards a light behind the surface, and the result is bit-equal to
-    /// [`Shader::shade_lights`] where every light asked about is visible (with finite
-    /// `Rs·Ls` and `Rd·Ld`, as for reflectances in `[0, 1]`; with gains whose products
-    /// overflow, the skipped light gives `Ia` where the full sum would saturate to `T::MAX`).
+    /// ray towards a light behind the surface. A light skipped so gives the bits its full
+    /// shading would (`Ia + (+0)·w + (+0)`), wherever `Rs·Ls` and `Rd·Ld` are finite, as for
+    /// reflectances in `[0, 1]`; with gains whose products overflow, the skipped light gives
+    /// `Ia` where shading it would saturate to `T::MAX` (`∞·0`). With every test `true` this is
+    /// [`Shader::shade_lights`].
     ///
     /// `visible` is an `FnMut`: it may count, cache or record the rays it casts.
     #[inline(always)]
