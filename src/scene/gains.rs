@@ -173,8 +173,7 @@ mod tests {
         );
         let c = M::shade(&m, &light, &M::prepare(l, v), n);
         // v·r = 1 (v is l's mirror image), n·l = 0.8 exactly in f64 of the f32 inputs.
-        let (lf, nl) = (f64::from(0.8f32), 0.8f32);
-        let _ = nl;
+        let lf = f64::from(0.8f32);
         let want = |ka: f64, kd: f64, ks: f64| {
             ka * f64::from(0.1f32) + kd * 1.5 * lf + ks * f64::from(1.7f32) * 1.0
         };

@@ -375,8 +375,6 @@ mod tests {
             )
         }
         let fast = S::FAST_GEOMETRY;
-        let spot = |s: &dyn Fn() -> (Rgb<f64>,)| s().0;
-        let _ = spot;
         match light {
             SceneLight::Ambient(la) => M::<D, S>::ambient(m, *la),
             SceneLight::Directional(d) => M::<D, S>::shade_directional(m, &[*d], v, n),
