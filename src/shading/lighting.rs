@@ -213,11 +213,11 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     /// for angles outside `0 ≤ inner ≤ outer ≤ π` or NaN.
     pub fn new(
         point: PointLight<T, A>,
-        axis: impl Into<Vec3<T>>,
+        axis: impl IntoVec3<T>,
         inner: T,
         outer: T,
     ) -> Result<Self, Error> {
-        let axis = axis.into().try_normalize()?;
+        let axis = axis.into_vec3().try_normalize()?;
         let pi = T::from_f64(core::f64::consts::PI);
         if !(T::ZERO <= inner && inner <= outer && outer <= pi) {
             return Err(Error::InvalidCone {
