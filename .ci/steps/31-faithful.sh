@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The faithful tier (precision::Faithful, the default): the exhaustive release-mode sweep behind
 # Faithful::MAX_ULPS_F32 (every f32 c in (0, 1] for 14 exponents from 1 to 1e6, against the
-# f64 pow; a sample for the near-mirror form), on two threads, then its worst points confirmed
-# at 50 digits with mpmath (tools/faithful_check.py). Exits non-zero if the bound breaks, if a
+# f64 pow; a sample for the near-mirror form), on two threads, for each of its two f32 kernels
+# (the f64 one this host uses by default, and with the faithful-f32 feature the f32-only one
+# of the Cortex-M4F), then their worst points confirmed at 50 digits with mpmath
+# (tools/faithful_check.py). Exits non-zero if the bound breaks, if a
 # reversal of monotonicity exceeds one ulp, or if mpmath disagrees with the sweep.
 # Timing: see doc/precision.md (2.5e9 points against the reference, 1.3e10 checked to be 0;
 # an estimated 4 minutes on two idle cores of the project's VM).
@@ -10,7 +12,10 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 
 cargo run --release --locked --example faithful_sweep -- --worst | tee target/faithful_sweep.txt
+cargo run --release --locked --features faithful-f32 --example faithful_sweep -- --worst |
+  tee target/faithful_sweep_f32.txt
 if ! python3 -c 'import mpmath' 2>/dev/null; then
   python3 -m pip install --quiet mpmath || pip install --quiet --break-system-packages mpmath
 fi
 python3 tools/faithful_check.py < target/faithful_sweep.txt
+python3 tools/faithful_check.py < target/faithful_sweep_f32.txt

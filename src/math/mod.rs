@@ -12,6 +12,8 @@
 //! on x86-64, Cortex-M and wasm.
 
 mod faithful;
+/// Whether the faithful tier's `f32` kernel is the `f32`-only one (see `faithful`).
+pub(crate) const FAITHFUL_F32_ONLY: bool = faithful::F32_ONLY;
 mod fast;
 mod scale;
 

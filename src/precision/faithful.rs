@@ -11,22 +11,37 @@ use crate::Exponent;
 /// branch-free, and in slice loops faster than `f32::powf` (1.2× with SSE2, 2.25× with AVX2,
 /// measured on x86-64; figures in `doc/precision.md`).
 ///
-/// Method (`f32`): `c^α = 2^(α·log2 c)` evaluated in `f64` and rounded once to `f32`. `c` is
-/// split by bit operations (in `f32`, exactly) into `2^e·(1 + t)`, `1 + t ∈ [√½, √2)`;
-/// `log2(1 + t) = s·L(s²)` with `s = t/(2 + t)` (one division) and `L` of degree 4; `2^f` for
-/// `f ∈ [−½, ½]` as `1 + f·Q(f)`, `Q` of degree 5; Estrin evaluation; `2^n` from its exponent
-/// bits. The polynomials are minimax fits of the relative error (Lawson's algorithm in 50-digit
-/// `mpmath`, `tools/fit.py`), so the `f64` value is within `2.5·10⁻⁹` relative of `c^α`
-/// wherever the result does not round to 0. No branches, no tables, no FMA: the same bits on
-/// every target (checked bit for bit against wasm32 by the `wasm/` harness), and slice loops
-/// vectorise with SSE2. On targets without a double-precision FPU (Cortex-M4F) `f64` is
-/// software and this tier is slow: pick [`Fast`](crate::precision::Fast) there. The design and the measurements are in `doc/precision.md`.
+/// Method (`f32`): `c^α = 2^(α·log2 c)` rounded once to `f32`, by one of two kernels with the
+/// same bound and special values ([`Faithful::F32_ARITHMETIC`] says which a build uses):
+/// - **in `f64`** (x86-64, AArch64, wasm32): `c` is split by bit operations (in `f32`, exactly)
+///   into `2^e·(1 + t)`, `1 + t ∈ [√½, √2)`; `log2(1 + t) = s·L(s²)` with `s = t/(2 + t)` (one
+///   division) and `L` of degree 4; `2^f` for `f ∈ [−½, ½]` as `1 + f·Q(f)`, `Q` of degree 5;
+///   Estrin evaluation; `2^n` from its exponent bits. The polynomials are minimax fits of the
+///   relative error (Lawson's algorithm in 50-digit `mpmath`, `tools/fit.py`), so the `f64`
+///   value is within `2.5·10⁻⁹` relative of `c^α` wherever the result does not round to 0. No
+///   tables: slice loops vectorise with SSE2.
+/// - **in `f32` arithmetic only** (32-bit Arm such as the Cortex-M4F, RISC-V without `D`, and
+///   every target with the `faithful-f32` feature): `ln c` and `α/ln 2·ln c` carried as pairs
+///   of `f32` formed by error-free transformations (Veltkamp split, Dekker product, two-sums),
+///   with a 128-entry table of reciprocals and logarithms and a 64-entry table of `2^(j/64)`;
+///   the value before the one final rounding is within `2.2·10⁻⁹` relative of `c^α`, and a
+///   subnormal result is rounded once, on its own grid. On the Cortex-M4F it executes 2.5
+///   times [`Fast`](crate::precision::Fast)'s instructions per `c^α` (the `f64` kernel, in
+///   software there, 42 times); on x86-64 about 1.5 times the `f64` kernel's.
+///   [`Pow::pow_one_minus`] (the near-mirror form) is evaluated in `f64` by every build, in
+///   software on such targets.
+///
+/// No branches, no FMA: each kernel gives the same bits on every target that uses it (the
+/// `f64` one checked bit for bit against wasm32 by the `wasm/` harness); the two kernels may
+/// differ from each other in the last bit where the exact value is near a rounding boundary.
+/// The design and the measurements are in `doc/precision.md`.
 ///
 /// Measure of the bound: `|result − c^α| / ulp(c^α)`, the error of the `f32` result against
 /// the real value, in units of the spacing of `f32` at the real value (`2^(k−23)` for
 /// `c^α ∈ [2^k, 2^(k+1))`, `2^−149` below `2^−126`). It holds for every `f32` `c ∈ [0, 1]` and
-/// every `α ∈ [0, 10⁶]`: checked exhaustively over every `f32` `c ∈ (0, 1]` for 14 exponents from 1 to 10⁶ (and `α = 0.3`)
-/// (`examples/faithful_sweep.rs`, run in CI) against glibc's `f64` `pow` (within 1 `f64` ulp,
+/// every `α ∈ [0, 10⁶]`: checked exhaustively for each kernel over every `f32` `c ∈ (0, 1]`
+/// for 14 exponents from 1 to 10⁶ (and `α = 0.3`) (`examples/faithful_sweep.rs`, run in CI
+/// with and without the `faithful-f32` feature) against glibc's `f64` `pow` (within 1 `f64` ulp,
 /// i.e. within `2⁻²⁹` `f32` ulps), on a sample by `tests/faithful.rs`, and the worst points
 /// confirmed at 50 digits by `tools/faithful_check.py`. Above `α = 10⁶` the result stays finite
 /// and in `[0, 1]` (up to `α = f32::MAX`) and the bound degrades slowly (`L`'s error times
@@ -69,12 +84,22 @@ impl Faithful {
     /// type's docs for the measure), for `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`, both for [`Pow::pow`] and
     /// for [`Pow::pow_one_minus`] (against the exact `(1 − x)^α`). Measured 0.5361 by the
     /// exhaustive sweep (`examples/faithful_sweep.rs`, 2.5·10⁹ points against the reference;
-    /// see `doc/precision.md`); the error budget of the method is 0.542.
+    /// see `doc/precision.md`); the error budget of the method is 0.542. The `f32`-only kernel:
+    /// measured 0.5188 by the same sweep, budget 0.537.
     pub const MAX_ULPS_F32: f64 = 0.55;
+
+    /// Whether this build evaluates the `f32` power in `f32` arithmetic only (`true` on 32-bit
+    /// Arm, on RISC-V without `D`, and with the `faithful-f32` feature) or in `f64` (`false`).
+    /// The bound and the special values are the same either way.
+    pub const F32_ARITHMETIC: bool = crate::math::FAITHFUL_F32_ONLY;
 }
 
 impl Pow for Faithful {
-    const NAME: &'static str = "faithful (f64 exp2/log2, one rounding)";
+    const NAME: &'static str = if Faithful::F32_ARITHMETIC {
+        "faithful (double-f32 log/exp, one rounding)"
+    } else {
+        "faithful (f64 exp2/log2, one rounding)"
+    };
     const FACTS: Facts = Facts {
         // 0.55 ulp of the result is at most 0.55·2⁻²³ of it; in the subnormal range 0.55 of
         // 2⁻¹⁴⁹.
