@@ -8,7 +8,11 @@
 //! cargo run --release --example faithful_sweep -- --worst # also print the worst points
 //! cargo run --release --example faithful_sweep -- --worst | python3 tools/faithful_check.py
 //! cargo run --release --example faithful_sweep -- --alpha 100   # one exponent only
+//! cargo run --release --features faithful-f32 --example faithful_sweep # the f32-only kernel
 //! ```
+//!
+//! The kernel checked is the one the build uses (`Faithful::F32_ARITHMETIC`, printed first):
+//! on x86-64 the `f64` one, with the `faithful-f32` feature the `f32`-only one of the Cortex-M4F.
 //!
 //! Error measure: `|got − exact| / ulp(exact)`, with `ulp(v) = 2^(k − 23)` for
 //! `v ∈ [2^k, 2^(k+1))` and `2⁻¹⁴⁹` below `2⁻¹²⁶` (the spacing of `f32` at the real value).
@@ -243,7 +247,8 @@ fn main() {
     let mut ok = true;
     let mut grand = Stats::default();
     println!(
-        "Faithful (f32): every f32 c in (0, 1] for c^a, a sample of x for (1-x)^a, {threads} threads; bound {} ulps",
+        "Faithful (f32, {}): every f32 c in (0, 1] for c^a, a sample of x for (1-x)^a, {threads} threads; bound {} ulps",
+        Faithful::NAME,
         Faithful::MAX_ULPS_F32
     );
     println!("| form | alpha | checked | exact 0 | max ulps | worst input | reversals in c (max ulps) | reversals in alpha (max ulps) |");

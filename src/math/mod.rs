@@ -131,8 +131,10 @@ pub trait Float:
     fn fast_exp2_nonpos(self) -> Self;
 
     /// `self^alpha` for a cosine `self` clamped to `[0, 1]` (NaN gives 0) and a finite
-    /// `alpha ≥ 0`, faithfully rounded: for `f32` the crate's branch-free kernel evaluated in
-    /// `f64` and rounded once (within [`Faithful::MAX_ULPS_F32`](crate::precision::Faithful::MAX_ULPS_F32)
+    /// `alpha ≥ 0`, faithfully rounded: for `f32` one of the crate's two branch-free kernels,
+    /// evaluated in `f64` or in `f32` arithmetic only
+    /// ([`Faithful::F32_ARITHMETIC`](crate::precision::Faithful::F32_ARITHMETIC)), rounded
+    /// once (within [`Faithful::MAX_ULPS_F32`](crate::precision::Faithful::MAX_ULPS_F32)
     /// ulps); for `f64` `libm`'s `pow`. `0` gives 0 for every `alpha` including 0, `1` gives 1,
     /// the result is in `[0, 1]`. See [`Faithful`](crate::precision::Faithful).
     fn faithful_pow01(self, alpha: Self) -> Self;
