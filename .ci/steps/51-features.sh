@@ -8,7 +8,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 rustup target add thumbv7em-none-eabihf >/dev/null
-for feature in mint bytemuck glam glam034 nalgebra approx; do
+# faithful-f32 is not interop: it makes every target use the faithful tier's f32-only kernel
+# (the Cortex-M4F's, which the thumbv7em build below uses in any case).
+for feature in mint bytemuck glam glam034 nalgebra approx faithful-f32; do
   cargo check --quiet --lib --tests --no-default-features --features "$feature"
   cargo build --quiet --release --no-default-features --features "$feature" --target thumbv7em-none-eabihf
   echo "ok: feature $feature (library and tests checked, thumbv7em-none-eabihf build)"
