@@ -57,7 +57,7 @@
 //! and of the low part `l` (1.6·10⁻⁹): at most 2.2·10⁻⁹, 0.037 `f32` ulps, so within 0.537
 //! ulps. Branch-free (value selects only); the table loads are gathers, so on x86 with SSE2
 //! slice loops vectorise less well than the `f64` kernel, which is why that one stays there
-//! (measured in `doc/precision.md`).
+//! (measured in `doc/embedded-wasm.md`, "The default tier's two kernels").
 
 use super::fast::{one_minus_parts, one_minus_select, Kernel};
 use super::Float;

@@ -34,7 +34,8 @@ use crate::Exponent;
 /// No branches, no FMA: each kernel gives the same bits on every target that uses it (the
 /// `f64` one checked bit for bit against wasm32 by the `wasm/` harness); the two kernels may
 /// differ from each other in the last bit where the exact value is near a rounding boundary.
-/// The design and the measurements are in `doc/precision.md`.
+/// The design and the measurements are in `doc/precision.md`, what each kernel costs on each
+/// target in `doc/embedded-wasm.md`.
 ///
 /// Measure of the bound: `|result − c^α| / ulp(c^α)`, the error of the `f32` result against
 /// the real value, in units of the spacing of `f32` at the real value (`2^(k−23)` for
