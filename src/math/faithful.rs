@@ -613,6 +613,7 @@ mod tests {
     /// exponents 0 and −1; every 5th in debug builds), and on a sample of smaller and subnormal
     /// `c`.
     #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn ln_pair_relative_error() {
         let step = if cfg!(debug_assertions) { 5 } else { 1 };
         let mut worst = 0.0f64;
@@ -639,6 +640,7 @@ mod tests {
     /// with the `faithful-f32` feature), exact powers of two, subnormal results rounded once,
     /// and the special values.
     #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn f32_kernel() {
         let bound = crate::precision::Faithful::MAX_ULPS_F32;
         let alphas = [0.3f32, 1.0, 2.5, 10.0, 100.0, 1e3, 1e4, 1e5, 1e6];
