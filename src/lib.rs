@@ -118,8 +118,9 @@ pub use crate::testing::{edge, invariants, registry, tolerance};
 #[cfg(feature = "proptest")]
 pub use crate::testing::{kit, strategies};
 
-/// The README's examples, compiled and run as doctests (its test-kit example needs the
-/// `proptest` feature, so they run under the README's test command, `--all-features`).
-#[cfg(all(doctest, feature = "proptest"))]
+/// The README's examples, compiled and run as doctests (its glam example needs the `glam`
+/// feature and its test-kit example the `proptest` feature, so they run where both are on, as
+/// under the README's test command, `--all-features`).
+#[cfg(all(doctest, feature = "glam", feature = "proptest"))]
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;

@@ -1202,7 +1202,14 @@ pub(crate) fn point<T: Float, A, D: Diffuse, S: Specular, Vis: Visibility<T>>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::registry::{for_each_composition, CompositionVisitor};
+    use crate::registry::CompositionVisitor;
+    // Every composition in optimised builds (`cargo test --release`, a CI step); a spanning set
+    // of them (every diffuse term, lobe and tier) in debug builds, where each composition's
+    // kernels cost compile time (see `registry::for_each_composition_spanning`).
+    #[cfg(not(debug_assertions))]
+    use crate::registry::for_each_composition;
+    #[cfg(debug_assertions)]
+    use crate::registry::for_each_composition_spanning as for_each_composition;
     use crate::{edge, invariants, Light};
     use std::vec;
     use std::vec::Vec;

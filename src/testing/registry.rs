@@ -161,6 +161,48 @@ pub fn for_each_composition<V: CompositionVisitor>(v: &mut V) {
     for_each_diffuse(&mut Outer(v));
 }
 
+/// Visits a spanning set of the compositions: every specular choice (as [`for_each_specular`]
+/// lists them) with [`Clamped`], and every other diffuse term with [`NoSpecular`] and with each
+/// lobe at the first tier of the list; so every diffuse term, every lobe and every tier is met,
+/// in `1 + LOBES × tiers + 2 × (1 + LOBES)` compositions instead of
+/// `3 × (1 + LOBES × tiers)`.
+///
+/// For tests whose cost grows with each composition they instantiate (the batch and G-buffer
+/// bit-equality tests build every kernel of each one): the crate's own run them over this set
+/// in debug builds and over [`for_each_composition`] in optimised ones (`cargo test
+/// --release`).
+pub fn for_each_composition_spanning<V: CompositionVisitor>(v: &mut V) {
+    struct WithClamped<'a, V>(&'a mut V);
+    impl<V: CompositionVisitor> SpecularVisitor for WithClamped<'_, V> {
+        fn visit<S: Specular>(&mut self) {
+            self.0.visit::<Clamped, S>();
+        }
+    }
+    for_each_specular(&mut WithClamped(v));
+    macro_rules! first_tier {
+        ($p:ty $(, $rest:ty)*) => {
+            $p
+        };
+    }
+    fn lobes_at_first_tier<V: CompositionVisitor, D: Diffuse>(v: &mut V) {
+        type First = tiers!(first_tier);
+        macro_rules! visit {
+            ($($l:ident),*) => {
+                $(v.visit::<D, $l<First>>();)*
+            };
+        }
+        lobes!(visit);
+    }
+    macro_rules! others {
+        (Clamped) => {};
+        ($d:ty) => {
+            v.visit::<$d, NoSpecular>();
+            lobes_at_first_tier::<V, $d>(v);
+        };
+    }
+    diffuse_terms!(others);
+}
+
 /// The number of registered compositions.
 #[must_use]
 pub fn composition_count() -> usize {
@@ -447,5 +489,43 @@ mod tests {
     #[test]
     fn every_composition_once() {
         assert_eq!(composition_count(), 3 * (1 + LOBES * TIERS.len()));
+    }
+
+    /// The spanning set holds every diffuse term, every specular choice and every tier, each
+    /// composition once, all of them registered compositions.
+    #[test]
+    fn the_spanning_set_meets_every_term_lobe_and_tier() {
+        use std::collections::BTreeSet;
+        use std::string::{String, ToString};
+        use std::vec::Vec;
+        struct Names(Vec<(String, String)>);
+        impl CompositionVisitor for Names {
+            fn visit<D: Diffuse, S: Specular>(&mut self) {
+                let (d, s) = (core::any::type_name::<D>(), core::any::type_name::<S>());
+                self.0.push((d.to_string(), s.to_string()));
+            }
+        }
+        let mut all = Names(Vec::new());
+        for_each_composition(&mut all);
+        let mut span = Names(Vec::new());
+        for_each_composition_spanning(&mut span);
+        let all: BTreeSet<_> = all.0.into_iter().collect();
+        let distinct: BTreeSet<_> = span.0.iter().cloned().collect();
+        assert_eq!(distinct.len(), span.0.len(), "a composition visited twice");
+        assert!(distinct.is_subset(&all));
+        assert_eq!(span.0.len(), 1 + LOBES * TIERS.len() + 2 * (1 + LOBES));
+        let diffuse: BTreeSet<_> = all.iter().map(|c| &c.0).collect();
+        let specular: BTreeSet<_> = all.iter().map(|c| &c.1).collect();
+        assert_eq!(diffuse, distinct.iter().map(|c| &c.0).collect());
+        assert_eq!(specular, distinct.iter().map(|c| &c.1).collect());
+        for t in TIERS {
+            let name = (t.type_name)();
+            assert!(
+                distinct
+                    .iter()
+                    .any(|c| c.1.contains(&std::format!("<{name}>"))),
+                "{name}"
+            );
+        }
     }
 }
