@@ -1,14 +1,14 @@
 //! Prints the ns-per-pixel table of the README's "Composition and batch" section: every
-//! composition in `benches/common/mod.rs` as the scalar loop, the array-of-structs batch and
+//! composition in `bench/benches/common/mod.rs` as the scalar loop, the array-of-structs batch and
 //! the struct-of-arrays batch, on 1024² sphere normals and on a 64×64 tile, beside a glam
 //! `Vec3` + `f32::powf` Blinn-Phong loop and a copy of the same bytes (the roof).
 //!
 //! Each figure is the best of several timed passes (`std::time::Instant`); the tile is shaded
 //! 256 times per pass so a pass lasts long enough to time. Run with
-//! `cargo run --release --example compose_table`; `cargo bench --bench compose` measures the
+//! `cargo run --release --example compose_table`; `cargo bench -p phong-bench --bench compose` measures the
 //! same list with criterion.
 
-#[path = "../benches/common/mod.rs"]
+#[path = "../bench/benches/common/mod.rs"]
 mod common;
 
 use common::{Bufs, Run, Scene};

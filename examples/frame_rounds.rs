@@ -1,7 +1,7 @@
-//! The loops of `benches/frame/mod.rs` timed in interleaved rounds, best round kept: the
+//! The loops of `bench/benches/frame/mod.rs` timed in interleaved rounds, best round kept: the
 //! figure least moved by a shared machine's load (a neighbour's burst slows some rounds of
 //! every loop alike instead of all of one loop's samples), beside criterion's medians of
-//! `cargo bench --bench frame`.
+//! `cargo bench -p phong-bench --bench frame`.
 //!
 //! ```sh
 //! cargo run --release --example frame_rounds            # 1024², 15 rounds
@@ -10,7 +10,7 @@
 //!   cargo run --release --example frame_rounds
 //! ```
 
-#[path = "../benches/frame/mod.rs"]
+#[path = "../bench/benches/frame/mod.rs"]
 mod frame;
 
 use std::time::Instant;

@@ -12,7 +12,7 @@
 //! α = 100; the 1024² sphere-normal buffer); `none` only builds the inputs. (Ir of a workload −
 //! Ir of `none`) / evaluations is the figure in `doc/precision.md`.
 //!
-//! The frame loops of `benches/frame/mod.rs` (`loops()`: the roof, the glam loops, the crate's
+//! The frame loops of `bench/benches/frame/mod.rs` (`loops()`: the roof, the glam loops, the crate's
 //! batches) are workloads too: `pow_count <loop>` shades the 1024² frame once with it, and
 //! `pow_count frame-none` only builds that frame. `bash tools/instr_per_pixel.sh` runs every
 //! one of them under callgrind and prints instructions per pixel. With `REPS=n` in the
@@ -20,9 +20,9 @@
 //! callgrind cannot run (AVX-512): `REPS=300 perf record target/native/release/examples/pow_count
 //! aos-dir-fast`, then `perf annotate`.
 
-#[path = "../benches/tier_kernels/mod.rs"]
+#[path = "../bench/benches/tier_kernels/mod.rs"]
 mod common;
-#[path = "../benches/frame/mod.rs"]
+#[path = "../bench/benches/frame/mod.rs"]
 mod frame;
 
 use common::*;

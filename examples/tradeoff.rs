@@ -24,7 +24,7 @@
 //! the default-tier batch on normals that all lie in the highlight, where the batch finds no
 //! chunk of pixels whose lobes are all `+0` to leave out: its worst case.
 
-#[path = "../benches/tier_kernels/mod.rs"]
+#[path = "../bench/benches/tier_kernels/mod.rs"]
 mod common;
 
 use common::*;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The frame figures and the batch goals from one command, on an x86-64 host: every loop of
-# benches/frame/mod.rs timed on the default target and with `-C target-cpu=native`
+# bench/benches/frame/mod.rs timed on the default target and with `-C target-cpu=native`
 # (examples/frame_rounds.rs, both builds run alternately REPS times, 1024² and 3840×2160), its
 # instructions per pixel on SSE2 and on AVX2 (`x86-64-v3`, which valgrind runs where it cannot
 # run AVX-512), and the goals of the batch kernels judged on those figures. Prints markdown:
@@ -17,7 +17,7 @@ RUSTFLAGS="-C target-cpu=native" CARGO_TARGET_DIR=target/native \
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 commit=$(git rev-parse --short HEAD)
-git diff --quiet HEAD -- src benches examples || commit="$commit with uncommitted changes"
+git diff --quiet HEAD -- src bench examples || commit="$commit with uncommitted changes"
 wide=$(rustc --print cfg -C target-cpu=native | grep -o 'avx512f\|avx2' | sort -u | tail -n 1 |
   sed 's/avx512f/AVX-512/; s/avx2/AVX2/')
 echo "Commit $commit, $(date -u '+%Y-%m-%d %H:%M UTC'); $(nproc) cores of" \

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""ns per pixel of the last `cargo bench --bench frame` run, from criterion's JSON files, with
+"""ns per pixel of the last `cargo bench -p phong-bench --bench frame` run, from criterion's JSON files, with
 each loop's ratio to the roof and to the glam hand loop of its light kind (the same run).
 
     python3 tools/frame_table.py                     # target/criterion
@@ -11,9 +11,9 @@ import os
 import sys
 
 root = sys.argv[1] if len(sys.argv) > 1 else "target/criterion"
-# Table order: the order of `loops()` in benches/frame/mod.rs.
+# Table order: the order of `loops()` in bench/benches/frame/mod.rs.
 here = os.path.dirname(os.path.abspath(__file__))
-src = open(os.path.join(here, "..", "benches", "frame", "mod.rs")).read()
+src = open(os.path.join(here, "..", "bench", "benches", "frame", "mod.rs")).read()
 order = [line.split('"')[1] for line in src.splitlines() if line.strip().startswith('("')]
 groups = {}
 for meta_path in glob.glob(os.path.join(root, "**", "new", "benchmark.json"), recursive=True):

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Instructions per pixel of every frame loop in benches/frame/mod.rs (1024² pixels, one pass),
+# Instructions per pixel of every frame loop in bench/benches/frame/mod.rs (1024² pixels, one pass),
 # counted by callgrind: (Ir of the loop − Ir of `frame-none`) / 1024². Load-independent, unlike
-# the criterion times of `cargo bench --bench frame`.
+# the criterion times of `cargo bench -p phong-bench --bench frame`.
 #
 #   bash tools/instr_per_pixel.sh            # every loop
 #   bash tools/instr_per_pixel.sh roof soa-dir-fast

@@ -10,7 +10,7 @@
 //!   normals, with the crate's `BlinnPhong::<P>::lobe` for every registered tier `P`, the glam `Vec3` + `f32::powf` loop a
 //!   user would write, and a copy of the same buffer as the roof.
 //!
-//! Run: `cargo bench --bench tiers` (a few minutes; short measurement times).
+//! Run: `cargo bench -p phong-bench --bench tiers` (a few minutes; short measurement times).
 
 #[path = "tier_kernels/mod.rs"]
 mod common;

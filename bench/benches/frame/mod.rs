@@ -1,4 +1,4 @@
-//! What `benches/frame.rs` (criterion) and `examples/pow_count.rs` (instructions per pixel
+//! What `bench/benches/frame.rs` (criterion) and `examples/pow_count.rs` (instructions per pixel
 //! under callgrind) both run: a frame of sphere normals and positions, one scene, and the ONE
 //! list of loops, [`loops`]: the memory roof, the glam hand loops and the crate's batches.
 #![allow(dead_code)] // each includer uses part of it
@@ -15,7 +15,7 @@ pub const MAX_LIGHTS: usize = 16;
 /// The Blinn-Phong exponent.
 pub const ALPHA: f32 = 100.0;
 
-/// The loops also run on the 3840×2160 frame (by `benches/frame.rs` and
+/// The loops also run on the 3840×2160 frame (by `bench/benches/frame.rs` and
 /// `examples/frame_rounds.rs`): the roof, the glam loops and the main batches.
 pub const BIG: [&str; 9] = [
     "roof",

@@ -1,8 +1,8 @@
-//! ns per pixel of every composition in `benches/common/mod.rs` (scalar loop, AoS and SoA
+//! ns per pixel of every composition in `bench/benches/common/mod.rs` (scalar loop, AoS and SoA
 //! batch) on 1024² sphere normals and on a 64×64 tile, in the same run as a glam `Vec3` +
 //! `f32::powf` Blinn-Phong loop and a copy of the same bytes (the roof).
 //!
-//! `cargo bench --bench compose`; criterion reports elements (pixels) per second. For the
+//! `cargo bench -p phong-bench --bench compose`; criterion reports elements (pixels) per second. For the
 //! README's table, `cargo run --release --example compose_table` times the same list.
 
 mod common;

@@ -1,4 +1,4 @@
-//! What `benches/compose.rs` (criterion) and `examples/compose_table.rs` (a plain best-of-N
+//! What `bench/benches/compose.rs` (criterion) and `examples/compose_table.rs` (a plain best-of-N
 //! table) both measure: the scene, the buffers, and the ONE list of compositions, [`cases`].
 //!
 //! Every case has three forms: the scalar loop a user writes with [`Shader::shade`] (geometry

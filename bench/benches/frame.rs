@@ -1,10 +1,10 @@
-//! A frame shaded at memory speed? Every loop of `benches/frame/mod.rs` in one run: the roof
+//! A frame shaded at memory speed? Every loop of `bench/benches/frame/mod.rs` in one run: the roof
 //! (three `memcpy`s of the same bytes), the glam `Vec3` + `f32::powf` hand loops (`h` fixed for
 //! a sun; `l` and `h` per pixel for a point light) and the crate's batches (SoA and AoS,
 //! directional and point lights, fast and default tiers, 1, 4 and 16 lights), on 1024² sphere
 //! normals, Blinn-Phong `α = 100`, `f32`; then the main rows again on a 3840×2160 frame.
 //!
-//! `cargo bench --bench frame`; criterion reports pixels per second. `bash
+//! `cargo bench -p phong-bench --bench frame`; criterion reports pixels per second. `bash
 //! tools/instr_per_pixel.sh` gives the same loops' instructions per pixel (callgrind).
 
 #[path = "frame/mod.rs"]
