@@ -4,7 +4,7 @@
 //! `cargo run --release --example albedo`
 //!
 //! The numbers come from `phong::albedo::directional_albedo` evaluating the crate's own BRDF
-//! functions; `tests/furnace.rs` and `tests/conversion.rs` check the same numbers against
+//! functions; `tests/it/furnace.rs` and `tests/it/conversion.rs` check the same numbers against
 //! independent references and physical bounds.
 
 use phong_support::furnace as common;

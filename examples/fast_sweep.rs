@@ -1,5 +1,5 @@
 //! The exhaustive release-mode check behind `Fast::MAX_REL_ERROR_F32` (the debug-mode test in
-//! `tests/precision.rs` covers a subset):
+//! `tests/it/precision.rs` covers a subset):
 //!
 //! ```sh
 //! cargo run --release --example fast_sweep -- --full   # about 5 minutes

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Near-mirror reference lobes for tests/near_mirror.rs, computed with mpmath at 40 digits.
+"""Near-mirror reference lobes for tests/it/near_mirror.rs, computed with mpmath at 40 digits.
 
 Writes tests/data/near_mirror.csv: per line the f32 bit patterns of unit-ish n, l, v (each the
 f32 rounding of a unit vector), then the exact Phong lobe cos^a of the angle between v and the

@@ -4,4 +4,4 @@
 # 2-core VM, most of it compiling.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-cargo test --release --test furnace --test conversion -- --nocapture --test-threads 1
+cargo test --release --test it -- furnace:: conversion:: --nocapture --test-threads 1

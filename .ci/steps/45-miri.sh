@@ -17,5 +17,5 @@ cargo "+$nightly" miri setup
 MIRIFLAGS="${MIRIFLAGS:--Zmiri-strict-provenance}" \
   nice cargo "+$nightly" miri test --lib --features libm/force-soft-floats
 MIRIFLAGS="${MIRIFLAGS:--Zmiri-strict-provenance}" \
-  nice cargo "+$nightly" miri test --test regressions --features libm/force-soft-floats
+  nice cargo "+$nightly" miri test --test it regressions:: --features libm/force-soft-floats
 echo "miri total: $(( $(date +%s) - start )) s"

@@ -9,11 +9,11 @@
 //! azimuth `φ` on each piece. The horizon `n·v = 0` is handled exactly: on every cone
 //! `n·v = a + b cos φ`, so the azimuth rule runs only over the arc where `n·v > 0`, and `β` is
 //! split where that arc starts to shrink. Each piece is then smooth and the rule converges
-//! fast: with 48 nodes the albedo of every model in `tests/furnace.rs` agrees with an
+//! fast: with 48 nodes the albedo of every model in `tests/it/furnace.rs` agrees with an
 //! independent semi-analytic integral within 10⁻¹² (relative), for `α` from 1 to 10⁴ and
 //! incidence up to 89°, with `n = z`. For another `n`, whose `f64` components are not exactly
 //! unit, the integrand's own rounding (a cosine off by a few `ε`, raised to `α`) adds up to
-//! `64αε` relative (`tests/campaign.rs`: 26`αε` measured, 5.8·10⁻¹¹ at `α = 10⁴`).
+//! `64αε` relative (`tests/it/campaign.rs`: 26`αε` measured, 5.8·10⁻¹¹ at `α = 10⁴`).
 //!
 //! No allocation: the rule's nodes live in a `[f64; N]` built once by [`GaussLegendre::new`].
 
@@ -148,7 +148,7 @@ const MAX_PIECES: usize = 64;
 /// square-root behaviour of the arc there) and, in the mirror frame, at `v·r = 0`, where a
 /// clamped Phong lobe has its kink. Accuracy: for the crate's normalised models in
 /// their own [`Frame`] with `N = 48`, within 10⁻¹² (relative; measured 6·10⁻¹³) of an independent
-/// semi-analytic integral (`tests/furnace.rs`), for `α` from 1 to 10⁴ and incidence up to 89°,
+/// semi-analytic integral (`tests/it/furnace.rs`), for `α` from 1 to 10⁴ and incidence up to 89°,
 /// with `n = z`; for a rotated `n` plus up to `64αε` from the integrand's rounding; for other BRDFs it
 /// depends on how smooth `brdf` is in the frame's coordinates.
 ///
@@ -359,7 +359,7 @@ mod tests {
                 Frame::Mirror { exponent: 1.0 },
             ] {
                 let rho = directional_albedo(&gl, n, l, frame, |_| 1.0);
-                // 24 nodes: measured within 3e-11 (tests/furnace.rs measures the convergence).
+                // 24 nodes: measured within 3e-11 (tests/it/furnace.rs measures the convergence).
                 assert!(
                     (rho / core::f64::consts::PI - 1.0).abs() < 1e-10,
                     "{deg} {frame:?}: {rho}"

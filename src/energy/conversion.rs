@@ -17,7 +17,7 @@ use crate::Exponent;
 /// 100). The difference is below 1 % of `β` for `α ≥ 50`, so this function keeps the simple,
 /// exactly invertible `4α`.
 ///
-/// Measured error against incidence angle (`cargo test --release --test conversion --
+/// Measured error against incidence angle (`cargo test --release --test it conversion:: --
 /// --nocapture`; table in the README), ratios Blinn-Phong at `4α` / Phong at `α`:
 ///
 /// | α | ratio | 0° | 30° | 60° | 80° |

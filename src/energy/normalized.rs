@@ -63,7 +63,7 @@
 //! checks it (`0.35 + 0.9` is refused). The approximate Blinn-Phong factor reflects up to
 //! [`BLINN_PHONG_APPROX_MAX_RATIO`] times more, so with it keep `Rd + 1.0752·Rs ≤ 1`.
 //!
-//! ## Derivations (checked numerically by `tests/furnace.rs`)
+//! ## Derivations (checked numerically by `tests/it/furnace.rs`)
 //! - Lambert: `∫ (n·v) dω_v = π` over the hemisphere.
 //! - Phong: at normal incidence `r = n`, and `∫ cos^α θ cos θ dω = 2π ∫₀^{π/2} cos^{α+1} θ
 //!   sin θ dθ = 2π/(α + 2)`. At oblique incidence the lobe is cut by the horizon and the albedo

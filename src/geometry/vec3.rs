@@ -109,7 +109,7 @@ impl<T: Float> Vec3<T> {
     /// the largest magnitude first. Within 4.5 ulps of the real length (`4.5u` relative by the
     /// operation count; an ulp of the real value's binade, the smallest subnormal in the
     /// subnormal range), and within 2 floats of the correctly rounded length (measured by
-    /// `tests/campaign.rs`: at most 2.8 ulps against the real value); `+∞` only where the
+    /// `tests/it/campaign.rs`: at most 2.8 ulps against the real value); `+∞` only where the
     /// true length exceeds `T::MAX` (components above about `T::MAX/√3`). A NaN component
     /// gives NaN (also alongside an infinite one); otherwise an infinite component gives `+∞`.
     #[inline]
@@ -141,7 +141,7 @@ impl<T: Float> Vec3<T> {
     /// the sum of squares lies in `[1, 3]` and can neither overflow nor underflow; each component
     /// of the result is then within `6.5u` relative of the true direction's (`u = ε/2`: the
     /// division, the sum of squares, the square root, the reciprocal and the product), so within
-    /// 7 ulps; `tests/reference.rs` measures at most 3 ulps in `f32` against the correctly
+    /// 7 ulps; `tests/it/reference.rs` measures at most 3 ulps in `f32` against the correctly
     /// rounded result.
     /// A plain `v / sqrt(v·v)` gives 0 for `(1e20, 0, 0)` and ∞ or NaN for `(1e-25, 0, 0)` in
     /// `f32`; this does not.

@@ -27,7 +27,7 @@ use crate::Exponent;
 /// `c^α ∈ [2^k, 2^(k+1))`, `2^−149` below `2^−126`). It holds for every `f32` `c ∈ [0, 1]` and
 /// every `α ∈ [0, 10⁶]`: checked exhaustively over every `f32` `c ∈ (0, 1]` for 14 exponents from 1 to 10⁶ (and `α = 0.3`)
 /// (`examples/faithful_sweep.rs`, run in CI) against glibc's `f64` `pow` (within 1 `f64` ulp,
-/// i.e. within `2⁻²⁹` `f32` ulps), on a sample by `tests/faithful.rs`, and the worst points
+/// i.e. within `2⁻²⁹` `f32` ulps), on a sample by `tests/it/faithful.rs`, and the worst points
 /// confirmed at 50 digits by `tools/faithful_check.py`. Above `α = 10⁶` the result stays finite
 /// and in `[0, 1]` (up to `α = f32::MAX`) and the bound degrades slowly (`L`'s error times
 /// `|α·log2 c| ≤ 150`, so it does not in fact grow for results that do not round to 0).
@@ -36,7 +36,7 @@ use crate::Exponent;
 /// the subnormal range, so they are within the same bound in units of `2⁻¹⁴⁹`; exact results
 /// below `2⁻¹⁵⁰` give `+0`. Monotonicity: a faithful result need not be monotone, and this one
 /// may not be everywhere: what holds is that a step of one `f32` in `c` (or in `α`) never
-/// reverses the result by more than one ulp (checked by `tests/faithful.rs` and the sweep); the
+/// reverses the result by more than one ulp (checked by `tests/it/faithful.rs` and the sweep); the
 /// sweep found no reversal at all (`doc/precision.md`).
 ///
 /// Special values: `c = 0` gives 0 for every `α` (including 0), NaN gives 0, `c = 1` gives 1,

@@ -29,7 +29,7 @@
 //! [`SphericalGaussian`] and `NearMirror<Fast>`: twice the fast kernels' relative bound
 //! ([`Fast::MAX_REL_ERROR_F32`], [`Fast::MAX_REL_ERROR_F64`]) plus one ulp; [`SchlickPow`]: `4ε`
 //! relative; [`Integer`]: exactly monotone in `c` (a chain of correctly rounded products).
-//! Measured by `tests/campaign.rs` on adjacent inputs (one ulp apart in `c` or in `α`): at most
+//! Measured by `tests/it/campaign.rs` on adjacent inputs (one ulp apart in `c` or in `α`): at most
 //! one ulp for every tier but Schlick's (two ulps), also next to `c = 1`.
 //!
 //! ## Denormals
@@ -270,11 +270,11 @@ impl Fast {
     /// Maximum relative error of the `f32` evaluation where `c^α ≥ FLUSH_BELOW_F32`, for
     /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]`: measured 7.19e−6 over every `f32` in `(0, 1)` with
     /// exponents aimed at the whole range of `α·log2 c` (`examples/fast_sweep.rs --full`, 1.9e9
-    /// points), rounded up; checked against an `f64` reference by `tests/precision.rs` and by
+    /// points), rounded up; checked against an `f64` reference by `tests/it/precision.rs` and by
     /// the sweep in CI.
     pub const MAX_REL_ERROR_F32: f64 = 8.0e-6;
     /// Maximum relative error of the `f64` evaluation where `c^α ≥ FLUSH_BELOW_F64`, for
-    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]` (measured 2.3e−13 by `tests/precision.rs`; the error grows
+    /// `c ∈ [0, 1]`, `α ∈ [0, 10⁶]` (measured 2.3e−13 by `tests/it/precision.rs`; the error grows
     /// with `|α·log2 c|` up to 1022).
     pub const MAX_REL_ERROR_F64: f64 = 5.0e-13;
     /// `f32` results whose exact value is below `2⁻³²` are returned as `+0` (the kernels'
@@ -649,7 +649,7 @@ impl Pow for SchlickPow {
 /// below `5e−7`; absolute at most `u/2` for `α ≥ 1` (since `α·x·cos^(α−1) ≤ 1`), which is what
 /// holds where the lobe is small (where `cos` is near 0 no formula keeps a relative bound: the
 /// cosine's own rounding is relative to 1, not to `cos`). Tested end to end at `α = 10⁴` from
-/// `f32` unit vectors against mpmath lobes (`tests/near_mirror.rs`): within `1e−6` relative for
+/// `f32` unit vectors against mpmath lobes (`tests/it/near_mirror.rs`): within `1e−6` relative for
 /// `NearMirror<Faithful>` and `NearMirror<Fast>`, `2e−6` for `NearMirror<Exact>` (three `libm`
 /// roundings). Costs a few more operations than the dot product (in `f32`: about 30 `f64`
 /// operations, no square root or division); where `cos ≤ 0` (including the zero `h` of `l = −v`) the lobe is 0 as

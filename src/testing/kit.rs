@@ -69,7 +69,7 @@
 //! ```
 //!
 //! and a test such as this one (here the renderer's shader is a hand-written Blinn-Phong and
-//! its BRDF the normalised Phong; `tests/kit.rs` runs every check against the crate's own
+//! its BRDF the normalised Phong; `tests/it/kit.rs` runs every check against the crate's own
 //! shaders and against deliberately wrong ones):
 //!
 //! ```

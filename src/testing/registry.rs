@@ -2,7 +2,7 @@
 //! compositions, light kinds and the public shading functions.
 //!
 //! Tests, fuzz targets, benches, examples, the firmware and the wasm harness iterate these
-//! lists instead of naming items by hand, and a coverage test (`tests/coverage.rs`) fails when a
+//! lists instead of naming items by hand, and a coverage test (`tests/it/coverage.rs`) fails when a
 //! public tier, term, lobe or function is missing from them. Per-item facts are consts of the
 //! item ([`Pow::FACTS`]), so no test compares names.
 //!

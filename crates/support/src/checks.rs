@@ -1,5 +1,5 @@
 //! The checks behind phong's fuzz targets (`fuzz/`, which re-exports this module), also run on
-//! crafted inputs by `tests/claims.rs`: one function per family, asserting the same named
+//! crafted inputs by `tests/it/claims.rs`: one function per family, asserting the same named
 //! invariants (`phong::invariants`) as the property and edge-case tests. A violated invariant
 //! panics, which libFuzzer reports as a crash and saves under `fuzz/artifacts/`.
 

@@ -1,7 +1,7 @@
 //! The byte layout of a fuzz input, shared by the fuzz targets (decode) and the seed writer
 //! `examples/fuzz_seeds.rs` (encode), so the seeds come from `phong::edge` and nowhere else,
 //! plus the crafted inputs of [`regressions`] (documented claims that independent testing
-//! found false, each now kept or restated; `tests/claims.rs` runs them through the targets).
+//! found false, each now kept or restated; `tests/it/claims.rs` runs them through the targets).
 //!
 //! Byte 0: bit 0 selects `f64` (else `f32`); the rest is a free selector. Then [`FLOATS`]
 //! little-endian floats of that width, in the field order of [`Case`]; missing bytes read as 0.

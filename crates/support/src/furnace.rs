@@ -1,4 +1,4 @@
-//! Shared by `tests/furnace.rs`, `tests/conversion.rs` and `examples/albedo.rs`: the models under
+//! Shared by `tests/it/furnace.rs`, `tests/it/conversion.rs` and `examples/albedo.rs`: the models under
 //! the white furnace, their albedo by the crate's quadrature (evaluating the crate's own BRDF
 //! functions), and an independent semi-analytic reference.
 #![allow(missing_docs)]

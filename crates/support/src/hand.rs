@@ -2,7 +2,7 @@
 //! (axis-aligned and 3-4-5 configurations whose arithmetic is exact or rounds a known number of
 //! times), never taken from the crate's output. Tolerances count the roundings, with `u = ε/2`.
 //!
-//! They run on the host (`tests/reference.rs`, through [`Assert`]), on the Cortex-M4F under
+//! They run on the host (`tests/it/reference.rs`, through [`Assert`]), on the Cortex-M4F under
 //! QEMU (`embedded/`, through its own [`Report`] that prints and counts) and wherever else a
 //! [`Report`] is given.
 

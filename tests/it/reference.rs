@@ -5,7 +5,7 @@
 //! Print the measured table:
 //!
 //! ```sh
-//! cargo test --release --test reference -- --nocapture f32_against_f64
+//! cargo test --release --test it -- --nocapture reference::f32_against_f64
 //! ```
 //!
 //! # Notation

@@ -421,7 +421,7 @@ fn terms_f64() {
 // ---------------------------------------------------------------------------------------------
 // Precision tiers: every tier of `phong::registry`, generic over `P: Pow`; what differs between
 // tiers is read from `P::FACTS`. A tier that does not use the material's exponent (`Integer<N>`)
-// skips the `α = 0` and `α → ∞` rows (tests/precision.rs checks it against `c^N`).
+// skips the `α = 0` and `α → ∞` rows (tests/it/precision.rs checks it against `c^N`).
 // ---------------------------------------------------------------------------------------------
 
 /// The `Pow` contract on the edge scalars (clamped, as callers do) and exponents: `[0, 1]`,

@@ -17,7 +17,7 @@ struct Case {
 }
 
 fn cases() -> Vec<Case> {
-    let text = include_str!("data/near_mirror.csv");
+    let text = include_str!("../data/near_mirror.csv");
     text.lines()
         .filter(|s| !s.starts_with('#'))
         .map(|line| {

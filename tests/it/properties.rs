@@ -173,7 +173,7 @@ fn energy_and_bounds<T: Float>(
 ///   `|n||r̂ − r| + γ₃|n||r̂| ≤ 15u·L` and `n·l` adds `3u·L`: `(18u + 4δ)·L`.
 /// - `|r| = |l|`: exactly `|r|² = |l|² + 4(n·l)²(|n|² − 1)`, off by `4δ·L`; rounding of `r̂`
 ///   `12u·L`; [`Vec3::length`] is within `4.5u` relative (scaling, squares, two additions,
-///   square root, rescaling; measured in `tests/reference.rs`) on each side: `(21u + 4δ)·L`.
+///   square root, rescaling; measured in `tests/it/reference.rs`) on each side: `(21u + 4δ)·L`.
 /// - coplanarity: `(n × l)·r = 0` exactly for any `n`; the cross product is within
 ///   `γ₂(|nⱼlₖ| + |nₖlⱼ|)` per component, which contributes at most `2γ₂·L·|r|`, `r̂`'s error
 ///   `|n × l|·12u·L`, the dot product `γ₃·L·|r̂|`: `19u·L²`.

@@ -202,7 +202,7 @@ fn the_crates_own_brdfs_pass() {
 
 /// 32 nodes: for the crate's normalised Phong and Blinn-Phong, α ∈ {0, 1e-6, 0.5, 1, 3, 10,
 /// 100, 1000, 1e4} and every whole degree of incidence from 0° to 89°, within 8e-13 of the
-/// 48-node value (measured once, release build), which tests/furnace.rs finds within 1e-12 of
+/// 48-node value (measured once, release build), which tests/it/furnace.rs finds within 1e-12 of
 /// an independent semi-analytic integral; 1e-9 leaves a factor of 500.
 const GL_TOL: Tolerance = Tolerance::abs(1e-9);
 const MAX_ALPHA: f64 = 1e4;

@@ -96,7 +96,7 @@ fn subnormal_products_stay_within_the_bound() {
 /// only up to rounding. With a subnormal exponent `α = 8.8e-44` and two cosines near the smallest
 /// normal, the true difference of the results (about `α·Δc/c² ≈ 1.6e-8`) is below half an ulp of
 /// the results (`≈ 1 − 3.7e-6`), so the larger cosine rounded one ulp lower. The tier's docs
-/// say monotone up to `4ε` relative (two-ulp reversals exist elsewhere, `tests/claims.rs`), and
+/// say monotone up to `4ε` relative (two-ulp reversals exist elsewhere, `tests/it/claims.rs`), and
 /// the fuzz target checks Schlick with that tolerance; this pins that this reversal is one ulp.
 #[test]
 fn schlick_is_monotone_in_c_up_to_one_ulp() {

@@ -2,7 +2,7 @@
 //! model is at most 1 (plus the quadrature's stated error), for `α` from 1 to 10⁴ and incidence
 //! from 0° to 89°; the un-normalised classic lobes' albedo is measured and printed.
 //!
-//! Print the table: `cargo test --release --test furnace -- --nocapture` (or
+//! Print the table: `cargo test --release --test it furnace:: -- --nocapture` (or
 //! `cargo run --release --example albedo`).
 
 use phong_support::furnace as common;

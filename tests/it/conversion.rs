@@ -1,5 +1,5 @@
 //! Phong ↔ Blinn-Phong exponent conversion (`β = 4α`): how well the two lobes match, against
-//! incidence angle. Print the table: `cargo test --release --test conversion -- --nocapture`.
+//! incidence angle. Print the table: `cargo test --release --test it conversion:: -- --nocapture`.
 
 use phong_support::furnace as common;
 

@@ -306,7 +306,7 @@ fn negative_zero_reflectance_gives_positive_zero_energy() {
 }
 
 /// Claim 11, restated: the quadrature is within 10⁻¹² of the semi-analytic integral for
-/// `n = Z` (tests/furnace.rs); for a rotated `n`, whose `f64` components are not exactly unit,
+/// `n = Z` (tests/it/furnace.rs); for a rotated `n`, whose `f64` components are not exactly unit,
 /// the integrand's own rounding adds up to `64αε` relative (`α = 10⁴`: 1.4·10⁻¹⁰; 5.8·10⁻¹¹ measured).
 #[test]
 fn albedo_of_rotated_normal_within_restated_bound() {

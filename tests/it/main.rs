@@ -1,0 +1,21 @@
+//! The integration tests, one binary (one link, and `cargo test` runs them all on every core
+//! at once): one module per file. `cargo test --test it <module>::` runs one of them.
+
+mod bounds;
+mod campaign;
+mod claims;
+mod conversion;
+mod coverage;
+mod edge_cases;
+mod errors;
+mod faithful;
+mod furnace;
+mod kernel_bits;
+mod kit;
+mod near_mirror;
+mod precision;
+// The property tests use the crate's strategies, behind its `proptest` feature.
+#[cfg(feature = "proptest")]
+mod properties;
+mod reference;
+mod regressions;
