@@ -2,8 +2,8 @@
 # Precision tiers: the release-mode sweep behind Fast::MAX_REL_ERROR_F32 (every 3rd f32 in (0, 1)
 # with exponents aimed over the whole range of a*log2(c), grids near 1, the near-mirror form;
 # `-- --full` checks every f32). Exits non-zero if the bound or the flush rule breaks.
-# Measured on the project's 2-core VM: 33 s for the sweep, plus about 3 minutes to build the
-# release dev-dependencies (criterion, glam, micromath) on a clean clone.
+# Measured on the project's 2-core VM: 33 s for the sweep; it reuses the release build of
+# 30-release.sh (the same `--all-features`).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-cargo run --release --example fast_sweep
+cargo run --release --all-features --example fast_sweep

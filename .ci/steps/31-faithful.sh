@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
-cargo run --release --locked --example faithful_sweep -- --worst | tee target/faithful_sweep.txt
+cargo run --release --locked --all-features --example faithful_sweep -- --worst | tee target/faithful_sweep.txt
 if ! python3 -c 'import mpmath' 2>/dev/null; then
   python3 -m pip install --quiet mpmath || pip install --quiet --break-system-packages mpmath
 fi

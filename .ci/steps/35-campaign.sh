@@ -6,4 +6,4 @@
 # dev-dependencies built by 30-tiers.sh. About 2 minutes on the project's 2-core VM.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-PHONG_CAMPAIGN=long nice cargo test --release --test it campaign:: -- --nocapture
+PHONG_CAMPAIGN=long nice cargo test --release --all-features --test it campaign:: -- --nocapture

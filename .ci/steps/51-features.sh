@@ -1,15 +1,25 @@
 #!/usr/bin/env bash
-# The optional interop features, each on its own: the library and its unit tests type-checked
-# on the host, and the library built for a no_std target. (`cargo test --all-features`, the
-# README's command, runs those tests; each feature's module depends on no other feature, so
-# what running them again feature by feature could find is a missing `cfg`, which the check
-# finds. Six test builds, one per feature, took 13 to 17 minutes on the 2-core VM; the checks
-# take about one.) The default build's dependency rule (libm only) is checked by .ci/run.
+# Every feature set passes its tests. With no feature (the default `cargo test`) the whole suite
+# runs; with every feature it ran as the README's command in .ci/run and in release in
+# 30-release.sh. Each feature alone: every test target and example type-checked (a missing
+# `cfg` in a test or example fails here), the doctests run (they are where a feature's absence
+# shows at run time: the README's examples need `glam` and `proptest`, and each feature's
+# docs their own), and the library built for a no_std target. (The unit and integration tests
+# of each feature alone are not run: the features are independent files under src/features/
+# whose tests run under --all-features, and each would be one more whole test build; the
+# step prints what each feature's checks took.)
+# The default build's dependency rule (libm only) is checked by .ci/run.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+export CARGO_TERM_COLOR=never
 rustup target add thumbv7em-none-eabihf >/dev/null
-for feature in mint bytemuck glam glam034 nalgebra approx; do
-  cargo check --quiet --lib --tests --no-default-features --features "$feature"
+start=$SECONDS
+cargo test --quiet --no-default-features
+echo "ok: no features, the whole suite ($((SECONDS - start)) s)"
+for feature in proptest mint bytemuck glam glam034 nalgebra approx; do
+  start=$SECONDS
+  cargo check --quiet --tests --examples --no-default-features --features "$feature"
+  cargo test --quiet --doc --no-default-features --features "$feature"
   cargo build --quiet --release --no-default-features --features "$feature" --target thumbv7em-none-eabihf
-  echo "ok: feature $feature (library and tests checked, thumbv7em-none-eabihf build)"
+  echo "ok: feature $feature alone (tests and examples checked, doctests run, thumbv7em-none-eabihf build; $((SECONDS - start)) s)"
 done
