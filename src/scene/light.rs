@@ -502,6 +502,12 @@ mod tests {
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn plain_boxes_hold_only_plain_offsets() {
+        // A quarter of the boxes in debug builds (`cargo test`), all in optimised ones.
+        const BOXES: usize = if cfg!(debug_assertions) {
+            10_000
+        } else {
+            40_000
+        };
         fn sweep<T: Float + core::fmt::Debug>(bits: u32) -> usize {
             let mut next = crate::math::xorshift(0x2545_f491_4f6c_dd1d ^ u64::from(bits));
             let t = libm::exp2(-59.0) / T::EPSILON.to_f64();
@@ -518,7 +524,7 @@ mod tests {
                 T::from_f64(sign * x)
             };
             let mut accepted = 0;
-            for _ in 0..40_000 {
+            for _ in 0..BOXES {
                 let target = Vec3::new(coord(next()), coord(next()), coord(next()));
                 let mut ends = [[T::ZERO; 2]; 3];
                 for e in &mut ends {
@@ -574,7 +580,7 @@ mod tests {
             accepted
         }
         let (a32, a64) = (sweep::<f32>(32), sweep::<f64>(64));
-        assert!(a32 > 500 && a64 > 500, "{a32} {a64}");
+        assert!(a32 > BOXES / 80 && a64 > BOXES / 80, "{a32} {a64}");
         // A tile of the unit sphere's positions, the light up-left in front of it: plain.
         let lo = Vec3::new(-1.0f32, -0.25, 0.0);
         let hi = Vec3::new(-0.5f32, 0.0, 0.9);

@@ -474,18 +474,27 @@ fn tier_contract<P: Pow, T: Float>() {
     }
 }
 
+/// How much sparser the monotonicity sweeps' cosines are in debug builds (`cargo test`) than in
+/// optimised ones (`cargo test --release`, CI's release step), where every one is taken.
+const SPARSER: usize = if cfg!(debug_assertions) { 16 } else { 1 };
+
 /// Monotonicity in α (non-increasing) and in c (non-decreasing), within the tier's
-/// `FACTS.monotone.near_one` (0 for most: exactly, no tolerance), for every f32 cosine in `[1 − 2^-10, 1]` (all 16385 of them) against a grid of 241 exponents
+/// `FACTS.monotone.near_one` (0 for most: exactly, no tolerance), for every f32 cosine in `[1 − 2^-10, 1]` (all 16385 of them; every 16th in debug builds) against a grid of 241 exponents
 /// from 0 through 1e-6 … 1e30 (log-spaced, 10 per decade) to MAX.
 fn tier_monotone_f32<P: Pow>() {
     let mut alphas = vec![0.0f32];
     alphas.extend((0..=360).map(|k| 10f64.powf(-6.0 + f64::from(k) * 0.1) as f32));
     alphas.push(f32::MAX);
     let lo = 1.0f32 - 2f32.powi(-10);
-    let cosines: Vec<f32> = (lo.to_bits()..=1.0f32.to_bits())
+    // Down from 1 (every one, or every `SPARSER`-th), then in increasing order.
+    let mut cosines: Vec<f32> = (lo.to_bits()..=1.0f32.to_bits())
+        .rev()
+        .step_by(SPARSER)
         .map(f32::from_bits)
         .collect();
-    assert_eq!(cosines.len(), (1 << 14) + 1);
+    cosines.reverse();
+    assert_eq!(cosines.len(), (1 << 14) / SPARSER + 1);
+    assert_eq!(cosines.last(), Some(&1.0));
     let tol = P::FACTS.monotone.near_one.tolerance::<f32>();
     let mut prev_row: Option<Vec<f32>> = None;
     for &c in &cosines {
@@ -519,7 +528,9 @@ fn tier_monotone_f64<P: Pow>() {
     alphas.push(f64::MAX);
     let one = 1.0f64.to_bits();
     let lo = (1.0f64 - 2f64.powi(-20)).to_bits();
-    let cosines = ((one - (1 << 14))..=one).chain((lo..one).step_by(1 << 30));
+    let cosines = ((one - (1 << 14))..=one)
+        .step_by(SPARSER)
+        .chain((lo..one).step_by(1 << 30));
     let tol = P::FACTS.monotone.near_one.tolerance::<f64>();
     for c in cosines.map(f64::from_bits) {
         let row: Vec<f64> = alphas.iter().map(|&a| P::pow(c, alpha(a))).collect();

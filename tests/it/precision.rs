@@ -15,6 +15,11 @@ const ALPHAS: [f64; 16] = [
     0.0, 0.25, 0.5, 1.0, 2.0, 5.0, 7.5, 10.0, 33.3, 100.0, 1000.0, 4321.0, 1e4, 1e5, 3.3e5, 1e6,
 ];
 
+/// How much sparser the range checks' grid is in debug builds (`cargo test`) than in optimised
+/// ones (`cargo test --release`, CI's release step), where it runs in full: odd, so the
+/// stride through the `f32` bits stays odd.
+const SPARSER: usize = if cfg!(debug_assertions) { 7 } else { 1 };
+
 /// The reference `c^α` in `f64`, with the crate's rule that `c = 0` gives 0 for every `α`.
 fn reference_pow(c: f64, alpha: f64) -> f64 {
     if c > 0.0 {
@@ -230,7 +235,7 @@ fn range_checks<P: Pow>() {
     let may_be_subnormal = P::FACTS.subnormal_results;
     let mut alphas: Vec<f32> = ALPHAS.iter().map(|&a| a as f32).collect();
     alphas.extend(edge::exponents::<f32>());
-    let mut bases = strided_unit();
+    let mut bases: Vec<f32> = strided_unit().into_iter().step_by(SPARSER).collect();
     // The edge list's values in [0, 1] (the domain of `Pow`), NaN included (it gives 0).
     bases.extend(edge::scalars::<f32>().filter(|&x| x.is_nan() || (0.0..=1.0).contains(&x)));
     bases.extend(near_one().into_iter().step_by(97));
