@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every feature set passes its tests. With no feature (the default `cargo test`) the whole suite
-# runs; with every feature it ran as the README's command in .ci/run and in release in
-# 30-release.sh. Each feature alone: every test target and example type-checked (a missing
+# runs; with every feature it ran as the README's command in .ci/run and in full in
+# 30-full.sh. Each feature alone: every test target and example type-checked (a missing
 # `cfg` in a test or example fails here), the doctests run (they are where a feature's absence
 # shows at run time: the README's examples need `glam` and `proptest`, and each feature's
 # docs their own), and the library built for a no_std target. (The unit and integration tests

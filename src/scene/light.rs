@@ -502,7 +502,8 @@ mod tests {
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn plain_boxes_hold_only_plain_offsets() {
-        // A quarter of the boxes in debug builds (`cargo test`), all in optimised ones.
+        // A quarter of the boxes in debug builds (`cargo test`), all where debug assertions are
+        // off (`cargo test --release`, CI's .ci/steps/30-full.sh).
         const BOXES: usize = if cfg!(debug_assertions) {
             10_000
         } else {

@@ -253,7 +253,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 mod tests {
     use super::*;
     use crate::registry::CompositionVisitor;
-    // Every composition in optimised builds (`cargo test --release`, a CI step); a spanning set
+    // Every composition where debug assertions are off (`cargo test --release`, CI's
+    // .ci/steps/30-full.sh); a spanning set
     // of them (every diffuse term, lobe and tier) in debug builds, where each composition's
     // kernels cost compile time (see `registry::for_each_composition_spanning`).
     #[cfg(not(debug_assertions))]

@@ -1203,7 +1203,8 @@ pub(crate) fn point<T: Float, A, D: Diffuse, S: Specular, Vis: Visibility<T>>(
 mod tests {
     use super::*;
     use crate::registry::CompositionVisitor;
-    // Every composition in optimised builds (`cargo test --release`, a CI step); a spanning set
+    // Every composition where debug assertions are off (`cargo test --release`, CI's
+    // .ci/steps/30-full.sh); a spanning set
     // of them (every diffuse term, lobe and tier) in debug builds, where each composition's
     // kernels cost compile time (see `registry::for_each_composition_spanning`).
     #[cfg(not(debug_assertions))]

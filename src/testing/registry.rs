@@ -169,8 +169,8 @@ pub fn for_each_composition<V: CompositionVisitor>(v: &mut V) {
 ///
 /// For tests whose cost grows with each composition they instantiate (the batch and G-buffer
 /// bit-equality tests build every kernel of each one): the crate's own run them over this set
-/// in debug builds and over [`for_each_composition`] in optimised ones (`cargo test
-/// --release`).
+/// in debug builds and over [`for_each_composition`] where debug assertions are off (`cargo
+/// test --release`, and CI's unoptimised build with them off).
 pub fn for_each_composition_spanning<V: CompositionVisitor>(v: &mut V) {
     struct WithClamped<'a, V>(&'a mut V);
     impl<V: CompositionVisitor> SpecularVisitor for WithClamped<'_, V> {

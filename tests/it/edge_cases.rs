@@ -475,7 +475,8 @@ fn tier_contract<P: Pow, T: Float>() {
 }
 
 /// How much sparser the monotonicity sweeps' cosines are in debug builds (`cargo test`) than in
-/// optimised ones (`cargo test --release`, CI's release step), where every one is taken.
+/// builds without debug assertions (`cargo test --release`, CI's .ci/steps/30-full.sh), where
+/// every one is taken.
 const SPARSER: usize = if cfg!(debug_assertions) { 16 } else { 1 };
 
 /// Monotonicity in α (non-increasing) and in c (non-decreasing), within the tier's

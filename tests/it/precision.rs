@@ -16,7 +16,7 @@ const ALPHAS: [f64; 16] = [
 ];
 
 /// How much sparser the range checks' grid is in debug builds (`cargo test`) than in optimised
-/// ones (`cargo test --release`, CI's release step), where it runs in full: odd, so the
+/// builds without debug assertions (`cargo test --release`, CI's .ci/steps/30-full.sh), where it runs in full: odd, so the
 /// stride through the `f32` bits stays odd.
 const SPARSER: usize = if cfg!(debug_assertions) { 7 } else { 1 };
 
