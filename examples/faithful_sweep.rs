@@ -8,11 +8,11 @@
 //! cargo run --release --example faithful_sweep -- --worst # also print the worst points
 //! cargo run --release --example faithful_sweep -- --worst | python3 tools/faithful_check.py
 //! cargo run --release --example faithful_sweep -- --alpha 100   # one exponent only
-//! cargo run --release --features faithful-f32 --example faithful_sweep # the f32-only kernel
+//! RUSTFLAGS="--cfg phong_faithful_f32" CARGO_TARGET_DIR=target/faithful-f32 cargo run --release --example faithful_sweep # the f32-only kernel
 //! ```
 //!
 //! The kernel checked is the one the build uses (`Faithful::F32_ARITHMETIC`, printed first):
-//! on x86-64 the `f64` one, with the `faithful-f32` feature the `f32`-only one of the Cortex-M4F.
+//! on x86-64 the `f64` one, with the `phong_faithful_f32` cfg the `f32`-only one of the Cortex-M4F.
 //!
 //! Error measure: `|got − exact| / ulp(exact)`, with `ulp(v) = 2^(k − 23)` for
 //! `v ∈ [2^k, 2^(k+1))` and `2⁻¹⁴⁹` below `2⁻¹²⁶` (the spacing of `f32` at the real value).

@@ -1,7 +1,7 @@
 //! Per-hit shading against a glam hand loop (glam + `f32::powf`) in one binary: unit-sphere
 //! points seen from a camera at (0, 0, 3), `v` per hit, Blinn-Phong α = 100 in `f32`, under a
 //! sun and an inverse-square lamp (`*-2`) or a sun, 8 lamps and a spot (`*-10`); the
-//! workloads are those of `benches/per_hit/mod.rs`.
+//! workloads are those of `bench/benches/per_hit/mod.rs`.
 //!
 //! Instructions per hit (load-independent), one workload per run:
 //!
@@ -17,7 +17,7 @@
 //! `hit_count rounds` times every workload in alternating rounds instead (best of 9 rounds
 //! per workload, ratios to the glam loop, with `uptime` printed beside them).
 
-#[path = "../benches/per_hit/mod.rs"]
+#[path = "../bench/benches/per_hit/mod.rs"]
 mod hit;
 
 use std::hint::black_box;

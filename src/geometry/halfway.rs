@@ -21,7 +21,7 @@ use crate::Vec3;
 /// `fl(l + v)` and within `5.5u` of the exact bisector of the given vectors (the sum rounds
 /// each component by up to `u`, which turns the direction by up to `2u`); measured on unit
 /// vectors: 3.4u, against 3.85u for glam's `(l + v).normalize()` on the same pairs
-/// (`tests/geometry.rs`).
+/// (`tests/it/geometry.rs`).
 /// Method: glam's arithmetic, `s/√(s·s)` for `s = l + v`, the correctly rounded root and one
 /// division per component (glam multiplies by the reciprocal: one rounding more). The same at
 /// every precision tier, and the batch forms compute the same bits.
@@ -124,7 +124,7 @@ mod tests {
     /// [`halfway_with`] against the exact bisector of the given (rounded) unit vectors, from
     /// `f64` (exact sums of `f32`, root and quotients within `2⁻⁵²`): random pairs whose sum is
     /// not shorter than `10⁻³`, each component within `5.5` ulps of the exact component (the
-    /// documented `5.5u` relative; `tests/geometry.rs` measures it in `u`), with either `fast`
+    /// documented `5.5u` relative; `tests/it/geometry.rs` measures it in `u`), with either `fast`
     /// (not read: the same bits).
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]

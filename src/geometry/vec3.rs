@@ -62,7 +62,7 @@ impl<T: Float> Vec3<T> {
     /// difference, so within `2.5u` relative of `|fl(self − o)|` (`u = ε/2`) and, with the
     /// roundings of the difference (each component within `u` of its own, which moves the
     /// length by at most `u` relative), within `3.5u` relative of the real distance between
-    /// the given points: at most 3.5 ulps of it (measured: 2.8u, `tests/geometry.rs`). `+∞` where the difference overflows (points near
+    /// the given points: at most 3.5 ulps of it (measured: 2.8u, `tests/it/geometry.rs`). `+∞` where the difference overflows (points near
     /// `±T::MAX` on opposite sides), NaN for a NaN component.
     #[inline]
     #[must_use]
@@ -115,7 +115,7 @@ impl<T: Float> Vec3<T> {
     /// `|v|`, without overflow or underflow for any finite vector, within `2.5u` relative of
     /// the real length (`u = ε/2`; so within 2.5 ulps of it, an ulp of its binade; in the
     /// subnormal range within 1.75 of the smallest subnormal; measured: 2.1u in `f32`, 2.3u in
-    /// `f64`, `tests/geometry.rs`): the one statement of this bound, which the functions built
+    /// `f64`, `tests/it/geometry.rs`): the one statement of this bound, which the functions built
     /// on it refer to. `+∞` only where the true length exceeds `T::MAX`
     /// (components above about `T::MAX/√3`). A NaN component gives NaN (also alongside an
     /// infinite one); otherwise an infinite component gives `+∞`.
@@ -168,7 +168,7 @@ impl<T: Float> Vec3<T> {
     /// subnormal components and magnitudes up to `T::MAX`.
     ///
     /// Each component within `3.5u` relative of the real direction's (`u = ε/2`; so within 3.5
-    /// ulps; measured: 2.9u in `f32`, 2.7u in `f64`, `tests/geometry.rs`; a component below `T::MIN_POSITIVE` within half the smallest subnormal more), the
+    /// ulps; measured: 2.9u in `f32`, 2.7u in `f64`, `tests/it/geometry.rs`; a component below `T::MIN_POSITIVE` within half the smallest subnormal more), the
     /// same at every magnitude (`2^k·v` gives the same bits wherever it is exact, but for a
     /// result component in the subnormal range, a component below `T::MIN_POSITIVE·|v|`,
     /// which the scaled route rounds twice and may move by one subnormal step). Method: where

@@ -1,7 +1,7 @@
 //! The faithful `f32` power kernels behind [`Faithful`](crate::precision::Faithful) (private to
 //! the math backend): one evaluated in `f64`, one in `f32` arithmetic only, the same bound and
 //! special values; [`F32_ONLY`] says which one a build uses (`f32`-only on targets whose `f64`
-//! is software, and everywhere with the `faithful-f32` feature).
+//! is software, and everywhere with the `phong_faithful_f32` cfg).
 //!
 //! **In `f64`** ([`pow01_f32_f64`], x86-64, AArch64, wasm32): `c^α = 2^(α·log2 c)` for an `f32`
 //! cosine `c ∈ (0, 1]` and `α ≥ 0`, evaluated in `f64` and
@@ -154,10 +154,10 @@ pub(crate) fn pow_one_minus_f32(x: f32, alpha: f32) -> f32 {
 }
 
 /// Whether the `f32` power is evaluated in `f32` arithmetic only ([`pow01_f32_ff`]): on targets
-/// whose `f64` is software (32-bit Arm, RISC-V without `D`) and with the `faithful-f32` feature;
+/// whose `f64` is software (32-bit Arm, RISC-V without `D`) and with the `phong_faithful_f32` cfg;
 /// elsewhere in `f64` ([`pow01_f32_f64`]).
 pub(crate) const F32_ONLY: bool = cfg!(any(
-    feature = "faithful-f32",
+    phong_faithful_f32,
     target_arch = "arm",
     all(target_arch = "riscv32", not(target_feature = "d"))
 ));
@@ -637,7 +637,7 @@ mod tests {
 
     /// The `f32`-only kernel, whichever kernel the target uses: within the tier's bound
     /// against `f64`'s `pow` on a sample (the exhaustive check is `examples/faithful_sweep.rs`
-    /// with the `faithful-f32` feature), exact powers of two, subnormal results rounded once,
+    /// with the `phong_faithful_f32` cfg), exact powers of two, subnormal results rounded once,
     /// and the special values.
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]

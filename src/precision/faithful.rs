@@ -21,7 +21,7 @@ use crate::Exponent;
 ///   value is within `2.5·10⁻⁹` relative of `c^α` wherever the result does not round to 0. No
 ///   tables: slice loops vectorise with SSE2.
 /// - **in `f32` arithmetic only** (32-bit Arm such as the Cortex-M4F, RISC-V without `D`, and
-///   every target with the `faithful-f32` feature): `ln c` and `α/ln 2·ln c` carried as pairs
+///   every target with the `phong_faithful_f32` cfg): `ln c` and `α/ln 2·ln c` carried as pairs
 ///   of `f32` formed by error-free transformations (Veltkamp split, Dekker product, two-sums),
 ///   with a 128-entry table of reciprocals and logarithms and a 64-entry table of `2^(j/64)`;
 ///   the value before the one final rounding is within `2.2·10⁻⁹` relative of `c^α`, and a
@@ -42,8 +42,8 @@ use crate::Exponent;
 /// `c^α ∈ [2^k, 2^(k+1))`, `2^−149` below `2^−126`). It holds for every `f32` `c ∈ [0, 1]` and
 /// every `α ∈ [0, 10⁶]`: checked exhaustively for each kernel over every `f32` `c ∈ (0, 1]`
 /// for 14 exponents from 1 to 10⁶ (and `α = 0.3`) (`examples/faithful_sweep.rs`, run in CI
-/// with and without the `faithful-f32` feature) against glibc's `f64` `pow` (within 1 `f64` ulp,
-/// i.e. within `2⁻²⁹` `f32` ulps), on a sample by `tests/faithful.rs`, and the worst points
+/// with and without the `phong_faithful_f32` cfg) against glibc's `f64` `pow` (within 1 `f64` ulp,
+/// i.e. within `2⁻²⁹` `f32` ulps), on a sample by `tests/it/faithful.rs`, and the worst points
 /// confirmed at 50 digits by `tools/faithful_check.py`. Above `α = 10⁶` the result stays finite
 /// and in `[0, 1]` (up to `α = f32::MAX`) and the bound degrades slowly (`L`'s error times
 /// `|α·log2 c| ≤ 150`, so it does not in fact grow for results that do not round to 0).
@@ -52,7 +52,7 @@ use crate::Exponent;
 /// the subnormal range, so they are within the same bound in units of `2⁻¹⁴⁹`; exact results
 /// below `2⁻¹⁵⁰` give `+0`. Monotonicity: a faithful result need not be monotone, and this one
 /// may not be everywhere: what holds is that a step of one `f32` in `c` (or in `α`) never
-/// reverses the result by more than one ulp (checked by `tests/faithful.rs` and the sweep); the
+/// reverses the result by more than one ulp (checked by `tests/it/faithful.rs` and the sweep); the
 /// sweep found no reversal at all (`doc/precision.md`).
 ///
 /// Special values: `c = 0` gives 0 for every `α` (including 0), NaN gives 0, `c = 1` gives 1,
@@ -90,7 +90,7 @@ impl Faithful {
     pub const MAX_ULPS_F32: f64 = 0.55;
 
     /// Whether this build evaluates the `f32` power in `f32` arithmetic only (`true` on 32-bit
-    /// Arm, on RISC-V without `D`, and with the `faithful-f32` feature) or in `f64` (`false`).
+    /// Arm, on RISC-V without `D`, and with the `phong_faithful_f32` cfg) or in `f64` (`false`).
     /// The bound and the special values are the same either way.
     pub const F32_ARITHMETIC: bool = crate::math::FAITHFUL_F32_ONLY;
 }

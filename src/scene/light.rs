@@ -238,7 +238,7 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// `T::MIN_POSITIVE` within half the smallest subnormal more), and within `5.5u` of the
     /// exact direction from `p` to the light: the subtraction rounds each component of the
     /// offset by up to `u` relative, which turns the direction by up to `2u` relative per
-    /// component (glam's `(position − p).normalize()`: `6.5u`). Measured (`tests/geometry.rs`):
+    /// component (glam's `(position − p).normalize()`: `6.5u`). Measured (`tests/it/geometry.rs`):
     /// 3.0u and 4.0u in `f32`, glam's 4.0u on the same points. An axis-aligned offset gives the axis exactly.
     ///
     /// Method: glam's arithmetic where the squared length `|d|²` of `d = position − p` is an
@@ -538,6 +538,13 @@ mod tests {
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn plain_boxes_hold_only_plain_offsets() {
+        // A quarter of the boxes in debug builds (`cargo test`), all where debug assertions are
+        // off (`cargo test --release`, CI's .ci/steps/30-full.sh).
+        const BOXES: usize = if cfg!(debug_assertions) {
+            10_000
+        } else {
+            40_000
+        };
         fn sweep<T: Float + core::fmt::Debug>(bits: u32) -> usize {
             let mut next = crate::math::xorshift(0x2545_f491_4f6c_dd1d ^ u64::from(bits));
             let t = libm::exp2(-59.0) / T::EPSILON.to_f64();
@@ -554,7 +561,7 @@ mod tests {
                 T::from_f64(sign * x)
             };
             let mut accepted = 0;
-            for _ in 0..40_000 {
+            for _ in 0..BOXES {
                 let target = Vec3::new(coord(next()), coord(next()), coord(next()));
                 let mut ends = [[T::ZERO; 2]; 3];
                 for e in &mut ends {
@@ -610,7 +617,7 @@ mod tests {
             accepted
         }
         let (a32, a64) = (sweep::<f32>(32), sweep::<f64>(64));
-        assert!(a32 > 500 && a64 > 500, "{a32} {a64}");
+        assert!(a32 > BOXES / 80 && a64 > BOXES / 80, "{a32} {a64}");
         // A tile of the unit sphere's positions, the light up-left in front of it: plain.
         let lo = Vec3::new(-1.0f32, -0.25, 0.0);
         let hi = Vec3::new(-0.5f32, 0.0, 0.9);

@@ -96,7 +96,7 @@ fn subnormal_products_stay_within_the_bound() {
 /// only up to rounding. With a subnormal exponent `α = 8.8e-44` and two cosines near the smallest
 /// normal, the true difference of the results (about `α·Δc/c² ≈ 1.6e-8`) is below half an ulp of
 /// the results (`≈ 1 − 3.7e-6`), so the larger cosine rounded one ulp lower. The tier's docs
-/// say monotone up to `4ε` relative (two-ulp reversals exist elsewhere, `tests/claims.rs`), and
+/// say monotone up to `4ε` relative (two-ulp reversals exist elsewhere, `tests/it/claims.rs`), and
 /// the fuzz target checks Schlick with that tolerance; this pins that this reversal is one ulp.
 #[test]
 fn schlick_is_monotone_in_c_up_to_one_ulp() {
@@ -170,7 +170,7 @@ fn lerp_bound_outside_the_unit_interval() {
 /// but gave 0x3e7220e2 here, 3 floats from the correctly rounded 0x3e7220df (the subtraction's
 /// roundings and the old scaled length's together). The length is now glam's root of the sum
 /// of squares where that is ordinary (1 float off here), and its one documented bound, `2.5u`
-/// of `|fl(a − b)|`, `3.5u` of the real distance, is checked by `tests/geometry.rs`.
+/// of `|fl(a − b)|`, `3.5u` of the real distance, is checked by `tests/it/geometry.rs`.
 #[test]
 fn distance_within_its_bound() {
     let f = f32::from_bits;

@@ -1,6 +1,6 @@
-//! ns per hit of the per-hit workloads of `benches/per_hit/mod.rs` (the crate's one call per hit
+//! ns per hit of the per-hit workloads of `bench/benches/per_hit/mod.rs` (the crate's one call per hit
 //! at the default and the `Fast` tier, the per-kind calls, per-hit materials) in the same run
-//! as the glam hand loop (glam + `f32::powf`): `cargo bench --features glam --bench hit`.
+//! as the glam hand loop (glam + `f32::powf`): `cargo bench -p phong-bench --bench hit`.
 //! Instructions per hit: `examples/hit_count.rs`.
 
 mod per_hit;

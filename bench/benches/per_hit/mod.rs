@@ -1,4 +1,4 @@
-//! The per-hit workloads shared by `benches/hit.rs` (criterion) and `examples/hit_count.rs`
+//! The per-hit workloads shared by `bench/benches/hit.rs` (criterion) and `examples/hit_count.rs`
 //! (callgrind instruction counts and interleaved timing rounds): points of the unit sphere
 //! seen from a camera at (0, 0, 3), `v` per hit, Blinn-Phong α = 100 in `f32`, under
 //! - `2`: one sun and one inverse-square lamp (and a sky ambient, once);
