@@ -61,19 +61,21 @@ fn errors<P: Pow>() -> (f64, f64) {
 }
 
 #[test]
-fn near_mirror_lobes_within_1e6_relative_end_to_end() {
+fn near_mirror_lobes_within_their_figures_end_to_end() {
     assert_eq!(cases().len(), 400);
-    // NearMirror<Exact> raises with f32 libm `exp(α·ln_1p(−x))`, three roundings of which the
-    // product's is amplified by |α·ln(1 − x)| ≤ 2 here: its bound (3 + |α·ln(1 − x)|)·ε is
-    // 6e-7, measured 1.2e-6 with libm's own errors; the others are within 1e-6.
+    // The documented figures on this domain (lobe ≥ 1e-9 at α = 10⁴, so α·x ≤ 20.7): the
+    // rounding of x to f32 alone is up to α·x·u ≈ 1.24e-6 relative where x lies just above a
+    // power of two (2⁻⁹ here; tests/tight_bounds.rs generates such x), plus the tier's own
+    // error: 1.3e-6 for NearMirror<Faithful>, 2.5e-6 for NearMirror<Fast> and NearMirror<Exact>
+    // (whose f32 libm `exp(α·ln_1p(−x))` adds about 1.5ε·|α·ln(1 − x)|).
     for (name, (ep, eb), bound) in [
         (
             "NearMirror<Faithful>",
             errors::<NearMirror<Faithful>>(),
-            1e-6,
+            1.3e-6,
         ),
-        ("NearMirror<Fast>", errors::<NearMirror<Fast>>(), 1e-6),
-        ("NearMirror<Exact>", errors::<NearMirror<Exact>>(), 2e-6),
+        ("NearMirror<Fast>", errors::<NearMirror<Fast>>(), 2.5e-6),
+        ("NearMirror<Exact>", errors::<NearMirror<Exact>>(), 2.5e-6),
     ] {
         println!("{name}: Phong {ep:.3e}, Blinn-Phong {eb:.3e}");
         assert!(ep <= bound, "{name}: Phong lobe {ep:e}");
@@ -129,7 +131,7 @@ fn integer_pow_one_minus_within_its_bound() {
 }
 
 /// Where the lobe is small (cosine near 0) the near-mirror bound is absolute: `P`'s relative
-/// bound plus `u/2` (`u = 2⁻²⁴`) for `α ≥ 1`. Reference: the exact cosine of the given `f32`
+/// bound plus `u` (`u = 2⁻²⁴`) for `α ≥ 1` (the rounding of `x` near 1 is up to `u·x`). Reference: the exact cosine of the given `f32`
 /// vectors in `f64` (error about 1e−16, far below `u/2`).
 #[test]
 fn near_mirror_small_lobes_within_the_absolute_bound() {
@@ -162,7 +164,7 @@ fn near_mirror_small_lobes_within_the_absolute_bound() {
             let got = f64::from(BlinnPhong::<NearMirror<Faithful>>::lobe(n, h, a));
             let rel = Faithful::MAX_ULPS_F32 * 2.0 * u; // 0.55 ulp, relative, upper bound
             assert!(
-                (got - want).abs() <= rel * want + u / 2.0,
+                (got - want).abs() <= rel * want + u,
                 "alpha {alpha}, cos {c:e}: {got:e} vs {want:e}"
             );
             worst_rel = worst_rel.max((got - want).abs() / want);

@@ -12,7 +12,7 @@
 //! | [`Integer<N>`] | repeated squaring, exponent `N` fixed by type | [`Integer::MAX_REL_ERROR_F32`] `= (N − 1)·2⁻²⁴` (first order) |
 //! | [`SphericalGaussian`] | `exp(−α(1 − c))` | [`SphericalGaussian::max_abs_error`]`(α)` absolute |
 //! | [`SchlickPow`] | `c/(α(1 − c) + c)` | [`SchlickPow::MAX_ABS_ERROR`] absolute, for `α ≥ 1` |
-//! | [`NearMirror<P>`] | tier `P` on `1 − cos` computed without cancellation (`f32`: in `f64` from the given vectors) | `P`'s bound plus `α·x·u/2` relative (at most `u/2` absolute), against the exact cosine of the given directions |
+//! | [`NearMirror<P>`] | tier `P` on `1 − cos` computed without cancellation (`f32`: in `f64` from the given vectors) | [`Pow::bound`]: `P`'s [`Pow::pow_one_minus`] bound; the lobes add the rounding of `x`, `α·x·u/(1 − x)` relative (at most `u` absolute for `α ≥ 1`): [`NearMirror::lobe_allowance`] |
 //!
 //! ## Large exponents and the cosine
 //! Near the peak the lobe is `c^α = e^(α·ln c) ≈ e^(−α(1 − c))`: an absolute error `δ` in the
@@ -79,8 +79,11 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// docs, the tests, the fuzz targets and the harnesses read it from.
     const FACTS: Facts;
 
-    /// The error bound for type `T` at exponent `alpha`: [`Pow::FACTS`]'s bound for `T`, or
-    /// (for tiers whose bound depends on `α`) a tighter one at that `α`.
+    /// The error bound for type `T` at exponent `alpha` of what the lobes at this tier
+    /// evaluate: [`Pow::pow`] (against the exact `c^α` of the given cosine), except for
+    /// [`NearMirror<P>`], whose lobes evaluate [`Pow::pow_one_minus`] and whose bound is
+    /// therefore `P`'s [`Pow::bound_one_minus`]. [`Pow::FACTS`]'s bound for `T`, or (for tiers
+    /// whose bound depends on `α`) a tighter one at that `α`.
     #[must_use]
     fn bound<T: Float>(alpha: f64) -> Bound {
         let _ = alpha;
@@ -88,6 +91,20 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
             Self::FACTS.bound_f32
         } else {
             Self::FACTS.bound_f64
+        }
+    }
+
+    /// The error bound of [`Pow::pow_one_minus`] for type `T` at exponent `alpha`, against the
+    /// exact `(1 − x)^α` of the given `x`: [`Pow::FACTS`]'s `one_minus_f32` / `one_minus_f64`,
+    /// or (for tiers whose bound depends on `α`) a tighter one at that `α`. For
+    /// [`NearMirror<P>`] this is also [`Pow::bound`]: it is what its lobes evaluate.
+    #[must_use]
+    fn bound_one_minus<T: Float>(alpha: f64) -> Bound {
+        let _ = alpha;
+        if T::BITS == 32 {
+            Self::FACTS.one_minus_f32
+        } else {
+            Self::FACTS.one_minus_f64
         }
     }
 
@@ -111,8 +128,9 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
 
     /// `(1 − x)^α` for `x = 1 − c` given directly, `x ∈ [0, 1]`: `x ≤ 0` gives 1 (as `c = 1`),
     /// `x ≥ 1` and NaN give 0 (as `c = 0`). The default forms `c = 1 − x` (one rounding, so no
-    /// gain over [`Pow::pow`]); the crate's tiers override it with a form that keeps the relative
-    /// accuracy of a small `x`.
+    /// gain over [`Pow::pow`], and `α·u` relative more error: a tier that keeps it states
+    /// `FACTS.one_minus_*` accordingly); the crate's tiers override it with a form that keeps
+    /// the relative accuracy of a small `x`, within [`Pow::bound_one_minus`].
     #[inline]
     #[must_use]
     fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
@@ -182,6 +200,14 @@ impl Pow for Exact {
         // subnormal step.
         bound_f32: Bound::new(1.0 / 8_388_608.0, 1.401_298_464_324_817e-45),
         bound_f64: Bound::new(1.0 / 4_503_599_627_370_496.0, 5e-324),
+        // `exp(α·ln_1p(−x))`: `ln_1p` within 1 ulp (relative `ε`) and the product's rounding
+        // (`ε/2`) cost `1.5ε·|y|` relative, `y = α·ln(1 − x) = ln` of the result; `exp`'s 1 ulp
+        // and the second-order terms are within `2ε`; one subnormal step below the smallest
+        // normal.
+        one_minus_f32: Bound::new(2.0 / 8_388_608.0, 1.401_298_464_324_817e-45)
+            .with_per_ln(1.5 / 8_388_608.0),
+        one_minus_f64: Bound::new(2.0 / 4_503_599_627_370_496.0, 5e-324)
+            .with_per_ln(1.5 / 4_503_599_627_370_496.0),
         flush_below_f32: 0.0,
         flush_below_f64: 0.0,
         subnormal_results: true,
@@ -203,9 +229,14 @@ impl Pow for Exact {
         }
     }
 
-    /// `exp(α·ln_1p(−x))` (libm): no cancellation in `1 − x`; the product `α·ln_1p(−x)` is
-    /// rounded once, so the relative error is about `(3 + |α·ln(1 − x)|)·ε` (a few ulps where the
-    /// lobe is not small).
+    /// `exp(α·ln_1p(−x))` (libm): no cancellation in `1 − x`. The exponent `y = α·ln_1p(−x)`
+    /// carries `ln_1p`'s 1 ulp and the product's rounding, which `exp` turns into a relative
+    /// error of `1.5ε·|y|`, with `|y| = |ln result|`: the bound is
+    /// `(2 + 1.5·|ln result|)·ε` relative (`ε = T::EPSILON`; `FACTS.one_minus_f32`,
+    /// `one_minus_f64`), a few ulps where the lobe is not small, 133 `f32` ulps relative at the
+    /// smallest normal result. Loose by about half: `libm`'s `ln_1p` and `exp` are well inside
+    /// their 1-ulp worst case, and the largest error measured per unit of `|y|` is `0.84ε`
+    /// (`tests/tight_bounds.rs`).
     #[inline]
     fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
         if x <= T::ZERO {
@@ -245,7 +276,9 @@ impl Pow for Exact {
 ///
 /// Special values: `c = 0` gives 0 for every `α` (including 0), `c = 1` gives 1, `α = 0` gives 1
 /// for `c > 0`, NaN `c` gives 0 (the clamp). Larger `α` than `10⁶` give finite results in
-/// `[0, 1]` with a bound that grows in proportion. Monotone up to twice the relative bound
+/// `[0, 1]` within the same bound: where a result is kept, `|y| = |α·log2 c|` is at most the
+/// flush exponent (32, or 1022 for `f64`) whatever `α`, and the error grows with `|y|`, not
+/// `α` (checked up to `α = T::MAX` at the tight inputs of `tests/tight_bounds.rs`). Monotone up to twice the relative bound
 /// (each result is within it of the monotone `c^α`); one-ulp reversals between adjacent
 /// exponents occur, also next to `c = 1` (`c = 0x3f7fdeff`, `α = 0x43fcc000 → 0x43fcc001`).
 ///
@@ -309,6 +342,8 @@ impl Pow for Fast {
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(Fast::MAX_REL_ERROR_F32, Fast::FLUSH_BELOW_F32),
         bound_f64: Bound::new(Fast::MAX_REL_ERROR_F64, Fast::FLUSH_BELOW_F64),
+        one_minus_f32: Bound::new(Fast::MAX_REL_ERROR_F32, Fast::FLUSH_BELOW_F32),
+        one_minus_f64: Bound::new(Fast::MAX_REL_ERROR_F64, Fast::FLUSH_BELOW_F64),
         flush_below_f32: Fast::FLUSH_BELOW_F32,
         flush_below_f64: Fast::FLUSH_BELOW_F64,
         subnormal_results: false,
@@ -333,7 +368,8 @@ impl Pow for Fast {
     /// `log2(1 − x)` from an exact reduction of `x` (never forming a rounded `1 − x`), then as
     /// [`Fast::pow`] with a one-degree-higher `exp2` polynomial (1.1e−7 instead of 2.8e−6: this
     /// form is chosen for accuracy at the peak). Within the same bound everywhere (measured
-    /// 4.8e−6 by `examples/fast_sweep.rs`), and within 1e−6 near the peak (tested at `α = 10⁴`
+    /// 4.8e−6 by `examples/fast_sweep.rs`), and within `1.2·10⁻⁶` near the peak (the rounding of
+    /// `y = α·log2(1 − x)`, `|y|·u·ln 2` for `|y| ≤ 30`; tested at `α = 10⁴`
     /// on near-mirror configurations).
     #[inline]
     fn pow_one_minus<T: Float>(x: T, alpha: Exponent<T>) -> T {
@@ -396,6 +432,8 @@ impl<const N: u32> Pow for Integer<N> {
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(Self::MAX_REL_ERROR_F32, MIN_POSITIVE_F32),
         bound_f64: Bound::new(Self::MAX_REL_ERROR_F64, f64::MIN_POSITIVE),
+        one_minus_f32: Bound::new(Self::MAX_REL_ERROR_ONE_MINUS_F32, MIN_POSITIVE_F32),
+        one_minus_f64: Bound::new(Self::MAX_REL_ERROR_ONE_MINUS_F64, f64::MIN_POSITIVE),
         flush_below_f32: MIN_POSITIVE_F32,
         flush_below_f64: f64::MIN_POSITIVE,
         subnormal_results: false,
@@ -511,6 +549,9 @@ impl Pow for SphericalGaussian {
         // The largest of `max_abs_error` (at α = 1); `bound` gives the one at each α.
         bound_f32: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
         bound_f64: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
+        // `exp(−α·x)` is the same approximation of `(1 − x)^α` as of `c^α`, with fewer roundings.
+        one_minus_f32: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
+        one_minus_f64: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
         // The rest is `Fast`'s, whose `exp2` this tier is: its flush, its monotonicity up to
         // twice its relative bound, the mirror limit.
         ..Fast::FACTS
@@ -518,6 +559,10 @@ impl Pow for SphericalGaussian {
 
     fn bound<T: Float>(alpha: f64) -> Bound {
         Bound::new(0.0, Self::max_abs_error(alpha))
+    }
+
+    fn bound_one_minus<T: Float>(alpha: f64) -> Bound {
+        Self::bound::<T>(alpha)
     }
 
     #[inline]
@@ -571,6 +616,8 @@ impl Pow for SchlickPow {
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(0.0, Self::MAX_ABS_ERROR),
         bound_f64: Bound::new(0.0, Self::MAX_ABS_ERROR),
+        one_minus_f32: Bound::new(0.0, Self::MAX_ABS_ERROR),
+        one_minus_f64: Bound::new(0.0, Self::MAX_ABS_ERROR),
         flush_below_f32: MIN_POSITIVE_F32,
         flush_below_f64: f64::MIN_POSITIVE,
         subnormal_results: false,
@@ -598,6 +645,10 @@ impl Pow for SchlickPow {
                 1.0
             },
         )
+    }
+
+    fn bound_one_minus<T: Float>(alpha: f64) -> Bound {
+        Self::bound::<T>(alpha)
     }
 
     #[inline]
@@ -642,18 +693,27 @@ impl Pow for SchlickPow {
 /// `reflect` / `halfway` nor the vectors' deviation from unit length is amplified; `x` is then
 /// rounded once to `f32`. For `f64` vectors `x = |v − r|²/2` or `|n − h|²/2`.
 ///
-/// Bound, against the exact `cos^α` of the angle between the given directions (with
-/// `u = 2⁻²⁴`, `f32`): `P`'s own bound for `(1 − x)^α` (relative; absolute below its flush
-/// threshold), plus the rounding of `x`, which changes the lobe by at most
-/// `α·x·cos^(α−1)·u/2`: relative `α·x·u/(2(1 − x))`, which near the peak (`α·x ≤ 16`) is
-/// below `5e−7`; absolute at most `u/2` for `α ≥ 1` (since `α·x·cos^(α−1) ≤ 1`), which is what
-/// holds where the lobe is small (where `cos` is near 0 no formula keeps a relative bound: the
-/// cosine's own rounding is relative to 1, not to `cos`). Tested end to end at `α = 10⁴` from
-/// `f32` unit vectors against mpmath lobes (`tests/near_mirror.rs`): within `1e−6` relative for
-/// `NearMirror<Faithful>` and `NearMirror<Fast>`, `2e−6` for `NearMirror<Exact>` (three `libm`
-/// roundings). Costs a few more operations than the dot product (in `f32`: about 30 `f64`
-/// operations, no square root or division); where `cos ≤ 0` (including the zero `h` of `l = −v`) the lobe is 0 as
-/// for the other tiers.
+/// Bound, against the exact `cos^α = (1 − x)^α` of the angle between the given directions
+/// ([`NearMirror::lobe_allowance`]), with `u = 2⁻²⁴` (`f32`): `P`'s own bound for
+/// `(1 − x)^α` ([`Pow::bound_one_minus`], which is this tier's [`Pow::bound`]: relative, plus
+/// `per_ln·|ln lobe|` for `libm`'s form, absolute below a flush threshold), plus the rounding of
+/// `x` to `f32`. That rounding is relative `u` of `x` (half an ulp of an `x` just above a power
+/// of two is `u·x`, not `u·x/2`) and changes the lobe by at most `α·x·u·cos^(α−1)`: relative
+/// `α·x·u/(1 − x)`, absolute at most `u` for `α ≥ 1` (since `α·x·cos^(α−1) ≤ 1`) and `u^α`
+/// below (Hölder), which is what holds where the lobe is small (where `cos` is near 0 no
+/// formula keeps a relative bound: the rounding of `x` is relative to 1, not to `cos`). `x`
+/// itself, computed in `f64`, is within `2⁻⁵⁰` absolute of the exact `1 − cos` before that
+/// rounding, which adds `α·2⁻⁵⁰/(1 − x)` relative: only huge exponents see it. Where the lobe
+/// is at least `10⁻⁹` at `α = 10⁴` (`α·x ≤ 20.7`) the rounding of `x` alone is up to
+/// `1.24·10⁻⁶`: tested end to end from `f32` unit vectors against mpmath lobes
+/// (`tests/near_mirror.rs`), within `1.3·10⁻⁶` relative for `NearMirror<Faithful>` and
+/// `2.5·10⁻⁶` for `NearMirror<Fast>` and `NearMirror<Exact>` (measured 1.10e−6 and 2.33e−6 at
+/// `x` just above `2⁻⁹`), and at the tight inputs of `tests/tight_bounds.rs`. Costs a few more
+/// operations than the dot product (in `f32`: about 30 `f64` operations, no square root or
+/// division); where `cos ≤ 0` (including the zero `h` of `l = −v`) the lobe is 0 as for the
+/// other tiers. `f64`: `x = |v − r|²/2` of the crate's `reflect` / `halfway`, whose roundings
+/// (a few `ε` per component) move `x` by about `4ε·√(2x)` absolute; no rounding of `x` to a
+/// narrower type.
 ///
 /// Huge exponents: the other tiers see a rounded cosine, which is 1 or at most `1 − ε/2`, so at
 /// `α = 1e30` or `MAX` their lobes are the mirror limit 0 or 1. This form gives `(1 − x)^α` for
@@ -665,13 +725,64 @@ impl Pow for SchlickPow {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
 pub struct NearMirror<P = Exact>(PhantomData<P>);
 
+impl<P: Pow> NearMirror<P> {
+    /// The `f32` near-mirror lobes' (`Phong<NearMirror<P>>`, `BlinnPhong<NearMirror<P>>`)
+    /// absolute error bound where the exact lobe of the given directions is `exact` at exponent
+    /// `alpha` (the effective exponent, [`Pow::effective_exponent`]): `P`'s
+    /// [`Pow::bound_one_minus`] allowance at `exact` plus the rounding of `x = 1 − cos` (see
+    /// [`NearMirror`]), `min(exact·expm1(α·(u·x + 2⁻⁵⁰)/(1 − x)), cap)` with `u = 2⁻²⁴`,
+    /// `x = 1 − exact^(1/α)` and `cap = u + α·2⁻⁵⁰` for `α ≥ 1`, `(u + 2⁻⁵⁰)^α` below.
+    ///
+    /// ```
+    /// use phong::precision::{Faithful, NearMirror};
+    /// // α = 10⁴, a lobe of 3.2e-9 (x ≈ 2⁻⁹): the rounding of x allows about 1.2e-6 of it.
+    /// let b = NearMirror::<Faithful>::lobe_allowance(1e4, 3.2e-9);
+    /// assert!(b > 1.1e-6 * 3.2e-9 && b < 1.4e-6 * 3.2e-9);
+    /// ```
+    #[must_use]
+    pub fn lobe_allowance(alpha: f64, exact: f64) -> f64 {
+        const U: f64 = 1.0 / 16_777_216.0;
+        const X_ERROR: f64 = 1.0 / 1_125_899_906_842_624.0; // 2⁻⁵⁰
+        let own = P::bound_one_minus::<f32>(alpha).allowance(exact);
+        let cap = if alpha >= 1.0 {
+            U + alpha * X_ERROR
+        } else {
+            Float::powf(U + X_ERROR, alpha)
+        };
+        let x_part = if exact > 0.0 && alpha > 0.0 {
+            let x = -Float::exp_m1(Float::ln(exact) / alpha);
+            let rel = Float::exp_m1(alpha * (U * x + X_ERROR) / (1.0 - x));
+            let r = exact * rel;
+            if r < cap {
+                r
+            } else {
+                cap
+            }
+        } else {
+            cap
+        };
+        own + x_part
+    }
+}
+
 impl<P: Pow> Pow for NearMirror<P> {
     const NAME: &'static str = "near-mirror";
     const NEAR_MIRROR: bool = true;
-    const FACTS: Facts = P::FACTS;
+    /// `P`'s facts, with the bound of what this form evaluates: `P`'s
+    /// [`Pow::pow_one_minus`] bound (which also holds for [`Pow::pow`], `P`'s own).
+    const FACTS: Facts = Facts {
+        bound_f32: P::FACTS.one_minus_f32,
+        bound_f64: P::FACTS.one_minus_f64,
+        ..P::FACTS
+    };
 
+    /// `P`'s [`Pow::bound_one_minus`]: the lobes at this tier evaluate `P::pow_one_minus`.
     fn bound<T: Float>(alpha: f64) -> Bound {
-        P::bound::<T>(alpha)
+        P::bound_one_minus::<T>(alpha)
+    }
+
+    fn bound_one_minus<T: Float>(alpha: f64) -> Bound {
+        P::bound_one_minus::<T>(alpha)
     }
 
     fn effective_exponent(alpha: f64) -> f64 {
