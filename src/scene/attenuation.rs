@@ -6,6 +6,10 @@
 //!
 //! Every factor is total: in `[0, T::MAX]` for every `d`, NaN giving 0; a zero denominator
 //! (the light's own position) gives `T::MAX`, which the zero `l` there turns into no light.
+//! At `d = +∞` (what [`PointLight::incident_at`](crate::PointLight::incident_at) gives where
+//! the offset exceeds `T::MAX`) every factor is its limit as `d → ∞`: 1 for [`NoFalloff`], 0 for
+//! [`InverseSquare`] and for a [`Gl`] with a linear or quadratic term, `1/k_c` for a [`Gl`]
+//! without (the default `(1, 0, 0)`: 1, no falloff; all zero: `T::MAX`), never `0·∞`.
 
 use crate::math::Float;
 use crate::Error;
@@ -19,7 +23,11 @@ pub trait Attenuation<T: Float>: Copy + Debug + PartialEq + Send + Sync + 'stati
     /// never computed.
     const NEEDS_DISTANCE: bool;
 
-    /// The factor at distance `d`, in `[0, T::MAX]` for every input (NaN `d` gives 0).
+    /// The factor at distance `d`, in `[0, T::MAX]` for every input (NaN `d` gives 0). At
+    /// `d = +∞` (what [`PointLight::incident_at`](crate::PointLight::incident_at) gives where
+    /// the offset exceeds `T::MAX`) it is the limit as `d → ∞`: 1 for [`NoFalloff`], 0 for
+    /// [`InverseSquare`] and for a [`Gl`] with a linear or quadratic term, `1/k_c` for a [`Gl`]
+    /// without (the default `(1, 0, 0)`: 1; all zero: `T::MAX`), never `0·∞`.
     fn factor(&self, d: T) -> T;
 }
 
@@ -38,9 +46,12 @@ impl<T: Float> Attenuation<T> for NoFalloff {
 /// The physical falloff of a point source, `1/d²` (so a light's intensity is its value at
 /// distance 1).
 ///
-/// Within 1 ulp of `1/d²` (two roundings) wherever that is a normal number; `d = 0` (or a
-/// `d²` that underflows to 0) gives `T::MAX`, `d = ∞` or a `d²` that overflows gives 0, NaN
-/// gives 0.
+/// At most one float from the correctly rounded `1/d²` (two roundings: within `1.5` ulps of
+/// the real value) wherever that is a normal number, also where `d²` itself is subnormal
+/// (`f32`: `d` below `2⁻⁶³`; `d` is then scaled by `2⁴⁰` first and the result by `2⁸⁰`, both
+/// exact; `f64`: `2⁻⁵⁰⁰`, `2³⁰⁰`); `d = 0` (or a `d` so small that `1/d²` exceeds `T::MAX`)
+/// gives `T::MAX`; `d = ∞`, or a `d²` that overflows (`1/d²` below the smallest normal),
+/// gives 0; NaN gives 0.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
 pub struct InverseSquare;
 
@@ -48,7 +59,11 @@ impl<T: Float> Attenuation<T> for InverseSquare {
     const NEEDS_DISTANCE: bool = true;
     #[inline]
     fn factor(&self, d: T) -> T {
-        limit(T::ONE / (d * d))
+        let (below, up, up2) = small_distance::<T>();
+        let small = d < below;
+        let ds = if small { d * up } else { d };
+        let f = T::ONE / (ds * ds);
+        limit(if small { f * up2 } else { f })
     }
 }
 
@@ -56,10 +71,16 @@ impl<T: Float> Attenuation<T> for InverseSquare {
 /// coefficients, each finite and `≥ 0`, checked by [`Gl::new`]).
 ///
 /// Evaluated as `1/(k_c + d·(k_l + k_q·d))`: every term is non-negative, so there is no
-/// cancellation and the result is within 3 ulps of the formula (five roundings of at most half
-/// an ulp each, relative) wherever it is a normal number. A zero denominator (all coefficients
-/// 0, or `k_c = 0` at `d = 0`) gives `T::MAX`; NaN `d` gives 0. The default, `(1, 0, 0)`, is no
-/// falloff (OpenGL's default).
+/// cancellation and the result is within `γ₅ = 5u/(1 − 5u)` relative of the formula
+/// (`u = ε/2`; five roundings of at most `u` each), i.e. within 5 ulps, wherever it is a
+/// normal number (measured 3.89 ulps: `Gl::new(0x3eb9d44e, 0x40b1b4bf, 0x408a9171)` at
+/// `d = 0x42f4d77b`). Where `k_l + k_q·d` overflows though the denominator does not (huge
+/// coefficients, `d < 1`), it is evaluated with `k_l`, `k_q` scaled by `2⁻⁶⁴` (`f32`; `2⁻⁵¹²`
+/// for `f64`) and `d·(…)` scaled back, exactly, so the same bound holds; where the denominator
+/// itself exceeds `T::MAX` the result, below `1/T::MAX`, is 0. A zero denominator (all
+/// coefficients 0, or `k_c = 0` at `d = 0`) gives `T::MAX`; NaN `d` gives 0; `d = +∞` gives the
+/// limit (see [`Attenuation::factor`]): 0 with a distance term, else `1/k_c`. The default,
+/// `(1, 0, 0)`, is no falloff (OpenGL's default), at every distance.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Gl<T> {
     constant: T,
@@ -123,7 +144,53 @@ impl<T: Float> Attenuation<T> for Gl<T> {
     const NEEDS_DISTANCE: bool = true;
     #[inline]
     fn factor(&self, d: T) -> T {
-        limit(T::ONE / (self.constant + d * (self.linear + self.quadratic * d)))
+        let (c, l, q) = (self.constant, self.linear, self.quadratic);
+        // `k·d` with a zero coefficient is 0 even at `d = ∞` (no `0·∞`).
+        let times = |k: T, d: T| if k == T::ZERO { T::ZERO } else { k * d };
+        let inner = l + times(q, d);
+        let (down, up) = if T::BITS == 32 {
+            (
+                T::from_f64(5.421_010_862_427_522e-20),
+                T::from_f64(18_446_744_073_709_551_616.0),
+            )
+        } else {
+            (
+                T::from_f64(7.458_340_731_200_207e-155),
+                T::from_f64(1.340_780_792_994_259_7e154),
+            )
+        };
+        let scaled = l * down + times(q * down, d);
+        let linear = if inner <= T::MAX {
+            times(inner, d)
+        } else {
+            (d * scaled) * up
+        };
+        let f = limit(T::ONE / (c + linear));
+        if d.is_nan() {
+            T::ZERO
+        } else {
+            f
+        }
+    }
+}
+
+/// `(below, up, up²)`: a distance below `below` has a subnormal square, so
+/// [`InverseSquare`] scales it by `up` first (`f32`: `2⁻⁶⁰`, `2⁴⁰`, `2⁸⁰`; `f64`: `2⁻⁵⁰⁰`,
+/// `2³⁰⁰`, `2⁶⁰⁰`), every product exact.
+#[inline(always)]
+fn small_distance<T: Float>() -> (T, T, T) {
+    if T::BITS == 32 {
+        (
+            T::from_f64(8.673_617_379_884_035e-19),
+            T::from_f64(1_099_511_627_776.0),
+            T::from_f64(1.208_925_819_614_629_2e24),
+        )
+    } else {
+        (
+            T::from_f64(3.054_936_363_499_605e-151),
+            T::from_f64(2.037_035_976_334_486e90),
+            T::from_f64(4.149_515_568_880_993e180),
+        )
     }
 }
 
@@ -169,7 +236,7 @@ mod tests {
     }
 
     #[test]
-    fn gl_within_three_ulps() {
+    fn gl_within_five_ulps() {
         let coefficients = [
             (1.0, 0.09, 0.032),
             (0.0, 0.0, 1.0),
@@ -189,7 +256,7 @@ mod tests {
                 // The formula as written (not the crate's Horner form), in f64.
                 let want = 1.0 / (c + l * x + q * x * x);
                 if want < f64::from(f32::MAX) && want > f64::from(f32::MIN_POSITIVE) {
-                    check(a.factor(d32), want as f32, Tolerance::ulps(3))
+                    check(a.factor(d32), want as f32, Tolerance::ulps(5))
                         .unwrap_or_else(|e| panic!("{c} {l} {q}, d = {d32}: {e:?}"));
                 }
             }

@@ -252,8 +252,10 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// back exactly: within 2 ulps of the real distance (the `2.5u` of `s²` halved by the root,
     /// plus one rounding for `f32`, two for `f64`; no overflow or underflow of the squares);
     /// where the
-    /// offset itself overflows the true distance exceeds `T::MAX` and `d` is `+∞` (so
-    /// [`InverseSquare`] and [`Gl`] give 0 there). At the light's own position `(0, 0)`: the zero `l` shades as
+    /// offset itself overflows the true distance exceeds `T::MAX` and `d` is `+∞` (where
+    /// every falloff is its limit at infinite distance: 0 for [`InverseSquare`] and for a
+    /// [`Gl`] with a distance term, `1/k_c` for a [`Gl`] without:
+    /// [`Attenuation::factor`]). At the light's own position `(0, 0)`: the zero `l` shades as
     /// no light. A non-finite `p` gives the zero `l` and a NaN or infinite `d`.
     #[inline(always)]
     #[must_use]
