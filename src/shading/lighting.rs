@@ -59,8 +59,10 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     ///
     /// Scale it by the light's visibility and falloff and add the [`Shader::ambient`] term
     /// once. `Shader::shade` is `Ia + Id + Is` added as `(Ia + Id) + Is`; `Ia + direct` adds
-    /// `Ia + (Id + Is)`, so the two agree to one rounding (half an ulp of the sum), and exactly
-    /// where `Ia = 0`. Total: finite, in `[0, Rd·Ld + Rs·Ls]` per channel, saturating at
+    /// `Ia + (Id + Is)`. Every term is non-negative, so each order is within two roundings of
+    /// the exact sum of the three computed terms (each rounding at most half an ulp of a partial
+    /// sum no larger than the whole): each within one ulp of it, so the two agree to within two
+    /// floats (2 measured, e.g. `0.88839376` against `0.88839388`), and exactly where `Ia = 0`. Total: finite, in `[0, Rd·Ld + Rs·Ls]` per channel, saturating at
     /// `T::MAX`; same preconditions and degenerate cases as [`Shader::shade`].
     #[inline(always)]
     #[must_use]
@@ -200,6 +202,11 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     /// [`Vec3::try_normalize`]), fully lit within `inner` radians of the axis and dark beyond
     /// `outer`, `0 ≤ inner ≤ outer ≤ π`.
     ///
+    /// `π` here is `T`'s own value of it (`f32::consts::PI`, `f64::consts::PI`), the one rule
+    /// for both types: each type's `PI` is accepted as `outer`. The two values differ (the
+    /// `f32` one, `0x40490fdb`, lies `8.7·10⁻⁸` above π, the `f64` one `1.2·10⁻¹⁶` below it),
+    /// so the `f32` value of π widened to `f64` is an angle above `f64`'s π and is rejected.
+    ///
     /// # Errors
     /// [`Error::ZeroVector`] / [`Error::NonFiniteVector`] for the axis; [`Error::InvalidCone`]
     /// for angles outside `0 ≤ inner ≤ outer ≤ π` or NaN.
@@ -240,13 +247,22 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     }
 
     /// The cone factor for the unit direction `l` from a surface point towards the light
-    /// (see [`Spot`]), in `[0, 1]` for every input: NaN or the zero `l` give 0 unless the cone
-    /// covers the whole sphere. Error: the smoothstep adds at most 6 roundings to the rounding
-    /// of `−l·axis`, so the factor is within `10ε` absolute of the formula applied to the
-    /// computed cosine (the cosines of the angles are within 1 ulp, `libm`).
+    /// (see [`Spot`]), in `[0, 1]` for every input. NaN gives 0, and so does the zero `l` (the
+    /// surface point at the spot's own position, where [`PointLight::incident_at`] gives no
+    /// direction), whatever the cone, also one wider than a hemisphere (`outer > π/2`, where
+    /// the cosine 0 of the zero `l` would otherwise lie inside it).
+    ///
+    /// Error, against the smoothstep of the exact cosine between the given `l` and the unit
+    /// axis, with the exact cosines of the angles: the cosine `−l·axis` is within `3u`
+    /// (`u = ε/2`), the angles' cosines within 1 ulp (`libm`, at most `u`), so `t` is within
+    /// `8u/w + 2u` with `w = cos θ_inner − cos θ_outer`, and the smoothstep (slope at most 1.5,
+    /// four roundings) within `(3.5 + 6/w)·ε` absolute: a narrow soft edge amplifies the
+    /// rounding of the cosine. A hard edge (`w = 0`) is exact except where the exact cosine
+    /// lies within `4u` of `cos θ_inner`, where the step may fall on either side.
     #[inline]
     #[must_use]
     pub fn cone(&self, l: Vec3<T>) -> T {
+        let some = (l.x != T::ZERO) | (l.y != T::ZERO) | (l.z != T::ZERO);
         let c = -l.dot(self.axis);
         let width = self.cos_inner - self.cos_outer;
         let t = if width > T::ZERO {
@@ -256,7 +272,12 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
         } else {
             T::ZERO
         };
-        t * t * (T::from_f64(3.0) - T::TWO * t)
+        let f = t * t * (T::from_f64(3.0) - T::TWO * t);
+        if some {
+            f
+        } else {
+            T::ZERO
+        }
     }
 
     /// The whole scale at surface point `p`: cone × falloff, `cone(l)·A(d)` with
