@@ -42,7 +42,10 @@ use core::marker::PhantomData;
 /// Blinn-Phong specular (zero `h`); at grazing the diffuse part is continuous, while the
 /// specular cut at `n·l = 0` is a step of height `Rs·Ls·S(n, l, v)^α` (the bare lobe there,
 /// which is 0 unless the viewer is near the grazing mirror direction); `α = 0` gives `Rs·Ls`
-/// wherever `n·l > 0` and the lobe's cosine is positive.
+/// wherever `n·l > 0` and the lobe's cosine is positive, at every tier that raises to the
+/// material's exponent ([`Facts::uses_exponent`](crate::precision::Facts::uses_exponent));
+/// [`Integer<N>`](crate::precision::Integer) raises to `N` whatever `α`, so its lobe at
+/// `α = 0` is `c^N`.
 ///
 /// ```
 /// use phong::{BlinnPhong, Clamped, Light, Material, Shader, Vec3};

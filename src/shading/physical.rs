@@ -45,7 +45,14 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     ///
     /// Scale it by the light's visibility (and falloff, for a point light whose `e` is its
     /// intensity at distance 1) and sum over lights. Total: finite and `≥ 0`, saturating at
-    /// `T::MAX`; at most `(Rd/π + Rs·N(α))·E` per channel.
+    /// `T::MAX`; per channel at most `(Rd/π + Rs·N(α))·E·(1 + 8u) + (E + 1)·η` (`u = ε/2`,
+    /// `η = 2⁻¹⁴⁹` for `f32`, `2⁻¹⁰⁷⁴` for `f64`, the smallest subnormal): the formula's maximum
+    /// plus the roundings of the products and the sum (eight of at most `u` each, with `N(α)`'s
+    /// own), and where a product before the multiplication by `E` is subnormal its rounding of
+    /// up to `η/2` absolute, which `E` scales (`Rs = 6·2⁻¹⁴⁹`, `α = 1`, `E = 10³⁰` reaches
+    /// `1.047×` the formula's maximum), plus `η/2` where the result itself is subnormal
+    /// (`E = 2⁻¹⁴⁹`: the result `2⁻¹⁴⁹` is above `(Rd/π + Rs·N(α))·E`, which no `f32` can
+    /// represent).
     #[inline]
     #[must_use]
     pub fn radiance<T: Float>(
