@@ -539,8 +539,18 @@ pub fn energy_cases<T: Float>(max_exponent: f64) -> impl Strategy<Value = Case<T
 }
 
 /// The shader's invariants on one case: [`never_negative`], [`bounded`] by `Rd·Ld + Rs·Ls`
-/// (computed in `T`) under `tol`, and [`dark_below_surface`]. A tolerance of `4ε` relative
-/// covers the rounding of `Rd·Ld·c + Rs·Ls·lobe` against the rounded bound.
+/// (computed in `T`) under `tol`, [`dark_below_surface`], and [`peaks_at_mirror`] in `v` (the
+/// shader's diffuse part does not depend on `v`, so its specular highlight is brightest at the
+/// mirror direction `r = reflect(l, n)`), under `tol` or the [`lobe_tolerance`] of the case,
+/// whichever is larger. A tolerance of `4ε` relative covers the rounding of
+/// `Rd·Ld·c + Rs·Ls·lobe` against the rounded bound.
+///
+/// What each catches: a negative lobe or NaN ([`never_negative`]); an unclamped or over-bright
+/// term ([`bounded`]); specular on back faces, and **`l` and `v` swapped** (the diffuse term
+/// then follows `n·v`, lit where `n·l ≤ 0 < n·v`: [`dark_below_surface`]); **a reflection of the
+/// wrong sign** (`reflect(−l, n) = −r`, a lobe centred on `−r`) and other lobes centred off the
+/// mirror ([`peaks_at_mirror`]). `tests/kit.rs` feeds each of these broken shaders to
+/// [`assert_shader`](crate::kit::assert_shader) and checks the property named.
 ///
 /// # Errors
 /// The first violation.
@@ -570,7 +580,19 @@ pub fn check_shader<T: Float>(
             e
         }
     })?;
-    dark_below_surface(f, n, l, v)
+    dark_below_surface(f, n, l, v)?;
+    let peak = bound
+        .to_array()
+        .into_iter()
+        .fold(T::ZERO, |a, b| if b > a { b } else { a });
+    let moved = lobe_tolerance(case, peak.to_f64());
+    peaks_at_mirror(f, n, l, v, moved).or_else(|e| {
+        if tol.accepts(e.found, e.required) {
+            Ok(())
+        } else {
+            Err(e)
+        }
+    })
 }
 
 /// [`check_shader`]'s name for a term above its `R·L` bound by no more than a cosine rounded a
@@ -580,6 +602,11 @@ const BOUND_BY_ROUNDING: &str =
 
 /// The BRDF's pointwise invariants on one case: [`never_negative`], [`reciprocal`] and
 /// [`peaks_at_mirror`], both under `tol`.
+///
+/// A reflection of the wrong sign (a lobe centred on `−r`) fails [`peaks_at_mirror`]. Swapping
+/// `l` and `v` in a reciprocal BRDF gives the same function, so there is nothing wrong to
+/// catch; in a BRDF that is not reciprocal (one with a `n·l` factor folded in, say) the swap
+/// fails [`reciprocal`] as the unswapped one does.
 ///
 /// # Errors
 /// The first violation.
@@ -620,7 +647,11 @@ pub fn check_reflect<T: Float>(
     reflection_law(reflect, case.n, case.l, tol)
 }
 
-/// Energy conservation on one case (from [`energy_cases`]): [`conserves_energy`] per channel
+/// Energy conservation on one case (from [`energy_cases`]): first, at the case's mirror
+/// configuration, [`never_negative`], [`reciprocal`] and [`peaks_at_mirror`] against `v = n`
+/// and `v = l` (under the case's [`lobe_tolerance`] at the BRDF's value there), which catch a
+/// reflection of the wrong sign (its lobe around `−r` loses energy, which the furnace does not
+/// see); then [`conserves_energy`] per channel
 /// with bound `Rd + Rs` (in `f64`), the rule `gl`, and the frame `frame(α)` for the material's
 /// exponent `α` (`|a| Frame::Mirror { exponent: a }` for a Phong lobe,
 /// `|a| Frame::Halfway { exponent: a }` for Blinn-Phong), under `tol` (the quadrature's error).
@@ -659,6 +690,20 @@ pub fn check_energy<T: Float, const N: usize>(
     tol: Tolerance,
 ) -> Result<(), Violation> {
     let m = &case.material;
+    // Cheap pointwise checks first, at the case's mirror configuration: the BRDF is brightest
+    // at the mirror direction (a reflection of the wrong sign moves the lobe to `−r`, which the
+    // furnace, an upper bound, cannot see: it loses energy), and reciprocal (a swapped `n·l`
+    // factor). Against `v = n` and `v = l` (the retro-reflection, where a lobe around `−r` is
+    // brightest at grazing light).
+    let f = |n, l, v| brdf(m, n, l, v);
+    let at_mirror = f(case.n, case.l, case.v).to_array();
+    let peak = at_mirror.iter().fold(0.0f64, |a, b| a.max(b.to_f64()));
+    let pointwise = lobe_tolerance(case, peak);
+    for v in [case.n, case.l] {
+        never_negative(f, case.n, case.l, v)?;
+        reciprocal(f, case.n, case.l, v, pointwise)?;
+        peaks_at_mirror(f, case.n, case.l, v, pointwise)?;
+    }
     let (rd, rs) = (m.diffuse.rgb().to_array(), m.specular.rgb().to_array());
     let b = |k: usize| rd[k].to_f64() + rs[k].to_f64();
     let bound = Rgb::new(b(0), b(1), b(2));
@@ -807,17 +852,25 @@ fn numbers(f: &mut fmt::Formatter<'_>, v: &Violation) -> fmt::Result {
         }
         _ => {}
     }
-    let above = v.found > v.required && v.required >= 0.0;
+    let above = v.found > v.required && v.required > 0.0;
     let small = ulps.is_some_and(|(u, _)| u <= HINT_ULPS)
         || (v.required > 0.0 && (v.found - v.required) / v.required <= 1.0 / 1024.0);
     let bound = v.invariant.contains("at most R·L") || v.invariant.contains("in [0, 1]");
     if v.invariant == BOUND_BY_ROUNDING || (above && small && bound) {
         write!(
             f,
-            "\n  hint: only just above the bound, by what rounding gives, not a wrong model: a \
-             cosine of unit vectors (n·l, n·h, v·r) can round to a few ulps above 1, and c^α \
-             is then up to about (1 + 8ε)^α above 1. Clamp cosines to at most 1 before the \
-             power (`Float::clamp01`), or allow for it in the tolerance."
+            "\n  hint: only just above the upper bound, by what rounding gives, so likely a \
+             rounding rather than a wrong formula: a cosine of unit vectors (n·l, n·h, v·r) can \
+             round to a few ulps above 1, and c^α is then up to about (1 + 8ε)^α above 1. \
+             Clamp cosines to at most 1 before the power (`Float::clamp01`), or allow for it in \
+             the tolerance."
+        )?;
+    }
+    if v.found < 0.0 && v.required >= 0.0 {
+        write!(
+            f,
+            "\n  hint: a negative value is a wrong model, not a rounding: a lobe of a cosine \
+             that is not clamped at 0 (`max(0, v·r)`), or a power of a negative number."
         )?;
     }
     Ok(())
