@@ -315,10 +315,10 @@ fn main() {
     ]);
     for (i, name) in names.enumerate() {
         println!(
-            "| {name} | {:.2} | {:.2}x slower | {:.2}x faster |",
+            "| {name} | {:.2} | {} | {} |",
             bbest[i],
-            bbest[i] / copy_ns,
-            glam_ns / bbest[i]
+            versus(copy_ns, bbest[i]),
+            versus(glam_ns, bbest[i])
         );
     }
 
@@ -362,10 +362,27 @@ fn main() {
     println!();
     println!("| loop | ns/pixel | vs glam + f32::powf |");
     println!("|---|---|---|");
-    println!("| glam Vec3 + f32::powf | {:.2} | 1.00x faster |", wbest[0]);
     println!(
-        "| Shader<Clamped, BlinnPhong> (default) shade_directional_soa | {:.2} | {:.2}x faster |",
-        wbest[1],
-        wbest[0] / wbest[1]
+        "| glam Vec3 + f32::powf | {:.2} | {} |",
+        wbest[0],
+        versus(wbest[0], wbest[0])
     );
+    println!(
+        "| Shader<Clamped, BlinnPhong> (default) shade_directional_soa | {:.2} | {} |",
+        wbest[1],
+        versus(wbest[0], wbest[1])
+    );
+}
+
+/// A loop that takes `ns` per pixel against one that takes `other_ns`, as a ratio of at least
+/// one: "1.59x faster", "4.76x slower", or "1.00x" (the same to two digits).
+fn versus(other_ns: f64, ns: f64) -> String {
+    let r = other_ns / ns;
+    if format!("{r:.2}") == "1.00" {
+        "1.00x".to_string()
+    } else if r > 1.0 {
+        format!("{r:.2}x faster")
+    } else {
+        format!("{:.2}x slower", 1.0 / r)
+    }
 }
