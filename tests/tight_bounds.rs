@@ -53,6 +53,12 @@ mod dd {
         }
         (add((1.0, 0.0), e), k as i32)
     }
+    /// `1/a` for a positive double-double, to about `2⁻¹⁰⁰` relative (one Newton step).
+    pub fn recip(a: (f64, f64)) -> (f64, f64) {
+        let q = 1.0 / a.0;
+        let r = add((1.0, 0.0), mul((-q, 0.0), a)); // 1 − a·q, small
+        add((q, 0.0), mul((q, 0.0), r))
+    }
     /// ln of a positive double-double `a`, as a double-double: `y0 = ln(a.hi)` corrected by
     /// one Newton step on `exp` (`t = a·e^(−y0) − 1`, `ln(1 + t) ≈ t − t²/2 + t³/3`).
     pub fn ln(a: (f64, f64)) -> (f64, f64) {
@@ -394,7 +400,7 @@ fn lobe64(x: f64, alpha: f64) -> f64 {
     }
 }
 
-/// The reproducers: the documented `α·x·u/2` term was too small by two (the rounding of
+/// Cases an independent check found over the bound: the documented `α·x·u/2` term was too small by two (the rounding of
 /// an `x` just above `2⁻ᵏ` is `u·x`), and the 10⁻⁶ claim at `α = 10⁴` failed just above `2⁻⁹`.
 #[test]
 fn near_mirror_reproducers_within_the_corrected_bound() {
@@ -553,4 +559,741 @@ fn near_mirror_lobes_within_their_bound_just_above_powers_of_two() {
     let we = near_mirror_worst::<NearMirror<Exact>>();
     let wq = near_mirror_worst::<NearMirror<Fast>>();
     println!("near-mirror lobes, error / allowance: Faithful {wf:.3}, Exact {we:.3}, Fast {wq:.3}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Falloff: squares that underflow or overflow, five roundings, d = +∞.
+// ---------------------------------------------------------------------------------------------
+
+use phong::{Attenuation, Gl, InverseSquare, Light, NoFalloff, PointLight};
+
+/// `1/(c + l·d + q·d²)` as the formula is written, in double-double (`None` if it is out of the
+/// double-double range).
+fn falloff_reference(c: f64, l: f64, q: f64, d: f64) -> Option<f64> {
+    let d2 = dd::mul((d, 0.0), (d, 0.0));
+    let den = dd::add(
+        dd::add((c, 0.0), dd::mul((l, 0.0), (d, 0.0))),
+        dd::mul((q, 0.0), d2),
+    );
+    if !(den.0.is_finite() && den.0 > 1e-300) {
+        return None;
+    }
+    let r = dd::recip(den);
+    Some(r.0 + r.1)
+}
+
+/// Distances where the squares and products under- or overflow, or round most: each power of
+/// two over the type's range, a few floats either side, and strides between.
+fn distances<T: Float>() -> Vec<T> {
+    let (lo, hi) = if T::BITS == 32 {
+        (-149, 127)
+    } else {
+        (-1074, 1023)
+    };
+    let mut v = vec![T::ZERO, T::MAX, T::INFINITY];
+    for k in lo..=hi {
+        let p = T::from_f64(f64::from(k).exp2());
+        let b = p.to_bits_u64();
+        for j in [
+            0u64, 1, 2, 3, 0x1000, 0x3000, 0x5000, 0xc0a2, 0x3_1d82, 0x5_55555,
+        ] {
+            v.push(from_bits::<T>(b + j));
+            if b > j {
+                v.push(from_bits::<T>(b - j));
+            }
+        }
+    }
+    v.retain(|d| *d >= T::ZERO);
+    v
+}
+
+fn falloff_worst<T: Float, A: Attenuation<T>>(
+    a: &A,
+    (c, l, q): (f64, f64, f64),
+    bound_rel: f64,
+    floats: Option<u64>,
+) -> f64 {
+    let mut worst = 0.0f64;
+    for d in distances::<T>() {
+        let got = a.factor(d);
+        let want = if d.to_f64().is_infinite() {
+            None
+        } else {
+            falloff_reference(c, l, q, d.to_f64())
+        };
+        let Some(want) = want else { continue };
+        let min = if T::BITS == 32 {
+            f64::from(f32::MIN_POSITIVE)
+        } else {
+            f64::MIN_POSITIVE
+        };
+        if !(want >= min && want <= T::MAX.to_f64()) {
+            // Out of the normal range: 0 below it, T::MAX above.
+            assert!(
+                got.to_f64() <= 2.0 * min || want < min / 2.0 || got == T::MAX,
+                "d {d:?}: {got:?} vs {want:e}"
+            );
+            continue;
+        }
+        let e = (got.to_f64() - want).abs() / want;
+        assert!(
+            e <= bound_rel,
+            "({c}, {l}, {q}) at d = {:e} (bits {:x}): {got:?} vs {want:e}, {e:e}",
+            d.to_f64(),
+            d.to_bits_u64()
+        );
+        if let Some(n) = floats {
+            let apart = phong::tolerance::ulps_between(got, T::from_f64(want));
+            assert!(apart <= n, "d = {:e}: {apart} floats", d.to_f64());
+        }
+        worst = worst.max(e / bound_rel);
+    }
+    worst
+}
+
+fn gamma(k: f64, u: f64) -> f64 {
+    k * u / (1.0 - k * u)
+}
+
+/// `InverseSquare` within one float of the correctly rounded `1/d²` (so within `γ₂`) over the
+/// whole range, also where `d²` is subnormal; `Gl` within `γ₅` for ordinary, huge and zero
+/// coefficients, also where `k_l + k_q·d` overflows.
+fn falloff_checks<T: Float>() -> Vec<(String, f64)> {
+    let u = T::EPSILON.to_f64() / 2.0;
+    let mut out = vec![(
+        "InverseSquare".to_string(),
+        falloff_worst::<T, _>(&InverseSquare, (0.0, 0.0, 1.0), gamma(2.0, u), Some(1)),
+    )];
+    let max = T::MAX.to_f64();
+    let f = |x: f64| T::from_f64(x).to_f64();
+    for (c, l, q) in [
+        (1.0, 0.09, 0.032),
+        (0.0, 0.0, 1.0),
+        (0.5, 2.0, 0.0),
+        (1.0, 0.0, 0.0),
+        (f(0.363), f(5.553), f(4.330)),
+        (f(0.436), max, max),
+        (0.0, max, max),
+        (max, max, max),
+        (1e-30, 1e-30, 1e-30),
+        (0.0, 1.0, 1e-45),
+    ] {
+        let (c, l, q) = (f(c), f(l), f(q));
+        let a = Gl::new(T::from_f64(c), T::from_f64(l), T::from_f64(q)).unwrap();
+        out.push((
+            format!("Gl({c:e}, {l:e}, {q:e})"),
+            falloff_worst::<T, _>(&a, (c, l, q), gamma(5.0, u), None),
+        ));
+    }
+    out
+}
+
+#[test]
+fn falloff_within_its_bound_where_squares_underflow_and_overflow() {
+    for (name, w) in falloff_checks::<f32>() {
+        println!("f32 {name}: {w:.3} of γ");
+    }
+    for (name, w) in falloff_checks::<f64>() {
+        println!("f64 {name}: {w:.3} of γ");
+    }
+}
+
+/// Falloff cases an independent check found over their documented bounds.
+#[test]
+fn falloff_reproducers() {
+    // d² subnormal: was 4 floats off (0x7f7fc010 against 3.399503031525e38).
+    for (bits, want_bits) in [
+        (0x1f801000u32, None),
+        (0x1f803000, None),
+        (0x1f805000, None),
+        (0x1f80c0a2, Some(0x7f7d0436u32)),
+    ] {
+        let d = f32::from_bits(bits);
+        let got = InverseSquare.factor(d);
+        let want = (1.0 / (f64::from(d) * f64::from(d))) as f32; // d² exact in f64
+        assert!(
+            phong::tolerance::ulps_between(got, want) <= 1,
+            "{bits:x}: {:x} vs {:x}",
+            got.to_bits(),
+            want.to_bits()
+        );
+        if let Some(w) = want_bits {
+            assert_eq!(want.to_bits(), w);
+        }
+    }
+    // Gl at an ordinary input: 3.89 ulps, over the old "3 ulps", within γ₅.
+    let g = |c: u32, l: u32, q: u32| {
+        Gl::new(f32::from_bits(c), f32::from_bits(l), f32::from_bits(q)).unwrap()
+    };
+    let a = g(0x3eb9d44e, 0x40b1b4bf, 0x408a9171);
+    let d = f32::from_bits(0x42f4d77b);
+    let got = a.factor(d);
+    let (c, l, q) = a.coefficients();
+    let want = falloff_reference(f64::from(c), f64::from(l), f64::from(q), f64::from(d)).unwrap();
+    assert_eq!(want as f32, f32::from_bits(0x377fd6e1));
+    let ulps = (f64::from(got) - want).abs() / phong_support::ulps::f32_ulp_at(want);
+    assert!(ulps > 3.0 && ulps <= 5.0, "{ulps}");
+    // Gl overflow inside Horner: k_l + k_q·d overflows, the denominator is 1.31e33.
+    let a = g(0x3edf48c8, 0x7f7fffff, 0x7f7fffff);
+    let d = f32::from_bits(0x36811d82);
+    let (c, l, q) = a.coefficients();
+    let want = falloff_reference(f64::from(c), f64::from(l), f64::from(q), f64::from(d)).unwrap();
+    assert!((want - 7.637e-34).abs() < 1e-36, "{want:e}");
+    let got = f64::from(a.factor(d));
+    assert!(
+        (got - want).abs() <= gamma(5.0, f64::from(f32::EPSILON) / 2.0) * want,
+        "{got:e} vs {want:e}"
+    );
+    // d = +∞: every factor is its limit, in attenuation.rs and light.rs alike.
+    assert_eq!(Gl::<f32>::default().factor(f32::INFINITY), 1.0);
+    assert_eq!(
+        Gl::new(0.0f32, 0.0, 0.0).unwrap().factor(f32::INFINITY),
+        f32::MAX
+    );
+    assert_eq!(
+        Gl::new(2.0f64, 0.0, 0.0).unwrap().factor(f64::INFINITY),
+        0.5
+    );
+    assert_eq!(
+        Gl::new(1.0f32, 1e-45, 0.0).unwrap().factor(f32::INFINITY),
+        0.0
+    );
+    assert_eq!(
+        Gl::new(1.0f32, 0.0, 1e-45).unwrap().factor(f32::INFINITY),
+        0.0
+    );
+    assert_eq!(InverseSquare.factor(f64::INFINITY), 0.0);
+    assert_eq!(Attenuation::<f32>::factor(&NoFalloff, f32::INFINITY), 1.0);
+    assert_eq!(Gl::<f32>::default().factor(f32::NAN), 0.0);
+    assert_eq!(Gl::new(0.0f32, 0.0, 0.0).unwrap().factor(f32::NAN), 0.0);
+    // Through a point light whose offset overflows (d = +∞).
+    let far = PointLight::new(Light::<f32>::default(), [f32::MAX, 0.0, 0.0]).unwrap();
+    let (l, d) = far.incident_at([-f32::MAX, 0.0, 0.0]);
+    assert_eq!(d, f32::INFINITY);
+    assert_eq!(l, Vec3::new(1.0, 0.0, 0.0));
+    assert_eq!(far.with_attenuation(Gl::default()).attenuation_at(d), 1.0);
+    assert_eq!(far.with_attenuation(InverseSquare).attenuation_at(d), 0.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Spot cones: hard-edged to wider than a hemisphere, and the zero l.
+// ---------------------------------------------------------------------------------------------
+
+use phong::Spot;
+
+fn smoothstep64(c: f64, ci: f64, co: f64) -> f64 {
+    let w = ci - co;
+    let t = if w > 0.0 {
+        ((c - co) / w).clamp(0.0, 1.0)
+    } else if c >= ci {
+        1.0
+    } else {
+        0.0
+    };
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// The cone factor against the smoothstep, in `f64` (double-double for `f64`: the cosine of `l`
+/// and the axis by exact products), of the exact cosine of the given `l` and the spot's axis,
+/// with the exact cosines of the angles; within the documented `(3.5 + 6/w)·ε`. Returns the
+/// largest error as a fraction of the bound.
+fn cone_worst<T: Float>() -> f64 {
+    let eps = T::EPSILON.to_f64();
+    let u = eps / 2.0;
+    let pi = T::from_f64(core::f64::consts::PI);
+    let mut rng = Rng::new(0xc0de_5eed);
+    let mut worst = 0.0f64;
+    let bulb = PointLight::new(Light::<T>::default(), [T::ZERO, T::ZERO, T::ONE]).unwrap();
+    let angles: Vec<(T, T)> = {
+        let f = T::from_f64;
+        let mut v = vec![
+            (T::ZERO, T::ZERO),
+            (f(0.3), f(0.3)),
+            (f(0.3), f(0.3) + T::EPSILON),
+            (f(0.3), f(0.31)),
+            (f(0.2), f(0.4)),
+            (f(0.0), f(1.5)),
+            (f(1.0), f(1.6)),
+            (f(0.2), f(2.0)),
+            (f(2.0), f(2.0)),
+            (f(0.0), pi),
+            (pi, pi),
+            (
+                f(core::f64::consts::FRAC_PI_2) - T::EPSILON,
+                f(core::f64::consts::FRAC_PI_2) + T::EPSILON,
+            ),
+        ];
+        for _ in 0..40 {
+            let a = rng.range(0.0, core::f64::consts::PI);
+            let b = rng.range(0.0, core::f64::consts::PI);
+            v.push((f(a.min(b)), f(a.max(b)).min(pi)));
+        }
+        v
+    };
+    for (inner, outer) in angles {
+        let axis = [
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        ];
+        let spot = Spot::new(
+            bulb,
+            [
+                T::from_f64(axis[0]),
+                T::from_f64(axis[1]),
+                T::from_f64(axis[2]),
+            ],
+            inner,
+            outer,
+        )
+        .unwrap();
+        let a = spot.axis();
+        let (ci, co) = (inner.to_f64().cos(), outer.to_f64().cos());
+        let w = ci - co;
+        let bound = (3.5 + 6.0 / w) * eps;
+        for i in 0..400 {
+            // Directions at cosines spread over [−1, 1] and packed near both edges.
+            let target = match i % 4 {
+                0 => rng.range(-1.0, 1.0),
+                1 => co + rng.range(-1.0, 1.0) * (w + 1e-6) * 0.1,
+                2 => ci + rng.range(-1.0, 1.0) * (w + 1e-6) * 0.1,
+                _ => ci + rng.range(-1.0, 1.0) * 64.0 * u,
+            }
+            .clamp(-1.0, 1.0);
+            let aw = [a.x.to_f64(), a.y.to_f64(), a.z.to_f64()];
+            let t = unit64([
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            ]);
+            let dt = aw[0] * t[0] + aw[1] * t[1] + aw[2] * t[2];
+            let t = unit64([t[0] - dt * aw[0], t[1] - dt * aw[1], t[2] - dt * aw[2]]);
+            let s = (1.0 - target * target).max(0.0).sqrt();
+            // l points from the surface point to the light: −l·axis = target.
+            let l = [
+                -(aw[0] * target) + t[0] * s,
+                -(aw[1] * target) + t[1] * s,
+                -(aw[2] * target) + t[2] * s,
+            ];
+            let l = Vec3::new(T::from_f64(l[0]), T::from_f64(l[1]), T::from_f64(l[2]));
+            let lw = [l.x.to_f64(), l.y.to_f64(), l.z.to_f64()];
+            // The exact cosine of the given vectors (both unit to within rounding; normalised).
+            let (lu, au) = (unit64(lw), unit64(aw));
+            let c = -(lu[0] * au[0] + lu[1] * au[1] + lu[2] * au[2]);
+            let got = spot.cone(l).to_f64();
+            assert!((0.0..=1.0).contains(&got));
+            if w <= 0.0 {
+                if (c - ci).abs() > 4.0 * u {
+                    assert_eq!(got, smoothstep64(c, ci, co), "hard edge {inner:?}: c {c}");
+                }
+                continue;
+            }
+            let want = smoothstep64(c, ci, co);
+            let e = (got - want).abs();
+            assert!(
+                e <= bound,
+                "cone ({inner:?}, {outer:?}) at c = {c}: {got} vs {want} ({e:e} > {bound:e})"
+            );
+            worst = worst.max(e / bound);
+        }
+    }
+    worst
+}
+
+#[test]
+fn spot_cone_within_its_bound_from_hard_edges_to_wider_than_a_hemisphere() {
+    let (w32, w64) = (cone_worst::<f32>(), cone_worst::<f64>());
+    println!("Spot::cone: f32 {w32:.3}, f64 {w64:.3} of the bound");
+}
+
+/// The zero `l` (the surface point at the spot's position) gives 0 whatever the cone; the
+/// angles' rule is each type's own `PI`.
+#[test]
+fn spot_cone_of_the_zero_l_and_the_rule_for_pi() {
+    let bulb = PointLight::new(Light::<f32>::default(), [1.0, 2.0, 3.0]).unwrap();
+    for (inner, outer) in [
+        (0.0, f32::from_bits(0x40490fd0)),
+        (0.2, 2.0),
+        (0.2, 1.6),
+        (2.0, 2.0),
+        (0.0, core::f32::consts::PI),
+        (core::f32::consts::PI, core::f32::consts::PI),
+    ] {
+        let spot = Spot::new(bulb, [0.0, 0.0, -1.0], inner, outer).unwrap();
+        assert_eq!(spot.cone(Vec3::ZERO), 0.0, "({inner}, {outer})");
+        assert_eq!(spot.factor_at([1.0, 2.0, 3.0]), 0.0);
+        let inv = Spot::new(
+            bulb.with_attenuation(InverseSquare),
+            [0.0, 0.0, -1.0],
+            inner,
+            outer,
+        )
+        .unwrap();
+        assert_eq!(inv.factor_at([1.0, 2.0, 3.0]), 0.0, "not T::MAX");
+        assert!(spot.cone(Vec3::new(f32::NAN, 0.0, 1.0)) == 0.0);
+    }
+    let bulb64 = PointLight::new(Light::<f64>::default(), [1.0, 2.0, 3.0]).unwrap();
+    for (inner, outer) in [(0.2, 2.0), (0.2, 1.6), (2.0, 2.0)] {
+        let spot = Spot::new(bulb64, [0.0, 0.0, -1.0], inner, outer).unwrap();
+        assert_eq!(spot.cone(Vec3::ZERO), 0.0);
+    }
+    // Each type's PI is accepted; the f32 PI widened to f64 lies above f64's π.
+    assert!(Spot::new(bulb, [0.0, 0.0, -1.0], 0.0, core::f32::consts::PI).is_ok());
+    assert!(Spot::new(bulb64, [0.0, 0.0, -1.0], 0.0, core::f64::consts::PI).is_ok());
+    assert!(Spot::new(
+        bulb64,
+        [0.0, 0.0, -1.0],
+        0.0,
+        f64::from(core::f32::consts::PI)
+    )
+    .is_err());
+    assert!(Spot::new(bulb, [0.0, 0.0, -1.0], 0.0, f32::from_bits(0x40490fdc)).is_err());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The composed model: ambient + direct against shade, α = 0 with Integer<N>, radiance's maximum.
+// ---------------------------------------------------------------------------------------------
+
+use phong::{Clamped, Intensity, Material, Shader, Specular};
+
+fn rgb32(b: [u32; 3]) -> [f32; 3] {
+    [
+        f32::from_bits(b[0]),
+        f32::from_bits(b[1]),
+        f32::from_bits(b[2]),
+    ]
+}
+
+fn apart<S: Specular<Params<f32> = Exponent<f32>>>(
+    m: &Material<f32>,
+    light: &Light<f32>,
+    n: Vec3<f32>,
+    l: Vec3<f32>,
+    v: Vec3<f32>,
+) -> u64 {
+    type M<S> = Shader<Clamped, S>;
+    let inc = M::<S>::prepare(l, v);
+    let whole = M::<S>::shade(m, light, &inc, n);
+    let parts = M::<S>::ambient(m, light.ambient) + M::<S>::direct(m, light, &inc, n);
+    let mut worst = 0;
+    for (a, b) in whole.to_array().into_iter().zip(parts.to_array()) {
+        worst = worst.max(phong::tolerance::ulps_between(a, b));
+    }
+    worst
+}
+
+/// `Shader::ambient + Shader::direct` against `Shader::shade`: documented to agree to one
+/// rounding, 2 floats apart in these cases; now documented (and held) to two floats.
+#[test]
+fn ambient_plus_direct_within_two_floats_of_shade() {
+    let m = Material::new(
+        rgb32([0x3ecd6fed, 0x3e3e0387, 0x3ef44051]),
+        rgb32([0x3ebcb09b, 0x3df5865e, 0x3f203bf6]),
+        rgb32([0x3f1825e1, 0x3f3f3e58, 0x3f35a57d]),
+        5.0,
+    )
+    .unwrap();
+    let light = Light::new(
+        rgb32([0x3f4b225d, 0x3e22ce5b, 0x3f3c5405]),
+        rgb32([0x3f1f273b, 0x3f0e2355, 0x3edf4db8]),
+        rgb32([0x3f4a6834, 0x3f549b15, 0x3ee962a1]),
+    )
+    .unwrap();
+    let (n, l, v) = (
+        v32([0x3e30fc43, 0xbf7857e0, 0xbe2e88be]),
+        v32([0x3e46f0d1, 0xbf5b7a7d, 0x3ef40ffa]),
+        v32([0x3d8e2cd3, 0xbf2a8a37, 0xbf3e1873]),
+    );
+    let first = apart::<Phong>(&m, &light, n, l, v).max(apart::<BlinnPhong>(&m, &light, n, l, v));
+    let m = Material::new(
+        rgb32([0x3f000000, 0x3f400000, 0x3f400000]),
+        rgb32([0x3f000000, 0x3f800000, 0x34000000]),
+        rgb32([0x3f400000, 0x3f6c704d, 0x3f400000]),
+        10.0,
+    )
+    .unwrap();
+    let light = Light::new(
+        [f32::from_bits(0x33800000); 3],
+        [f32::from_bits(0x3f6207ad); 3],
+        [1.0; 3],
+    )
+    .unwrap();
+    let (l, v) = (
+        v32([0x3f64ac5e, 0xbde5985a, 0x3edee5da]),
+        v32([0xbe5b8209, 0x3f30d34c, 0x3f30cc1f]),
+    );
+    let second = apart::<BlinnPhong>(&m, &light, Vec3::Z, l, v);
+    assert_eq!(second, 2, "0x3eee338e against 0x3eee3390");
+    assert!((1..=2).contains(&first), "{first}");
+    // A sweep: never more than two floats.
+    let mut rng = Rng::new(77);
+    let mut worst = 0;
+    let unit = |rng: &mut Rng| {
+        let a = unit64([
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(0.05, 1.0),
+        ]);
+        Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
+    };
+    for _ in 0..20_000 {
+        let r = |rng: &mut Rng| [rng.unit() as f32, rng.unit() as f32, rng.unit() as f32];
+        let m = Material::new(
+            r(&mut rng),
+            r(&mut rng),
+            r(&mut rng),
+            (rng.unit() * 50.0) as f32,
+        )
+        .unwrap();
+        let light = Light::new(r(&mut rng), r(&mut rng), r(&mut rng)).unwrap();
+        let (l, v) = (unit(&mut rng), unit(&mut rng));
+        worst = worst
+            .max(apart::<BlinnPhong>(&m, &light, Vec3::Z, l, v))
+            .max(apart::<Phong>(&m, &light, Vec3::Z, l, v));
+    }
+    assert!(worst <= 2, "{worst}");
+}
+
+/// `α = 0` gives `Rs·Ls` at every tier that raises to the material's exponent; `Integer<N>`
+/// raises to `N` whatever `α` (its `Facts::uses_exponent` is false), as the docs now say.
+#[test]
+fn alpha_zero_and_integer_n() {
+    let m = Material::new([0.0; 3], [0.0; 3], [1.0; 3], 0.0f32).unwrap();
+    let light = Light::new([0.0; 3], [0.0; 3], [1.0; 3]).unwrap();
+    let (l, v) = (Vec3::new(0.6f32, 0.0, 0.8), Vec3::new(0.0, 0.0, 1.0));
+    type Int = Shader<Clamped, BlinnPhong<Integer<8>>>;
+    type Plain = Shader<Clamped, BlinnPhong<Faithful>>;
+    let plain = Plain::shade(&m, &light, &Plain::prepare(l, v), Vec3::Z).r;
+    assert_eq!(plain, 1.0);
+    let int = Int::shade(&m, &light, &Int::prepare(l, v), Vec3::Z).r;
+    let c = f64::from(Vec3::Z.dot(halfway(l, v)));
+    assert!((f64::from(int) - c.powi(8)).abs() < 1e-6, "{int}");
+    const { assert!(!Integer::<8>::FACTS.uses_exponent && Faithful::FACTS.uses_exponent) };
+}
+
+/// `Shader::radiance` at most `(Rd/π + Rs·N(α))·E·(1 + 8u) + (E + 1)·η` per channel, also where
+/// `Rs`, `E` or the result is subnormal.
+fn radiance_worst<S: Specular<Params<f32> = Exponent<f32>>>() -> f64 {
+    type M<S> = Shader<Clamped, S>;
+    let u = f64::from(f32::EPSILON) / 2.0;
+    let eta = f64::from(f32::from_bits(1));
+    let mut rng = Rng::new(0xabc);
+    let mut worst = 0.0f64;
+    let es = [
+        f32::from_bits(1),
+        f32::from_bits(7),
+        1e-38,
+        1e-20,
+        1.0,
+        1e20,
+        1e30,
+        3e38,
+    ];
+    let rs = [f32::from_bits(1), f32::from_bits(6), 1e-40, 1e-38, 0.5, 1.0];
+    for i in 0..6000 {
+        let e = es[i % es.len()];
+        let r = rs[(i / es.len()) % rs.len()];
+        let rd = if i % 3 == 0 {
+            0.0
+        } else {
+            (rng.unit() as f32) * (1.0 - r)
+        };
+        let alpha = [0.0f32, 1.0, 6.0, 100.0, 1e4][i % 5];
+        let m = Material::new([0.0; 3], [rd; 3], [r; 3], alpha).unwrap();
+        let (l, v) = if i % 2 == 0 {
+            (Vec3::Z, Vec3::Z)
+        } else {
+            let a = unit64([rng.range(-0.3, 0.3), rng.range(-0.3, 0.3), 1.0]);
+            let b = unit64([-a[0], -a[1], a[2]]);
+            (
+                Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32),
+                Vec3::new(b[0] as f32, b[1] as f32, b[2] as f32),
+            )
+        };
+        let got = M::<S>::radiance(
+            &m,
+            Intensity::new([e; 3]).unwrap(),
+            &M::<S>::prepare(l, v),
+            Vec3::Z,
+        )
+        .r;
+        let nrm = f64::from(S::normalization::<f32>(Exponent::new(alpha).unwrap()));
+        let max = (f64::from(rd) / core::f64::consts::PI + f64::from(r) * nrm) * f64::from(e);
+        let bound = max * (1.0 + 8.0 * u) + (f64::from(e) + 1.0) * eta;
+        assert!(
+            f64::from(got) <= bound,
+            "{}: Rd {rd:e}, Rs {r:e}, α {alpha}, E {e:e}: {got:e} > {bound:e} (max {max:e})",
+            core::any::type_name::<S>()
+        );
+        if max > 1e-30 && f64::from(got) > max {
+            worst = worst.max((f64::from(got) - max) / (bound - max));
+        }
+    }
+    worst
+}
+
+#[test]
+fn radiance_within_its_maximum_also_where_subnormal() {
+    // The reproducers: Rs = 1, α = 6, E = 2⁻¹⁴⁹ gives 2⁻¹⁴⁹ (above the formula's 7.28e-46);
+    // Rs = 6·2⁻¹⁴⁹, α = 1, E = 1e30: 1.047× the formula.
+    type M = Shader<Clamped, BlinnPhong>;
+    let tiny = f32::from_bits(1);
+    let m = Material::new([0.0; 3], [0.0; 3], [1.0; 3], 6.0).unwrap();
+    let got = M::radiance(
+        &m,
+        Intensity::new([tiny; 3]).unwrap(),
+        &M::prepare(Vec3::Z, Vec3::Z),
+        Vec3::Z,
+    )
+    .r;
+    assert_eq!(got, tiny);
+    let (wp, wb) = (radiance_worst::<Phong>(), radiance_worst::<BlinnPhong>());
+    println!("radiance above the formula's maximum, as a fraction of the allowance: Phong {wp:.3}, Blinn-Phong {wb:.3}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The test kit catches a wrong-sign reflection and a swapped l/v in every assertion that takes
+// a model, and its report names the property and the input.
+// ---------------------------------------------------------------------------------------------
+
+#[cfg(feature = "proptest")]
+mod kit_catches {
+    use phong::albedo::{Frame, GaussLegendre};
+    use phong::normalized::{lambert_brdf, phong_brdf, phong_normalization};
+    use phong::tolerance::Tolerance;
+    use phong::{kit, phong, reflect, Float, Light, Material, Rgb, Vec3};
+
+    /// The panic message of `f`, which must panic.
+    fn message(f: impl FnOnce() + std::panic::UnwindSafe) -> String {
+        let payload = std::panic::catch_unwind(f).expect_err("the broken model passed");
+        payload
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap()
+    }
+
+    /// Phong with the reflection of the wrong sign: the mirror of `−l`, which is `−r`.
+    fn wrong_sign(
+        m: &Material<f32>,
+        light: &Light<f32>,
+        n: Vec3<f32>,
+        l: Vec3<f32>,
+        v: Vec3<f32>,
+    ) -> Rgb<f32> {
+        let n_dot_l = n.dot(l);
+        if n_dot_l <= 0.0 {
+            return Rgb::BLACK;
+        }
+        let lobe = v.dot(reflect(-l, n)).clamp01().powf(m.lobe.get());
+        m.diffuse.rgb() * light.diffuse.rgb() * n_dot_l.min(1.0)
+            + m.specular.rgb() * light.specular.rgb() * lobe
+    }
+
+    /// The crate's Phong with `l` and `v` swapped.
+    fn swapped(
+        m: &Material<f32>,
+        light: &Light<f32>,
+        n: Vec3<f32>,
+        l: Vec3<f32>,
+        v: Vec3<f32>,
+    ) -> Rgb<f32> {
+        phong(m, light, n, v, l)
+    }
+
+    fn tol() -> Tolerance {
+        Tolerance::rel(4.0 * f64::from(f32::EPSILON))
+    }
+
+    #[test]
+    fn assert_shader_catches_both() {
+        kit::assert_shader(phong::<f32>, tol());
+        let m = message(|| kit::assert_shader(wrong_sign, tol()));
+        assert!(m.contains("mirror") && m.contains("at case"), "{m}");
+        let m = message(|| kit::assert_shader(swapped, tol()));
+        assert!(m.contains("below") && m.contains("at case"), "{m}");
+    }
+
+    #[test]
+    fn assert_matches_catches_both() {
+        let t = |c: &kit::Case<f32>| {
+            let peak = c.material.diffuse.rgb() * c.light.diffuse.rgb()
+                + c.material.specular.rgb() * c.light.specular.rgb();
+            kit::lobe_tolerance(c, f64::from(peak.r.max(peak.g).max(peak.b)))
+        };
+        let m = message(|| kit::assert_matches(wrong_sign, phong::<f32>, t));
+        assert!(
+            m.contains("matches the reference shader") && m.contains("at case"),
+            "{m}"
+        );
+        let m = message(|| kit::assert_matches(swapped, phong::<f32>, t));
+        assert!(
+            m.contains("matches the reference shader") && m.contains("at case"),
+            "{m}"
+        );
+    }
+
+    /// The normalised Phong BRDF with the wrong-sign reflection.
+    fn wrong_sign_brdf(m: &Material<f64>, n: Vec3<f64>, l: Vec3<f64>, v: Vec3<f64>) -> Rgb<f64> {
+        let lobe = v.dot(reflect(-l, n)).clamp01().powf(m.lobe.get());
+        lambert_brdf(m.diffuse) + m.specular.rgb() * (phong_normalization(m.lobe) * lobe)
+    }
+    /// A BRDF with the `n·l` of the rendering equation folded in, evaluated with `l` and `v`
+    /// swapped: `f·(n·v)`.
+    fn swapped_cosine_brdf(
+        m: &Material<f64>,
+        n: Vec3<f64>,
+        l: Vec3<f64>,
+        v: Vec3<f64>,
+    ) -> Rgb<f64> {
+        (lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, v, l, m.lobe))
+            * n.dot(v).clamp01()
+    }
+    fn brdf_tol(c: &kit::Case<f64>) -> Tolerance {
+        kit::lobe_tolerance(
+            c,
+            phong_normalization(c.material.lobe) + 1.0 / core::f64::consts::PI,
+        )
+    }
+
+    #[test]
+    fn assert_brdf_catches_both() {
+        let m = message(|| kit::assert_brdf(wrong_sign_brdf, brdf_tol));
+        assert!(m.contains("mirror") && m.contains("at case"), "{m}");
+        let m = message(|| kit::assert_brdf(swapped_cosine_brdf, brdf_tol));
+        assert!(m.contains("reciprocity") && m.contains("at case"), "{m}");
+        // Swapping l and v in a reciprocal BRDF is the same function: it passes, rightly.
+        kit::assert_brdf(
+            |m: &Material<f64>, n, l, v| {
+                lambert_brdf(m.diffuse) + m.specular.rgb() * phong_brdf(n, v, l, m.lobe)
+            },
+            brdf_tol,
+        );
+    }
+
+    #[test]
+    fn assert_energy_catches_both() {
+        let gl = GaussLegendre::<24>::new();
+        let frame = |a| Frame::Mirror { exponent: a };
+        let t = Tolerance::abs(1e-9);
+        let m = message(|| kit::assert_energy(&gl, frame, wrong_sign_brdf, 1000.0, t));
+        assert!(m.contains("mirror") && m.contains("at case"), "{m}");
+        let m = message(|| kit::assert_energy(&gl, frame, swapped_cosine_brdf, 1000.0, t));
+        assert!(m.contains("reciprocity") && m.contains("at case"), "{m}");
+    }
+
+    /// A negative lobe's report says it is a wrong model, not a rounding.
+    #[test]
+    fn a_negative_lobe_is_not_called_a_rounding() {
+        let negative =
+            |m: &Material<f32>, light: &Light<f32>, n: Vec3<f32>, l: Vec3<f32>, v: Vec3<f32>| {
+                let r = phong(m, light, n, l, v);
+                r - Rgb::splat(1e-7) * m.specular.rgb()
+            };
+        let m = message(|| kit::assert_shader(negative, tol()));
+        assert!(
+            !m.contains("not a wrong model") && m.contains("is a wrong model"),
+            "{m}"
+        );
+    }
 }
