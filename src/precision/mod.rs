@@ -734,10 +734,13 @@ impl<P: Pow> NearMirror<P> {
     /// `x = 1 − exact^(1/α)` and `cap = u + α·2⁻⁵⁰` for `α ≥ 1`, `(u + 2⁻⁵⁰)^α` below.
     ///
     /// ```
-    /// use phong::precision::{Faithful, NearMirror};
-    /// // α = 10⁴, a lobe of 3.2e-9 (x ≈ 2⁻⁹): the rounding of x allows about 1.2e-6 of it.
-    /// let b = NearMirror::<Faithful>::lobe_allowance(1e4, 3.2e-9);
-    /// assert!(b > 1.1e-6 * 3.2e-9 && b < 1.4e-6 * 3.2e-9);
+    /// use phong::precision::{Exact, NearMirror, Pow};
+    /// // α = 10⁴, a lobe of 3.2e-9 (x ≈ 2⁻⁹): the rounding of x allows about 1.2e-6 of it,
+    /// // on top of Exact's own (2 + 1.5·|ln lobe|)·ε.
+    /// let (alpha, lobe) = (1e4, 3.2e-9);
+    /// let own = Exact::bound_one_minus::<f32>(alpha).allowance(lobe);
+    /// let x_part = NearMirror::<Exact>::lobe_allowance(alpha, lobe) - own;
+    /// assert!(x_part > 1.1e-6 * lobe && x_part < 1.3e-6 * lobe);
     /// ```
     #[must_use]
     pub fn lobe_allowance(alpha: f64, exact: f64) -> f64 {
