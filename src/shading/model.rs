@@ -5,7 +5,9 @@ use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
 use crate::scene::light::{towards_plain, towards_with};
 use crate::terms::lambert::{Clamped, Diffuse};
-use crate::{BlinnPhong, DirectionalLight, Light, Material, Phong, PointLight, Rgb, Vec3};
+use crate::{
+    BlinnPhong, DirectionalLight, IntoVec3, Light, Material, Phong, PointLight, Rgb, Vec3,
+};
 use core::marker::PhantomData;
 
 /// A full shading model, `I = Ia + Id + Is` per colour channel, composed by type from a
@@ -89,7 +91,12 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// only if `S` reads it. For a directional light and a fixed viewer call it once per light.
     #[inline]
     #[must_use]
-    pub fn prepare<T: Float>(l: Vec3<T>, v: Vec3<T>) -> Incidence<T, S::Geometry> {
+    pub fn prepare<T: Float>(
+        l: impl IntoVec3<T>,
+        v: impl IntoVec3<T>,
+    ) -> Incidence<T, S::Geometry> {
+        let l = l.into_vec3();
+        let v = v.into_vec3();
         Incidence::for_lobe::<S>(l, v)
     }
 
@@ -104,8 +111,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         m: &Material<T, S::Params<T>>,
         light: &Light<T>,
         inc: &Incidence<T, S::Geometry>,
-        n: Vec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let n = n.into_vec3();
         Self::shade_cosines(m, light, inc, n, Self::cosines(inc, n), true)
     }
 
@@ -178,9 +186,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     pub fn shade_directional<T: Float>(
         m: &Material<T, S::Params<T>>,
         lights: &[DirectionalLight<T>],
-        v: Vec3<T>,
-        n: Vec3<T>,
+        v: impl IntoVec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let v = v.into_vec3();
+        let n = n.into_vec3();
         let mut acc = Rgb::BLACK;
         for d in lights {
             acc = saturate(acc + Self::shade(m, &d.light, &Self::prepare(d.l(), v), n));
@@ -195,12 +205,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// [`NoFalloff`](crate::NoFalloff) no distance is computed.
     ///
     /// `l` and `d` are those of [`PointLight::incident_at`] and `h` that of
-    /// [`halfway`](crate::halfway), except at a tier with
-    /// [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY)
-    /// ([`Fast`](crate::precision::Fast)), which normalises them with [`Float::mul_rsqrt_fast`]:
-    /// each component of `l` within `4u` relative (`u = 2⁻²⁴` for `f32`), `d` within 3.5 ulps,
-    /// each component of `h` within 4 ulps; an axis-aligned offset need not give an exactly
-    /// axis-aligned `l` there.
+    /// [`halfway`](crate::halfway), at every tier (bit for bit: glam's root and divisions
+    /// where the squared lengths are ordinary, with their bounds).
     ///
     /// A plain loop, always inlined: the batch entry points run the same per-light body in
     /// lanes, and an iterator `fold` stayed an out-of-line call (measured about 4× slower).
@@ -212,10 +218,13 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     pub fn shade_point<T: Float, A: Attenuation<T>>(
         m: &Material<T, S::Params<T>>,
         lights: &[PointLight<T, A>],
-        v: Vec3<T>,
-        p: Vec3<T>,
-        n: Vec3<T>,
+        v: impl IntoVec3<T>,
+        p: impl IntoVec3<T>,
+        n: impl IntoVec3<T>,
     ) -> Rgb<T> {
+        let v = v.into_vec3();
+        let p = p.into_vec3();
+        let n = n.into_vec3();
         let mut acc = Rgb::BLACK;
         for pl in lights {
             acc = saturate(acc + Self::point_part(m, pl, v, p, n));
