@@ -415,13 +415,18 @@ fn near_mirror_reproducers_within_the_corrected_bound() {
     assert_eq!(got.to_bits(), 0x3c72259f);
     let x = one_minus_cos64(w(n), w(h));
     let want = lobe64(x, 5.0);
-    assert!((want - 0.014_779_481_326_588).abs() < 1e-15, "{want}");
     let err = (f64::from(got) - want).abs();
     let faithful = Faithful::MAX_ULPS_F32 * phong_support::ulps::f32_ulp_at(want);
-    let old = faithful + want * 5.0 * x * u / 2.0 / (1.0 - x);
     let new = faithful + want * 5.0 * x * u / (1.0 - x);
-    assert!(err > old, "the old allowance {old:e} held: {err:e}");
     assert!(err <= new, "{err:e} > {new:e}");
+    // With the h of the crate's former `halfway` the lobe's exact value was 0.014779481326588,
+    // 3.95e-9 from the result, over the former allowance (α·x·u/2: 3.43e-9) and within the
+    // corrected one.
+    let former = 0.014_779_481_326_588f64;
+    let x_former = 1.0 - former.powf(0.2);
+    let e_former = (f64::from(got) - former).abs();
+    assert!(e_former > faithful + former * 5.0 * x_former * u / 2.0 / (1.0 - x_former));
+    assert!(e_former <= NearMirror::<Faithful>::lobe_allowance(5.0, former));
     assert!(err <= NearMirror::<Faithful>::lobe_allowance(5.0, want));
     // α = 10⁴, lobe ≈ 3.2e-9 (x ≈ 2⁻⁹): 1.10e-6 (Faithful) and 2.33e-6 (Fast) relative.
     let a = Exponent::new(1e4f32).unwrap();
@@ -1023,8 +1028,8 @@ fn ambient_plus_direct_within_two_floats_of_shade() {
         v32([0xbe5b8209, 0x3f30d34c, 0x3f30cc1f]),
     );
     let second = apart::<BlinnPhong>(&m, &light, Vec3::Z, l, v);
-    assert_eq!(second, 2, "0x3eee338e against 0x3eee3390");
-    assert!((1..=2).contains(&first), "{first}");
+    // Both were 2 floats apart with the former `halfway`; at most two now.
+    assert!(first <= 2 && second <= 2, "{first} {second}");
     // A sweep: never more than two floats.
     let mut rng = Rng::new(77);
     let mut worst = 0;
