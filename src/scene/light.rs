@@ -262,8 +262,9 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// back exactly, where the squares would overflow or underflow), as [`Vec3::length`]: within
     /// `2.5u` relative of `|fl(position − p)|` (`u = ε/2`) and within `3.5u` relative (3.5
     /// ulps) of the real distance between `p` and the light; where the offset itself overflows the true
-    /// distance exceeds `T::MAX` and `d` is `+∞` (so [`InverseSquare`] and [`Gl`] give 0
-    /// there). At the light's own position `(0, 0)`: the zero `l` shades as no light. A
+    /// distance exceeds `T::MAX` and `d` is `+∞` (where every
+    /// falloff is its limit at infinite distance: 0 for [`InverseSquare`] and for a [`Gl`] with
+    /// a distance term, `1/k_c` for a [`Gl`] without: [`Attenuation::factor`]). At the light's own position `(0, 0)`: the zero `l` shades as no light. A
     /// non-finite `p` gives the zero `l` and a NaN or infinite `d`.
     #[inline(always)]
     #[must_use]

@@ -20,3 +20,4 @@ mod precision;
 mod properties;
 mod reference;
 mod regressions;
+mod tight_bounds;
