@@ -593,7 +593,7 @@ mod tests {
     /// The constants are what their docs say.
     #[test]
     fn constants() {
-        let two = |k: i32| 2f64.powi(k);
+        let two = |k: i32| libm::ldexp(1.0, k); // exact (`powi` is not, under Miri)
         assert_eq!(f64::from(ANCHOR), two(-62));
         assert_eq!(f64::from(TWO_M64), two(-64));
         assert_eq!(f64::from(ALPHA_MAX), two(40));

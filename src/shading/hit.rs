@@ -404,7 +404,10 @@ mod tests {
     /// `shade_scaled` by `factor_at`), for every composition of the registry; and the form
     /// with a shadow test that always says visible gives the same bits.
     #[test]
-    #[cfg_attr(miri, ignore = "a sweep over every composition: interpreted it takes minutes")]
+    #[cfg_attr(
+        miri,
+        ignore = "a sweep over every composition: interpreted it takes minutes"
+    )]
     fn one_call_is_bit_equal_to_the_per_kind_calls() {
         struct Check(usize);
         impl CompositionVisitor for Check {
@@ -445,7 +448,10 @@ mod tests {
     /// can light the hit (not the ambient light, not a light below a clamped surface, not
     /// outside a spot's cone), and a hidden light adds its ambient part alone.
     #[test]
-    #[cfg_attr(miri, ignore = "a sweep over every composition: interpreted it takes minutes")]
+    #[cfg_attr(
+        miri,
+        ignore = "a sweep over every composition: interpreted it takes minutes"
+    )]
     fn the_shadow_test_gets_the_shaded_l_and_hides_lights() {
         fn each<D: Diffuse, S: Specular>() -> (usize, usize) {
             let lights = scene();
