@@ -20,6 +20,11 @@ for feature in proptest mint bytemuck glam glam034 nalgebra approx; do
   start=$SECONDS
   cargo check --quiet --tests --examples --no-default-features --features "$feature"
   cargo test --quiet --doc --no-default-features --features "$feature"
+  if [ "$feature" = proptest ]; then
+    # The strategies and the kit are for test suites, which run with std (proptest needs it).
+    echo "ok: feature $feature alone (tests and examples checked, doctests run; no no_std build: proptest needs std; $((SECONDS - start)) s)"
+    continue
+  fi
   cargo build --quiet --release --no-default-features --features "$feature" --target thumbv7em-none-eabihf
   echo "ok: feature $feature alone (tests and examples checked, doctests run, thumbv7em-none-eabihf build; $((SECONDS - start)) s)"
 done
