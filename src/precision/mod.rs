@@ -67,12 +67,12 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// [`Pow::pow_one_minus`]. `true` only for [`NearMirror`].
     const NEAR_MIRROR: bool = false;
 
-    /// Whether the lobes at this tier normalise the directions computed per pixel (a point
-    /// light's `l`, and `h` where the lobe reads it) with [`Float::mul_rsqrt_fast`] instead of
-    /// [`Float::mul_rsqrt`]: for `f32`, each component of `l` within `4u` relative of the exact
-    /// direction instead of `3u` (`u = 2⁻²⁴`), and no `f64` arithmetic per pixel. `true` only for
-    /// [`Fast`], whose `c^α` errs by up to `10⁻⁵` relative anyway (a relative error `δ` of a
-    /// cosine costs `α·δ` of `c^α`: `4u` at `α = 100` is `2.4·10⁻⁵`, `3u` is `1.8·10⁻⁵`).
+    /// Whether the batch kernels compute this tier's per-pixel halfway vectors with the
+    /// geometry, before their test for chunks whose lobe is dark, rather than after it: `true`
+    /// only for [`Fast`], whose cheap `c^α` leaves little for that test to save. It orders the
+    /// work and changes no bits: every tier normalises a point light's `l` and the halfway
+    /// vector with the same arithmetic (the root and divisions of [`halfway`](crate::halfway)
+    /// and [`PointLight::incident_at`](crate::PointLight::incident_at), and their bounds).
     const FAST_GEOMETRY: bool = false;
 
     /// What the tier guarantees (bound, flush rule, monotonicity, limits): the one place the
@@ -282,9 +282,8 @@ impl Pow for Exact {
 /// (each result is within it of the monotone `c^α`); one-ulp reversals between adjacent
 /// exponents occur, also next to `c = 1` (`c = 0x3f7fdeff`, `α = 0x43fcc000 → 0x43fcc001`).
 ///
-/// The lobes at this tier also normalise a point light's per-pixel `l` and `h` with the
-/// cheaper [`Float::mul_rsqrt_fast`]
-/// ([`Pow::FAST_GEOMETRY`]): within a few ulps, against the `10⁻⁵` of `c^α`.
+/// The geometry (a point light's `l`, the halfway vector) is every tier's; only the order of
+/// the batches' work differs ([`Pow::FAST_GEOMETRY`]).
 ///
 /// ```
 /// use phong::precision::{Fast, Pow};

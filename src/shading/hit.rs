@@ -203,10 +203,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// falloff) to [`Shader::shade_point`] of it at every tier without
     /// [`Pow::FAST_GEOMETRY`](crate::precision::Pow::FAST_GEOMETRY), and a
     /// [`Spot`](crate::Spot)'s to [`Shader::shade_scaled`] by [`Spot::factor_at`](crate::Spot::factor_at).
-    /// At the [`Fast`](crate::precision::Fast) tier a point light's `l` here is that of
-    /// [`PointLight::incident_at`](crate::PointLight::incident_at) at every tier (`3u` per
-    /// component), where [`Shader::shade_point`] normalises with the fast root (`4u`), so the
-    /// `l` a shadow test gets is always the one shaded with.
+    /// At every tier a point light's `l` here is that of
+    /// [`PointLight::incident_at`](crate::PointLight::incident_at), so the `l` a shadow test
+    /// gets is always the one shaded with.
     ///
     /// A light whose direct part is exactly 0 adds its ambient part `Ia` without being shaded
     /// (no halfway vector, no power), the same bits: a weight that is not positive (an ambient
