@@ -3,34 +3,19 @@
 
 use crate::math::Float;
 use crate::scene::channels::{channel_names, check_channels};
-use crate::{Error, ErrorValue, Exponent, Material, Reflectance, Rgb};
+use crate::scene::light::intensity_check;
+use crate::{Error, Exponent, Material, Reflectance, Rgb};
 
 const AMBIENT: [&str; 3] = channel_names!("ambient gain");
 const DIFFUSE: [&str; 3] = channel_names!("diffuse gain");
 const SPECULAR: [&str; 3] = channel_names!("specular gain");
 const GAIN: [&str; 3] = channel_names!("gain");
 
-/// `Ok` for a gain channel: finite and `≥ 0` (the rule of an intensity, and its errors).
-fn gain_check<T: Float>(value: T, field: &'static str) -> Result<(), Error> {
-    if !value.is_finite() {
-        Err(Error::NonFiniteIntensity {
-            field,
-            value: ErrorValue::of(value),
-        })
-    } else if value < T::ZERO {
-        Err(Error::NegativeIntensity {
-            field,
-            value: ErrorValue::of(value),
-        })
-    } else {
-        Ok(())
-    }
-}
-
 /// `rgb` as a coefficient of the classic model if every channel is finite and `≥ 0`, `−0`
 /// stored as `+0`.
 fn gain<T: Float>(rgb: Rgb<T>, fields: &[&'static str; 3]) -> Result<Reflectance<T>, Error> {
-    check_channels(rgb, fields, gain_check)?;
+    // A gain channel follows an intensity's rule (finite, `≥ 0`) and gives its errors.
+    check_channels(rgb, fields, intensity_check)?;
     Ok(Reflectance::__checked_at_compile_time(
         rgb.map(|c| c + T::ZERO),
     ))
@@ -154,7 +139,7 @@ impl<T: Float, L> Material<T, L> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{BlinnPhong, Clamped, Light, Phong, Shader, Vec3};
+    use crate::{BlinnPhong, Clamped, ErrorValue, Light, Phong, Shader, Vec3};
 
     /// Gains above one are accepted by the classic constructor and shade to the formula
     /// (a reference in `f64` from the formula, not the crate's code), and refused where

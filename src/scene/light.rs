@@ -42,7 +42,7 @@ impl<T: Float> Intensity<T> {
 validated_rgb!(Intensity, intensity_check, "intensity");
 
 /// `Ok` for a finite intensity channel `≥ 0`.
-fn intensity_check<T: Float>(value: T, field: &'static str) -> Result<(), Error> {
+pub(crate) fn intensity_check<T: Float>(value: T, field: &'static str) -> Result<(), Error> {
     if !value.is_finite() {
         Err(Error::NonFiniteIntensity {
             field,
