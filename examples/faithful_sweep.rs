@@ -34,8 +34,8 @@
 //!
 //! Exits non-zero if any error exceeds `Faithful::MAX_ULPS_F32` or a reversal exceeds one ulp.
 
-use phong::precision::{Faithful, Pow};
 use phong::Exponent;
+use phong::precision::{Faithful, Pow};
 use phong_support::ulps::f32_ulp_at;
 use std::thread;
 
@@ -251,7 +251,9 @@ fn main() {
         Faithful::NAME,
         Faithful::MAX_ULPS_F32
     );
-    println!("| form | alpha | checked | exact 0 | max ulps | worst input | reversals in c (max ulps) | reversals in alpha (max ulps) |");
+    println!(
+        "| form | alpha | checked | exact 0 | max ulps | worst input | reversals in c (max ulps) | reversals in alpha (max ulps) |"
+    );
     println!("|---|---|---|---|---|---|---|---|");
     for form in [Form::Pow, Form::OneMinus] {
         for &alpha in &alphas {

@@ -16,8 +16,8 @@
 //! and counts results that break the flush rule or the range; exits with status 1 if any part
 //! exceeds `Fast::MAX_REL_ERROR_F32` or breaks a rule (CI runs it: `.ci/steps/30-tiers.sh`).
 
-use phong::precision::{Fast, Pow};
 use phong::Exponent;
+use phong::precision::{Fast, Pow};
 
 #[derive(Default)]
 struct Stat {

@@ -24,8 +24,8 @@ use glam::Vec3 as G;
 use palette::{LinSrgb, Srgb};
 use phong::hit::{At, Normal, ToViewer};
 use phong::{
-    reflectance, BlinnPhong, Clamped, DirectionalLight, Finish, Gl, Intensity, InverseSquare,
-    Light, Material, Phong, PointLight, Reflectance, Rgb, SceneLight, Shader, Specular,
+    BlinnPhong, Clamped, DirectionalLight, Finish, Gl, Intensity, InverseSquare, Light, Material,
+    Phong, PointLight, Reflectance, Rgb, SceneLight, Shader, Specular, reflectance,
 };
 use std::error::Error;
 use std::fs::{self, File};

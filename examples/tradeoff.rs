@@ -238,10 +238,16 @@ fn main() {
     }
     let (std_ns, libm_ns) = (best[first_other], best[first_other + 1]);
 
-    println!("pow: c^a for c in [0, 1], f32; errors over a in {{1, 10, 100, 1000, 1e4}}, timing at a = 100");
-    println!("(max rel error and ulps where the exact value >= 2^-32; best of {ROUNDS} interleaved rounds)");
+    println!(
+        "pow: c^a for c in [0, 1], f32; errors over a in {{1, 10, 100, 1000, 1e4}}, timing at a = 100"
+    );
+    println!(
+        "(max rel error and ulps where the exact value >= 2^-32; best of {ROUNDS} interleaved rounds)"
+    );
     println!();
-    println!("| tier | max abs error | max rel error | max ulps (f32) | ns/eval | vs libm::powf | vs f32::powf |");
+    println!(
+        "| tier | max abs error | max rel error | max ulps (f32) | ns/eval | vs libm::powf | vs f32::powf |"
+    );
     println!("|---|---|---|---|---|---|---|");
     for (i, (name, eval, _)) in rows.iter().enumerate() {
         let (abs, rel, ulps) = errors(*eval, &bases);
@@ -304,7 +310,9 @@ fn main() {
     }
     let (glam_ns, copy_ns) = (bbest[loops.len()], bbest[loops.len() + 1]);
     println!();
-    println!("Whole-buffer Blinn-Phong, 1024^2 sphere normals, a = 100, f32 RGB out (best of {BUF_ROUNDS} interleaved rounds)");
+    println!(
+        "Whole-buffer Blinn-Phong, 1024^2 sphere normals, a = 100, f32 RGB out (best of {BUF_ROUNDS} interleaved rounds)"
+    );
     println!();
     println!("| loop | ns/pixel | vs copy roof | vs glam + f32::powf |");
     println!("|---|---|---|---|");

@@ -100,8 +100,8 @@ pub use crate::geometry::into::IntoVec3;
 pub use crate::geometry::reflect::{reflect, reflect_incident};
 pub use crate::geometry::rgb::Rgb;
 pub use crate::geometry::vec3::Vec3;
-pub use crate::lobes::blinn_phong::{blinn_phong_lobe, blinn_phong_specular, BlinnPhong};
-pub use crate::lobes::phong::{phong_lobe, phong_specular, Phong};
+pub use crate::lobes::blinn_phong::{BlinnPhong, blinn_phong_lobe, blinn_phong_specular};
+pub use crate::lobes::phong::{Phong, phong_lobe, phong_specular};
 pub use crate::lobes::specular::{
     Geometry, Incidence, LobeParams, NoSpecular, Specular, WithHalfway, WithoutHalfway,
 };
@@ -119,10 +119,10 @@ pub use crate::shading::batch;
 pub use crate::shading::hit;
 pub use crate::shading::hit::Hit;
 pub use crate::shading::lighting::Spot;
-pub use crate::shading::model::{blinn_phong, phong, Shader};
+pub use crate::shading::model::{Shader, blinn_phong, phong};
 pub use crate::terms::ambient::ambient;
 pub use crate::terms::lambert::{
-    diffuse, diffuse_two_sided, lambert, lambert_two_sided, Clamped, Diffuse, NoDiffuse, TwoSided,
+    Clamped, Diffuse, NoDiffuse, TwoSided, diffuse, diffuse_two_sided, lambert, lambert_two_sided,
 };
 pub use crate::testing::{edge, invariants, registry, tolerance};
 #[cfg(feature = "proptest")]

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The minimum supported Rust version, read from `rust-version` in Cargo.toml: the library, with
 # and without the interop features, must build on it. (The `proptest` feature follows
-# proptest's own MSRV, newer than ours, and dev-dependencies are not covered; so does
-# `glam034`: glam 0.34 needs Rust 1.85, and the `glam` feature is glam 0.30 for that reason.)
+# proptest's own MSRV, and dev-dependencies are not covered.)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 export CARGO_TERM_COLOR=never
@@ -11,5 +10,5 @@ msrv=$(sed -n 's/^rust-version *= *"\([0-9.]*\)".*/\1/p' Cargo.toml)
 rustup toolchain list | grep -q "^$msrv" || rustup toolchain install "$msrv" --profile minimal
 export CARGO_TARGET_DIR=target/msrv
 cargo "+$msrv" check --lib --locked
-cargo "+$msrv" check --lib --locked --features mint,bytemuck,glam,nalgebra,approx
+cargo "+$msrv" check --lib --locked --features mint,bytemuck,glam,glam034,nalgebra,approx
 echo "ok: the library builds on Rust $msrv"

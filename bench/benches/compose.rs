@@ -7,7 +7,7 @@
 
 mod common;
 
-use criterion::{criterion_group, criterion_main, Criterion, SamplingMode, Throughput};
+use criterion::{Criterion, SamplingMode, Throughput, criterion_group, criterion_main};
 use std::time::Duration;
 
 fn compose(c: &mut Criterion) {

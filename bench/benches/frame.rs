@@ -10,7 +10,7 @@
 #[path = "frame/mod.rs"]
 mod frame;
 
-use criterion::{criterion_group, criterion_main, Criterion, SamplingMode, Throughput};
+use criterion::{Criterion, SamplingMode, Throughput, criterion_group, criterion_main};
 use std::time::Duration;
 
 fn frames(c: &mut Criterion) {

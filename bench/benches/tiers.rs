@@ -18,7 +18,7 @@ mod common;
 use common::*;
 use criterion::measurement::WallTime;
 use criterion::{
-    black_box, criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion, Throughput,
+    BenchmarkGroup, BenchmarkId, Criterion, Throughput, black_box, criterion_group, criterion_main,
 };
 use phong::registry::{self, TierVisitor};
 use phong::{Exponent, Pow, Rgb, Vec3};

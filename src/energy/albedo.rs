@@ -18,7 +18,7 @@
 //! No allocation: the rule's nodes live in a `[f64; N]` built once by [`GaussLegendre::new`].
 
 use crate::math::Float;
-use crate::{reflect, Vec3};
+use crate::{Vec3, reflect};
 
 /// An `N`-point Gauss-Legendre rule on `[−1, 1]`: exact for polynomials of degree `2N − 1`.
 ///

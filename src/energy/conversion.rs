@@ -1,8 +1,8 @@
 //! Converting a Phong exponent to the Blinn-Phong exponent that gives about the same highlight,
 //! and back.
 
-use crate::math::Float;
 use crate::Exponent;
+use crate::math::Float;
 
 /// The Blinn-Phong exponent `β = 4α` whose lobe `max(0, n·h)^β` matches the Phong lobe
 /// `max(0, v·r)^α` near normal incidence; saturates at `T::MAX` (so `α > MAX/4` gives `MAX`).

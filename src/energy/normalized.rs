@@ -93,7 +93,7 @@
 //! overflow.
 
 use crate::math::Float;
-use crate::{blinn_phong_lobe, halfway, phong_lobe, Exponent, Reflectance, Rgb, Vec3};
+use crate::{Exponent, Reflectance, Rgb, Vec3, blinn_phong_lobe, halfway, phong_lobe};
 
 /// The largest ratio [`blinn_phong_normalization_approx`] / [`blinn_phong_normalization`] over
 /// all `α ≥ 0`, rounded up: the approximate factor is in `[1, 1.07521)` times the exact one.
@@ -251,7 +251,7 @@ pub fn blinn_phong_brdf<T: Float>(n: Vec3<T>, l: Vec3<T>, v: Vec3<T>, alpha: Exp
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tolerance::{check, Tolerance};
+    use crate::tolerance::{Tolerance, check};
 
     fn exact_f64(a: f64) -> f64 {
         // The unfactored formula, as written in the sources.

@@ -1,7 +1,7 @@
 //! The halfway vector of Blinn-Phong.
 
-use crate::math::Float;
 use crate::Vec3;
+use crate::math::Float;
 
 /// The halfway vector `h = (l + v)/|l + v|`, the unit bisector of `l` and `v`.
 ///
@@ -63,11 +63,7 @@ pub(crate) fn halfway_with<T: Float>(l: Vec3<T>, v: Vec3<T>, fast: bool) -> Vec3
 pub(crate) fn halfway_part<T: Float>(c: T, len2: T, len: T) -> T {
     // Selects, not branches, so batch loops vectorise; NaN compares false.
     let ok = (len2 >= T::MIN_POSITIVE) & (len2 <= T::MAX);
-    if ok {
-        c / len
-    } else {
-        T::ZERO
-    }
+    if ok { c / len } else { T::ZERO }
 }
 
 /// The least cut [`halfway_cosine_bound`] is made for (see there).
@@ -110,11 +106,7 @@ pub(crate) fn halfway_cosine_bound<T: Float>(l: Vec3<T>, v: Vec3<T>, n: Vec3<T>)
     let sum = a.abs() + b.abs() + c.abs();
     let bound = ((a + b + c) + sum * T::from_f64(0.0625)) * r
         + (n.x.abs() + n.y.abs() + n.z.abs()) * T::MIN_POSITIVE;
-    if ok {
-        bound
-    } else {
-        -T::INFINITY
-    }
+    if ok { bound } else { -T::INFINITY }
 }
 
 #[cfg(test)]

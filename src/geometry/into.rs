@@ -1,8 +1,8 @@
 //! [`IntoVec3`]: the one conversion every entry point that takes a direction, a point or a
 //! camera position accepts, with a compile error that names the missing Cargo feature.
 
-use crate::math::Float;
 use crate::Vec3;
+use crate::math::Float;
 
 /// A value that goes in where the crate takes a direction, a point or a camera position: the
 /// crate's [`Vec3`], `[T; 3]`, `(T, T, T)`, and with their Cargo features glam's `Vec3`, `Vec3A`

@@ -1,7 +1,7 @@
 //! The reflection vector, in the model's outgoing convention and in the GLSL incident one.
 
-use crate::math::Float;
 use crate::Vec3;
+use crate::math::Float;
 
 /// The mirror direction of `l` about `n`: `r = 2(n·l)n − l`.
 ///

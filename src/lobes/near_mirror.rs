@@ -14,7 +14,7 @@
 //! Every function returns 1 (a lobe of 0) where the cosine is not positive or is NaN.
 
 use crate::math::Float;
-use crate::{halfway, reflect, Vec3};
+use crate::{Vec3, halfway, reflect};
 
 #[inline(always)]
 fn wide<T: Float>(a: Vec3<T>) -> [f64; 3] {
@@ -47,11 +47,7 @@ fn inv_near_one(p: f64) -> f64 {
 fn one_minus_cos64(a: [f64; 3], b: [f64; 3]) -> f64 {
     let d = dot(a, b);
     let x = 1.0 - d * inv_sqrt_near_one(dot(a, a) * dot(b, b));
-    if d > 0.0 {
-        x
-    } else {
-        1.0
-    }
+    if d > 0.0 { x } else { 1.0 }
 }
 
 /// `1 − cos` of the angle between `a` and `b`, for the Blinn-Phong lobe from a given `h`.
@@ -61,11 +57,7 @@ pub(crate) fn one_minus_cos<T: Float>(a: Vec3<T>, b: Vec3<T>) -> T {
         T::from_f64(one_minus_cos64(wide(a), wide(b)))
     } else {
         let x = (a - b).length_squared() * T::HALF;
-        if a.dot(b) > T::ZERO {
-            x
-        } else {
-            T::ONE
-        }
+        if a.dot(b) > T::ZERO { x } else { T::ONE }
     }
 }
 
@@ -80,11 +72,7 @@ pub(crate) fn one_minus_cos_mirror<T: Float>(n: Vec3<T>, l: Vec3<T>, v: Vec3<T>)
     } else {
         let r = reflect(l, n);
         let x = (v - r).length_squared() * T::HALF;
-        if v.dot(r) > T::ZERO {
-            x
-        } else {
-            T::ONE
-        }
+        if v.dot(r) > T::ZERO { x } else { T::ONE }
     }
 }
 

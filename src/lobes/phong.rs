@@ -4,7 +4,7 @@ use crate::albedo::Frame;
 use crate::lobes::specular::{Incidence, Specular, WithoutHalfway};
 use crate::math::Float;
 use crate::precision::{Faithful, Pow};
-use crate::{reflect, Exponent, Intensity, Reflectance, Rgb, Vec3};
+use crate::{Exponent, Intensity, Reflectance, Rgb, Vec3, reflect};
 use core::marker::PhantomData;
 
 /// The Phong lobe `max(0, v·r)^α` with `r = reflect(l, n) = 2(n·l)n − l`, default tier ([`Faithful`]).

@@ -2,7 +2,7 @@
 
 use crate::albedo::Frame;
 use crate::math::Float;
-use crate::{halfway, Exponent, Finish, Vec3};
+use crate::{Exponent, Finish, Vec3, halfway};
 use core::fmt::Debug;
 use core::marker::PhantomData;
 
@@ -335,8 +335,8 @@ impl Specular for NoSpecular {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::registry::{for_each_specular, SpecularVisitor};
-    use crate::{edge, Clamped, Shader};
+    use crate::registry::{SpecularVisitor, for_each_specular};
+    use crate::{Clamped, Shader, edge};
 
     /// `lobe_at_cosine` given the lobe's own cosine is `lobe_at`, bit for bit, for every lobe
     /// and tier, `f32` and `f64`: on the edge configurations and every pairing of the edge

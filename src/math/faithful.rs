@@ -59,8 +59,8 @@
 //! slice loops vectorise less well than the `f64` kernel, which is why that one stays there
 //! (measured in `doc/embedded-wasm.md`, "The default tier's two kernels").
 
-use super::fast::{one_minus_parts, one_minus_select, Kernel};
 use super::Float;
+use super::fast::{Kernel, one_minus_parts, one_minus_select};
 
 /// `y = α·log2 c` is clamped to at least `−Y_MIN`: `2^−160` still rounds to `+0` in `f32`
 /// (below half the smallest subnormal, `2^−150`), and `2^n` stays a normal `f64`.
@@ -132,11 +132,7 @@ fn pow01_f32_f64(c: f32, alpha: f32) -> f32 {
     let (e, t) = <f32 as Kernel>::decompose(b * <f32 as Kernel>::TO_NORMAL);
     let e = f64::from(e - <f32 as Kernel>::TO_NORMAL_EXPONENT);
     let r = exp2_to_f32(f64::from(alpha) * log2_parts(e, f64::from(t)));
-    if b > 0.0 {
-        r
-    } else {
-        0.0
-    }
+    if b > 0.0 { r } else { 0.0 }
 }
 
 /// `(1 − x)^α` for `x = 1 − c` given directly, without rounding `1 − x`: `log2(1 − x)` from an
@@ -191,11 +187,7 @@ pub(crate) fn pow_one_minus_f64(x: f64, alpha: f64) -> f64 {
         1.0
     } else if x < 1.0 {
         let r = libm::exp(alpha * libm::log1p(-x));
-        if r < 1.0 {
-            r
-        } else {
-            1.0
-        }
+        if r < 1.0 { r } else { 1.0 }
     } else {
         0.0 // x ≥ 1 or NaN
     }
@@ -318,11 +310,7 @@ fn pow01_f32_ff(c: f32, alpha: f32) -> f32 {
     let (yh, ye) = two_prod(bh, lh, split(bh), split(lh));
     let yl = ye + (bh * ll + bl * lh);
     let r = exp2_pair(yh, yl);
-    if b > 0.0 {
-        r
-    } else {
-        0.0
-    }
+    if b > 0.0 { r } else { 0.0 }
 }
 
 const C3: f32 = 1.0 / 3.0;

@@ -134,11 +134,7 @@ fn exp2_core<T: Kernel>(y: T, exp2_frac: impl Fn(T) -> T) -> T {
     let n = z - T::ROUND_TO_INTEGER;
     let f = yc - n; // exact
     let r = exp2_frac(f) * T::two_to(z);
-    if flush {
-        T::ZERO
-    } else {
-        r
-    }
+    if flush { T::ZERO } else { r }
 }
 
 /// `2^y` for `y ≤ 0` (positive `y` and NaN are treated as 0); `+0` for `y < −FLUSH_Y` (and for
@@ -154,11 +150,7 @@ pub(crate) fn exp2_nonpos<T: Kernel>(y: T) -> T {
 pub(crate) fn pow01<T: Kernel>(c: T, alpha: T) -> T {
     let b = c.clamp01();
     let r = exp2_core(alpha * log2_unit(b), T::exp2_frac);
-    if b > T::ZERO {
-        r
-    } else {
-        T::ZERO
-    }
+    if b > T::ZERO { r } else { T::ZERO }
 }
 
 /// `(1 − x)^α` for `x = 1 − c` given directly (e.g. `|n − h|²/2`), without forming `1 − x`

@@ -211,11 +211,7 @@ pub trait Float:
     fn clamp01(self) -> Self {
         // Written as selects so that it vectorises; `NaN > 0` is false, so NaN gives 0.
         let lo = if self > Self::ZERO { self } else { Self::ZERO };
-        if lo < Self::ONE {
-            lo
-        } else {
-            Self::ONE
-        }
+        if lo < Self::ONE { lo } else { Self::ONE }
     }
 }
 

@@ -1,8 +1,8 @@
 //! The faithful tier: `c^α` within [`Faithful::MAX_ULPS_F32`] ulps in `f32`, the crate's default.
 
+use crate::Exponent;
 use crate::math::Float;
 use crate::precision::{Bound, Exact, Facts, Pow};
-use crate::Exponent;
 
 /// The faithful tier, the default of [`Phong`](crate::Phong) and
 /// [`BlinnPhong`](crate::BlinnPhong): `f32` `c^α` within [`Faithful::MAX_ULPS_F32`] ulps of the

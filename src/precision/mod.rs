@@ -44,8 +44,8 @@ mod facts;
 
 pub use facts::{Bound, Facts, MirrorLimit, Monotone, Reversal};
 
-use crate::math::Float;
 use crate::Exponent;
+use crate::math::Float;
 
 mod faithful;
 use core::fmt::Debug;
@@ -467,11 +467,7 @@ impl<const N: u32> Pow for Integer<N> {
                 base = flush(base * base);
             }
         }
-        if c > T::ZERO {
-            result
-        } else {
-            T::ZERO
-        }
+        if c > T::ZERO { result } else { T::ZERO }
     }
 
     /// `(1 − x)^N` with `1 − x` as the exact sum `hi + lo` (`hi = 1 − x` rounded, `lo =
@@ -568,11 +564,7 @@ impl Pow for SphericalGaussian {
     fn pow<T: Float>(c: T, alpha: Exponent<T>) -> T {
         let c = c.clamp01();
         let r = (alpha.get() * (c - T::ONE) * T::LOG2_E).fast_exp2_nonpos();
-        if c > T::ZERO {
-            r
-        } else {
-            T::ZERO
-        }
+        if c > T::ZERO { r } else { T::ZERO }
     }
 
     /// `exp(−α·x)` directly: no cancellation at all.
@@ -656,11 +648,7 @@ impl Pow for SchlickPow {
         let c = if c >= T::MIN_POSITIVE { c } else { T::ZERO };
         let d = alpha.get() * (T::ONE - c) + c;
         let r = c / if c > T::ZERO { d } else { T::ONE };
-        if r >= T::MIN_POSITIVE {
-            r
-        } else {
-            T::ZERO
-        }
+        if r >= T::MIN_POSITIVE { r } else { T::ZERO }
     }
 
     /// `(1 − x)/(α·x + 1 − x)`: `α·x` keeps the accuracy of a small `x`.
@@ -671,11 +659,7 @@ impl Pow for SchlickPow {
         let c = if c >= T::MIN_POSITIVE { c } else { T::ZERO }; // also NaN
         let d = alpha.get() * x + c;
         let r = c / if c > T::ZERO { d } else { T::ONE };
-        if r >= T::MIN_POSITIVE {
-            r
-        } else {
-            T::ZERO
-        }
+        if r >= T::MIN_POSITIVE { r } else { T::ZERO }
     }
 }
 
@@ -755,11 +739,7 @@ impl<P: Pow> NearMirror<P> {
             let x = -Float::exp_m1(Float::ln(exact) / alpha);
             let rel = Float::exp_m1(alpha * (U * x + X_ERROR) / (1.0 - x));
             let r = exact * rel;
-            if r < cap {
-                r
-            } else {
-                cap
-            }
+            if r < cap { r } else { cap }
         } else {
             cap
         };
@@ -808,7 +788,7 @@ const MIN_POSITIVE_F32: f64 = 1.175_494_350_822_287_5e-38;
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::registry::{for_each_tier, TierVisitor};
+    use crate::registry::{TierVisitor, for_each_tier};
 
     /// `zero_cut`: below it every tier's `c^α` is `+0` (at the cut's predecessor and at 4096
     /// cosines spread geometrically over `(0, cut)`), and it is not needlessly low: for the

@@ -11,9 +11,9 @@
 //! [`InverseSquare`] and for a [`Gl`] with a linear or quadratic term, `1/k_c` for a [`Gl`]
 //! without (the default `(1, 0, 0)`: 1, no falloff; all zero: `T::MAX`), never `0·∞`.
 
-use crate::math::Float;
 use crate::Error;
 use crate::ErrorValue;
+use crate::math::Float;
 use core::fmt::Debug;
 
 /// A falloff with distance: `factor(d)` scales a light's diffuse and specular parts at
@@ -166,11 +166,7 @@ impl<T: Float> Attenuation<T> for Gl<T> {
             (d * scaled) * up
         };
         let f = limit(T::ONE / (c + linear));
-        if d.is_nan() {
-            T::ZERO
-        } else {
-            f
-        }
+        if d.is_nan() { T::ZERO } else { f }
     }
 }
 
@@ -198,17 +194,13 @@ fn small_distance<T: Float>() -> (T, T, T) {
 #[inline]
 fn limit<T: Float>(x: T) -> T {
     let x = if x >= T::ZERO { x } else { T::ZERO };
-    if x <= T::MAX {
-        x
-    } else {
-        T::MAX
-    }
+    if x <= T::MAX { x } else { T::MAX }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tolerance::{check, Tolerance};
+    use crate::tolerance::{Tolerance, check};
 
     fn distances() -> impl Iterator<Item = f64> {
         (0..200).map(|i| libm::pow(1.25, f64::from(i) - 100.0))
@@ -284,10 +276,12 @@ mod tests {
             })
         ));
         assert!(Gl::new(1.0f64, f64::INFINITY, 0.0).is_err());
-        assert!(Gl::new(-0.0f64, 0.0, 0.0)
-            .unwrap()
-            .coefficients()
-            .0
-            .is_sign_positive());
+        assert!(
+            Gl::new(-0.0f64, 0.0, 0.0)
+                .unwrap()
+                .coefficients()
+                .0
+                .is_sign_positive()
+        );
     }
 }

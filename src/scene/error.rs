@@ -135,7 +135,10 @@ impl fmt::Display for Error {
                 "spot cone angles are {inner} and {outer} rad, but must satisfy 0 ≤ inner ≤ outer ≤ π"
             ),
             Error::EnergyNotConserved { field, value } => {
-                write!(f, "{field} is {value}, above 1: the material would create energy")
+                write!(
+                    f,
+                    "{field} is {value}, above 1: the material would create energy"
+                )
             }
             Error::ZeroVector {
                 field,

@@ -655,11 +655,13 @@ mod tests {
             }
         ));
         assert!(Intensity::new([f32::MAX, 0.0, 1e-45]).is_ok());
-        assert!(Intensity::new([-0.0f32, 0.0, 0.0])
-            .unwrap()
-            .rgb()
-            .r
-            .is_sign_positive());
+        assert!(
+            Intensity::new([-0.0f32, 0.0, 0.0])
+                .unwrap()
+                .rgb()
+                .r
+                .is_sign_positive()
+        );
     }
 
     #[test]

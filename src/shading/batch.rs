@@ -261,7 +261,7 @@ mod tests {
     use crate::registry::for_each_composition;
     #[cfg(debug_assertions)]
     use crate::registry::for_each_composition_spanning as for_each_composition;
-    use crate::{edge, invariants, BlinnPhong, Clamped, Light, NoSpecular};
+    use crate::{BlinnPhong, Clamped, Light, NoSpecular, edge, invariants};
     use std::vec;
     use std::vec::Vec;
 
@@ -409,9 +409,10 @@ mod tests {
                 assert!(ns.iter().any(|&u| same_bits(u, e)), "{}", c.name);
             }
         }
-        assert!(ns
-            .iter()
-            .any(|u| u.x.is_nan() || u.y.is_nan() || u.z.is_nan()));
+        assert!(
+            ns.iter()
+                .any(|u| u.x.is_nan() || u.y.is_nan() || u.z.is_nan())
+        );
         assert!(ns.iter().any(|u| u.x.is_infinite()));
     }
 

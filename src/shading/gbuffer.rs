@@ -11,12 +11,12 @@
 //! scalar sum it stands for.
 
 use crate::batch::{Channels, Components};
-use crate::geometry::halfway::{halfway_cosine_bound, halfway_part, MAY_REACH_MIN_CUT};
+use crate::geometry::halfway::{MAY_REACH_MIN_CUT, halfway_cosine_bound, halfway_part};
 use crate::lobes::specular::{Incidence, LobeParams, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
 use crate::scene::light::{facing_bound, plain_box, plain_score, towards_plain, towards_unit};
-use crate::shading::lanes::{self, lane, set_vec, Kernel, Lanes, Unread, LANES};
+use crate::shading::lanes::{self, Kernel, LANES, Lanes, Unread, lane, set_vec};
 use crate::shading::model::Cosines;
 use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Exponent, Material, PointLight, Reflectance, Rgb, Shader, Vec3};
@@ -1257,7 +1257,7 @@ mod tests {
     use crate::registry::for_each_composition;
     #[cfg(debug_assertions)]
     use crate::registry::for_each_composition_spanning as for_each_composition;
-    use crate::{edge, invariants, Light};
+    use crate::{Light, edge, invariants};
     use std::vec;
     use std::vec::Vec;
 

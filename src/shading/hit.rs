@@ -268,7 +268,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::registry::{for_each_composition, CompositionVisitor};
+    use crate::registry::{CompositionVisitor, for_each_composition};
     use crate::{
         Clamped, DirectionalLight, Gl, Intensity, InverseSquare, Light, PointLight, SceneLight,
         Spot, TwoSided,

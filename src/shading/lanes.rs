@@ -51,10 +51,10 @@
 //! ([`plain_box`](crate::scene::light::plain_box)) skips the test per chunk in that tile
 //! (doc/performance.md has what it saves and costs).
 
+use crate::Rgb;
 use crate::geometry::vec3::Vec3;
 use crate::math::Float;
 use crate::shading::model::saturate_channel;
-use crate::Rgb;
 
 /// Pixels per chunk. On x86 two vector registers of `f32`: 8 lanes with SSE2 (the default
 /// x86-64 target), 16 with AVX, AVX2 or AVX-512 (where LLVM keeps to 256-bit registers, as it

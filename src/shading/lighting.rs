@@ -35,12 +35,12 @@
 //! same loop with `lamp.incident_at(p)` and [`Spot::factor_at`]; see there for why the cone is
 //! a factor and not a new lobe.
 
+use crate::ErrorValue;
 use crate::lobes::specular::{Incidence, Specular};
 use crate::math::Float;
 use crate::scene::attenuation::Attenuation;
-use crate::shading::model::{saturate, Cosines};
+use crate::shading::model::{Cosines, saturate};
 use crate::terms::lambert::Diffuse;
-use crate::ErrorValue;
 use crate::{
     DirectionalLight, Error, Intensity, IntoVec3, Light, Material, NoFalloff, PointLight, Rgb,
     Shader, Vec3,
@@ -281,11 +281,7 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
             T::ZERO
         };
         let f = t * t * (T::from_f64(3.0) - T::TWO * t);
-        if some {
-            f
-        } else {
-            T::ZERO
-        }
+        if some { f } else { T::ZERO }
     }
 
     /// The whole scale at surface point `p`: cone × falloff, `cone(l)·A(d)` with

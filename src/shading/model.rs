@@ -392,11 +392,7 @@ pub(crate) fn saturate<T: Float>(i: Rgb<T>) -> Rgb<T> {
 /// [`saturate`] for one channel.
 #[inline]
 pub(crate) fn saturate_channel<T: Float>(c: T) -> T {
-    if c <= T::MAX {
-        c
-    } else {
-        T::MAX
-    }
+    if c <= T::MAX { c } else { T::MAX }
 }
 
 /// The full Phong model for one light, clamped diffuse, default tier

@@ -84,7 +84,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 
 #[cfg(test)]
 mod tests {
-    use crate::albedo::{directional_albedo, Frame, GaussLegendre};
+    use crate::albedo::{Frame, GaussLegendre, directional_albedo};
     use crate::{BlinnPhong, Clamped, Error, Intensity, Material, Phong, Shader, Specular, Vec3};
 
     /// The white furnace on the composed shader: with `Rd + Rs = 1` and `E = 1`, the reflected

@@ -85,8 +85,8 @@
 //! | [`DirectionalLight::new`](crate::DirectionalLight::new) (vectors) | `Err(ZeroVector)` | `Ok(unit)` | `Ok(unit)` | `Ok(unit)` | `Err(NonFiniteVector)` | `Err(NonFiniteVector)` |
 //! | [`PointLight::new`](crate::PointLight::new) (vectors) | `Ok` | `Ok` | `Ok` | `Ok` | `Err(NonFiniteVector)` | `Err(NonFiniteVector)` |
 
-use crate::math::Float;
 use crate::Vec3;
+use crate::math::Float;
 
 /// Scalar edge values: `±0`, the smallest and largest subnormals, the smallest normal,
 /// `1 − ulp`, `1`, `1 + ulp`, `0.5`, `±1e-30`, `±1e30`, `±MAX`, `±∞` and NaN, with `−1`.

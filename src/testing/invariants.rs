@@ -7,7 +7,7 @@
 //! the inputs.
 
 use crate::math::Float;
-use crate::tolerance::{check, Tolerance};
+use crate::tolerance::{Tolerance, check};
 use crate::{Rgb, Vec3};
 use core::fmt;
 

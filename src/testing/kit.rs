@@ -134,13 +134,13 @@
 //! [`FileFailurePersistence`](proptest::test_runner::FileFailurePersistence) with
 //! `source_file: Some(file!())` to keep one); `Config::default()` draws a fresh seed each run.
 
-use crate::albedo::{directional_albedo, Frame, GaussLegendre};
+use crate::albedo::{Frame, GaussLegendre, directional_albedo};
 use crate::edge::Config;
 use crate::invariants::{self, Violation};
 use crate::math::Float;
 use crate::strategies;
 use crate::tolerance::Tolerance;
-use crate::{reflect, Intensity, Light, Material, Reflectance, Rgb, Vec3};
+use crate::{Intensity, Light, Material, Reflectance, Rgb, Vec3, reflect};
 use core::cell::RefCell;
 use core::fmt;
 use proptest::prelude::*;

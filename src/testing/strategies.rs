@@ -24,7 +24,7 @@
 
 use crate::edge::{self, Config};
 use crate::math::Float;
-use crate::{reflect, Exponent, Finish, Intensity, Light, Material, Reflectance, Rgb, Vec3};
+use crate::{Exponent, Finish, Intensity, Light, Material, Reflectance, Rgb, Vec3, reflect};
 use proptest::prelude::*;
 use proptest::sample::select;
 use std::vec::Vec;

@@ -11,15 +11,15 @@
 //! test and prints the first inputs that broke a claim. `PHONG_CAMPAIGN_SEED` changes the seed.
 
 use phong::normalized::{
-    blinn_phong_normalization, blinn_phong_normalization_approx, phong_normalization,
-    BLINN_PHONG_APPROX_MAX_RATIO,
+    BLINN_PHONG_APPROX_MAX_RATIO, blinn_phong_normalization, blinn_phong_normalization_approx,
+    phong_normalization,
 };
 use phong::precision::Integer;
-use phong::tolerance::{check, ulps_between, Mismatch, Tolerance};
+use phong::tolerance::{Mismatch, Tolerance, check, ulps_between};
 use phong::{
-    edge, halfway, reflect, reflect_incident, BlinnPhong, Clamped, Error, Exact, Exponent, Fast,
-    Float, Intensity, Light, Material, NearMirror, NoDiffuse, NoSpecular, Phong, Pow, Reflectance,
-    SchlickPow, SphericalGaussian, TwoSided, Vec3,
+    BlinnPhong, Clamped, Error, Exact, Exponent, Fast, Float, Intensity, Light, Material,
+    NearMirror, NoDiffuse, NoSpecular, Phong, Pow, Reflectance, SchlickPow, SphericalGaussian,
+    TwoSided, Vec3, edge, halfway, reflect, reflect_incident,
 };
 use phong_support::dd::{length_dd, two_sum};
 use phong_support::shade::shade_once;
@@ -1156,7 +1156,7 @@ fn values<T: F>(t: &mut Tally, rng: &mut Rng, n: u64) {
 // ----------------------------------------------------------------------------- albedo --
 
 fn albedo(t: &mut Tally, rng: &mut Rng, n: u64) {
-    use phong::albedo::{directional_albedo, Frame, GaussLegendre};
+    use phong::albedo::{Frame, GaussLegendre, directional_albedo};
     let gl = GaussLegendre::<48>::new();
     for _ in 0..n {
         let a = [1.0, 100.0, 1e4][rng.below(3) as usize];

@@ -5,13 +5,13 @@
 //! output. The crafted fuzz inputs (`fuzz/src/codec.rs`, `regressions`) run through the fuzz
 //! targets' own checks at the end.
 
-use phong::albedo::{directional_albedo, Frame, GaussLegendre};
+use phong::albedo::{Frame, GaussLegendre, directional_albedo};
 use phong::normalized::{blinn_phong_normalization, blinn_phong_normalization_approx, phong_brdf};
 use phong::precision::{Fast, NearMirror, SchlickPow, SphericalGaussian};
-use phong::tolerance::{check, ulps_between, Mismatch, Tolerance};
+use phong::tolerance::{Mismatch, Tolerance, check, ulps_between};
 use phong::{
-    ambient, phong_lobe, reflect, reflect_incident, BlinnPhong, Clamped, Exact, Exponent, Float,
-    Light, Material, Phong, Pow, Reflectance, Shader, Vec3,
+    BlinnPhong, Clamped, Exact, Exponent, Float, Light, Material, Phong, Pow, Reflectance, Shader,
+    Vec3, ambient, phong_lobe, reflect, reflect_incident,
 };
 
 use phong_support::checks as fuzz;

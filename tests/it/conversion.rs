@@ -3,7 +3,7 @@
 
 use phong_support::furnace as common;
 
-use common::{conversion, CONVERSION_ALPHAS, CONVERSION_INCIDENCES};
+use common::{CONVERSION_ALPHAS, CONVERSION_INCIDENCES, conversion};
 
 #[test]
 fn print_table() {

@@ -3,7 +3,7 @@
 //! iterates the lists can silently lose it. (The model is libm's `check_coverage`.)
 
 use phong::registry::{
-    self, CompositionVisitor, DiffuseVisitor, SpecularVisitor, TierVisitor, LIGHT_KINDS, TIERS,
+    self, CompositionVisitor, DiffuseVisitor, LIGHT_KINDS, SpecularVisitor, TIERS, TierVisitor,
 };
 use phong::{Diffuse, Pow, Specular};
 use std::collections::BTreeSet;

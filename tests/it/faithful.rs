@@ -3,8 +3,8 @@
 //! monotonicity. References: the platform's `f64` `pow` (within 1 `f64` ulp, `2⁻²⁹` `f32`
 //! ulps) and `exp(α·ln_1p(−x))` in `f64`; exact powers of two where the result is exact.
 
-use phong::precision::{Exact, Faithful, Pow};
 use phong::Exponent;
+use phong::precision::{Exact, Faithful, Pow};
 use phong_support::ulps::f32_ulp_at;
 
 fn ex(a: f32) -> Exponent<f32> {

@@ -7,7 +7,7 @@
 
 use phong_support::furnace as common;
 
-use common::{albedo, reference, Model, ALPHAS, INCIDENCES};
+use common::{ALPHAS, INCIDENCES, Model, albedo, reference};
 use phong::albedo::GaussLegendre;
 use phong::normalized::BLINN_PHONG_APPROX_MAX_RATIO;
 

@@ -8,9 +8,9 @@
 //! inputs, is the contender the bounds are compared with.
 
 use phong::batch::{Perspective, View};
-use phong::{halfway, InverseSquare, Light, PointLight, Vec3};
-use phong_support::dd::length_dd;
+use phong::{InverseSquare, Light, PointLight, Vec3, halfway};
 use phong_support::Rng;
+use phong_support::dd::length_dd;
 
 /// `u = ε/2` of `f32` and of `f64`.
 const U32: f64 = 5.960_464_477_539_063e-8; // 2⁻²⁴

@@ -18,9 +18,9 @@ use phong::normalized::{
 };
 use phong::tolerance::Tolerance;
 use phong::{
-    blinn_phong, blinn_phong_lobe, halfway, phong, phong_lobe, reflect, reflect_incident,
     BlinnPhong, Clamped, Exponent, Float, Light, Material, NoDiffuse, NoSpecular, Phong, Rgb,
-    TwoSided, Vec3,
+    TwoSided, Vec3, blinn_phong, blinn_phong_lobe, halfway, phong, phong_lobe, reflect,
+    reflect_incident,
 };
 use phong_support::shade::shade_once as by_type;
 use proptest::strategy::Strategy;

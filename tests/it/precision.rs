@@ -7,8 +7,8 @@
 use phong::edge;
 use phong::precision::{Exact, Fast, Integer, NearMirror, Pow, SchlickPow, SphericalGaussian};
 use phong::registry::{self, TierVisitor};
-use phong::tolerance::{check, Tolerance};
-use phong::{halfway, BlinnPhong, Exponent, Phong, Vec3};
+use phong::tolerance::{Tolerance, check};
+use phong::{BlinnPhong, Exponent, Phong, Vec3, halfway};
 
 /// The exponent grid of the sweeps (the documented range's landmarks plus a few in between and below 1).
 const ALPHAS: [f64; 16] = [
@@ -22,11 +22,7 @@ const SPARSER: usize = if cfg!(debug_assertions) { 7 } else { 1 };
 
 /// The reference `c^α` in `f64`, with the crate's rule that `c = 0` gives 0 for every `α`.
 fn reference_pow(c: f64, alpha: f64) -> f64 {
-    if c > 0.0 {
-        c.powf(alpha)
-    } else {
-        0.0
-    }
+    if c > 0.0 { c.powf(alpha) } else { 0.0 }
 }
 
 fn exp_of(a: f64) -> Exponent<f32> {

@@ -22,16 +22,16 @@
 //! Case count: 512 per property and type unless `PROPTEST_CASES` is set.
 
 use phong::invariants::{
-    bounded_by, channels_independent, energy_is_valid, halfway_bisects, non_increasing_in_exponent,
-    reflection_law, same_rgb, same_vec3, Violation,
+    Violation, bounded_by, channels_independent, energy_is_valid, halfway_bisects,
+    non_increasing_in_exponent, reflection_law, same_rgb, same_vec3,
 };
 use phong::strategies as s;
 use phong::tolerance::Tolerance;
 use phong::{
-    ambient, blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse, diffuse_two_sided,
-    halfway, lambert, lambert_two_sided, phong, phong_lobe, phong_specular, reflect,
-    reflect_incident, BlinnPhong, Clamped, Exponent, Float, Intensity, Light, Material, NoSpecular,
-    Phong, Reflectance, Rgb, Shader, TwoSided, Vec3,
+    BlinnPhong, Clamped, Exponent, Float, Intensity, Light, Material, NoSpecular, Phong,
+    Reflectance, Rgb, Shader, TwoSided, Vec3, ambient, blinn_phong, blinn_phong_lobe,
+    blinn_phong_specular, diffuse, diffuse_two_sided, halfway, lambert, lambert_two_sided, phong,
+    phong_lobe, phong_specular, reflect, reflect_incident,
 };
 use phong_support::shade::shade_once;
 use proptest::prelude::*;

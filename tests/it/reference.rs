@@ -24,11 +24,11 @@
 //! ones.
 
 use phong::edge;
-use phong::tolerance::{check, ulps_between, Tolerance};
+use phong::tolerance::{Tolerance, check, ulps_between};
 use phong::{
-    ambient, blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse, halfway, lambert,
-    lambert_two_sided, phong, phong_lobe, phong_specular, reflect, reflect_incident, Exact,
-    Exponent, Finish, Float, Intensity, Light, Material, Pow, Reflectance, Vec3,
+    Exact, Exponent, Finish, Float, Intensity, Light, Material, Pow, Reflectance, Vec3, ambient,
+    blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse, halfway, lambert,
+    lambert_two_sided, phong, phong_lobe, phong_specular, reflect, reflect_incident,
 };
 use std::fmt::Write as _;
 
@@ -139,8 +139,8 @@ fn ulps_bound(name: &str) -> Option<u64> {
         .1
 }
 
-use phong_support::convert::{rgb_to_f64 as f64c, vec_from_f64, vec_to_f64 as f64v};
 use phong_support::Rng;
+use phong_support::convert::{rgb_to_f64 as f64c, vec_from_f64, vec_to_f64 as f64v};
 
 fn f32v(v: Vec3<f64>) -> Vec3<f32> {
     vec_from_f64(v)
@@ -634,11 +634,7 @@ fn f32_against_f64() {
                     0.0
                 } else {
                     let m = Float::powf(2.0, rng.range(-149.0, 127.99)) as f32;
-                    if rng.below(2) == 0 {
-                        -m
-                    } else {
-                        m
-                    }
+                    if rng.below(2) == 0 { -m } else { m }
                 }
             };
             Vec3::new(c(), c(), c())

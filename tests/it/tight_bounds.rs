@@ -10,7 +10,7 @@
 //! ```
 //! prints, per bound, the largest error found as a fraction of its allowance.
 use phong::precision::*;
-use phong::registry::{for_each_tier, TierVisitor};
+use phong::registry::{TierVisitor, for_each_tier};
 use phong::{Exponent, Float};
 
 mod dd {
@@ -362,7 +362,7 @@ fn near_mirror_bound_is_the_bound_of_pow_one_minus() {
 // The near-mirror lobes: x = 1 − cos just above each power of two.
 // ---------------------------------------------------------------------------------------------
 
-use phong::{halfway, BlinnPhong, Phong, Vec3};
+use phong::{BlinnPhong, Phong, Vec3, halfway};
 use phong_support::Rng;
 
 fn v32(b: [u32; 3]) -> Vec3<f32> {
@@ -945,13 +945,15 @@ fn spot_cone_of_the_zero_l_and_the_rule_for_pi() {
     // Each type's PI is accepted; the f32 PI widened to f64 lies above f64's π.
     assert!(Spot::new(bulb, [0.0, 0.0, -1.0], 0.0, core::f32::consts::PI).is_ok());
     assert!(Spot::new(bulb64, [0.0, 0.0, -1.0], 0.0, core::f64::consts::PI).is_ok());
-    assert!(Spot::new(
-        bulb64,
-        [0.0, 0.0, -1.0],
-        0.0,
-        f64::from(core::f32::consts::PI)
-    )
-    .is_err());
+    assert!(
+        Spot::new(
+            bulb64,
+            [0.0, 0.0, -1.0],
+            0.0,
+            f64::from(core::f32::consts::PI)
+        )
+        .is_err()
+    );
     assert!(Spot::new(bulb, [0.0, 0.0, -1.0], 0.0, f32::from_bits(0x40490fdc)).is_err());
 }
 
@@ -1153,7 +1155,9 @@ fn radiance_within_its_maximum_also_where_subnormal() {
     .r;
     assert_eq!(got, tiny);
     let (wp, wb) = (radiance_worst::<Phong>(), radiance_worst::<BlinnPhong>());
-    println!("radiance above the formula's maximum, as a fraction of the allowance: Phong {wp:.3}, Blinn-Phong {wb:.3}");
+    println!(
+        "radiance above the formula's maximum, as a fraction of the allowance: Phong {wp:.3}, Blinn-Phong {wb:.3}"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1166,7 +1170,7 @@ mod kit_catches {
     use phong::albedo::{Frame, GaussLegendre};
     use phong::normalized::{lambert_brdf, phong_brdf, phong_normalization};
     use phong::tolerance::Tolerance;
-    use phong::{kit, phong, reflect, Float, Light, Material, Rgb, Vec3};
+    use phong::{Float, Light, Material, Rgb, Vec3, kit, phong, reflect};
 
     /// The panic message of `f`, which must panic.
     fn message(f: impl FnOnce() + std::panic::UnwindSafe) -> String {

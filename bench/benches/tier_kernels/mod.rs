@@ -4,7 +4,7 @@
 
 use micromath::F32Ext;
 use phong::precision::Pow;
-use phong::{halfway, lambert, BlinnPhong, Exponent, Rgb, Vec3};
+use phong::{BlinnPhong, Exponent, Rgb, Vec3, halfway, lambert};
 
 pub const LEN: usize = 4096;
 

@@ -14,11 +14,11 @@ use phong::invariants::{
 use phong::registry::{self, CompositionVisitor, TierVisitor};
 use phong::tolerance::Tolerance;
 use phong::{
-    ambient, blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse, diffuse_two_sided,
-    halfway, lambert, lambert_two_sided, phong, phong_lobe, phong_specular, reflect,
-    reflect_incident, BlinnPhong, Clamped, Diffuse, DirectionalLight, Error, Exponent, Float,
-    Intensity, Light, Material, NoDiffuse, NoSpecular, Phong, PointLight, Pow, Reflectance, Rgb,
-    Shader, Specular, TwoSided, Vec3,
+    BlinnPhong, Clamped, Diffuse, DirectionalLight, Error, Exponent, Float, Intensity, Light,
+    Material, NoDiffuse, NoSpecular, Phong, PointLight, Pow, Reflectance, Rgb, Shader, Specular,
+    TwoSided, Vec3, ambient, blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse,
+    diffuse_two_sided, halfway, lambert, lambert_two_sided, phong, phong_lobe, phong_specular,
+    reflect, reflect_incident,
 };
 use std::vec;
 use std::vec::Vec;

@@ -3,12 +3,12 @@
 //! functions), and an independent semi-analytic reference.
 #![allow(missing_docs)]
 
-use phong::albedo::{directional_albedo, Frame, GaussLegendre};
+use phong::albedo::{Frame, GaussLegendre, directional_albedo};
 use phong::normalized::{
     blinn_phong_brdf, blinn_phong_normalization, blinn_phong_normalization_approx,
     lambert_normalization, phong_brdf, phong_normalization,
 };
-use phong::{blinn_phong_lobe, halfway, lambert, phong_lobe, Exponent, Vec3};
+use phong::{Exponent, Vec3, blinn_phong_lobe, halfway, lambert, phong_lobe};
 use std::f64::consts::PI;
 use std::string::String;
 use std::vec::Vec;

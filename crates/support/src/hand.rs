@@ -9,11 +9,11 @@
 use crate::convert::{rgb, v3};
 use crate::model::unit_roundoff;
 use core::hint::black_box;
-use phong::tolerance::{check, Tolerance};
+use phong::tolerance::{Tolerance, check};
 use phong::{
+    Exponent, Float, Intensity, Light, Material, Phong, Reflectance, Rgb, Shader, TwoSided, Vec3,
     ambient, blinn_phong, blinn_phong_lobe, blinn_phong_specular, diffuse, edge, halfway, lambert,
-    lambert_two_sided, phong, phong_lobe, phong_specular, reflect, reflect_incident, Exponent,
-    Float, Intensity, Light, Material, Phong, Reflectance, Rgb, Shader, TwoSided, Vec3,
+    lambert_two_sided, phong, phong_lobe, phong_specular, reflect, reflect_incident,
 };
 
 /// Where the outcome of each case goes.

@@ -1,7 +1,7 @@
 //! What the examples and benches that iterate the tier registry (`phong::registry`) show of
 //! each tier, derived from the tier's type, so that none of them names a tier by hand.
 
-use core::any::{type_name, TypeId};
+use core::any::{TypeId, type_name};
 use core::fmt;
 use phong::{BlinnPhong, Pow};
 

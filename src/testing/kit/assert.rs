@@ -1,8 +1,8 @@
 //! Checking a shader against a reference, and the panicking `assert_*` entry points.
 
 use super::{
-    cases, check_brdf, check_energy, check_halfway, check_reflect, check_shader, config,
-    edge_cases, energy_cases, energy_edge_cases, run_with_edges, Case, Failure,
+    Case, Failure, cases, check_brdf, check_energy, check_halfway, check_reflect, check_shader,
+    config, edge_cases, energy_cases, energy_edge_cases, run_with_edges,
 };
 use crate::albedo::{Frame, GaussLegendre};
 use crate::invariants::{self, Violation};

@@ -1,6 +1,6 @@
 //! The kit's deterministic edge set: the same cases on every run, tried before the random ones.
 
-use super::{case, Case};
+use super::{Case, case};
 use crate::edge::{self, Config};
 use crate::math::Float;
 use crate::{Intensity, Light, Material, Reflectance, Rgb, Vec3};
