@@ -108,6 +108,15 @@ impl Pow for Faithful {
             Faithful::MAX_ULPS_F32 / 8_388_608.0,
             Faithful::MAX_ULPS_F32 * 1.401_298_464_324_817e-45,
         ),
+        // The near-mirror form in f32 has the same bound: `log2(1 − x)` comes from an exact
+        // reduction of `x`, then the same `exp2`/`log2` kernels and the one rounding (the
+        // exhaustive sweep's sample of `x`, `examples/faithful_sweep.rs`, and
+        // `tests/it/faithful.rs` check it at 0.55 ulp). In f64 it is libm's `exp(α·ln_1p(−x))`,
+        // `Exact`'s bound.
+        one_minus_f32: Bound::new(
+            Faithful::MAX_ULPS_F32 / 8_388_608.0,
+            Faithful::MAX_ULPS_F32 * 1.401_298_464_324_817e-45,
+        ),
         // The rest is `Exact`'s: in f64 this tier is libm's pow; in f32, like libm, it neither
         // flushes nor zeroes subnormal cosines, reverses by at most one ulp (none near 1: the
         // sweep found none anywhere) and reaches the mirror limit.

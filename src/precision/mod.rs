@@ -694,9 +694,16 @@ impl Pow for SchlickPow {
 /// `x` just above `2⁻⁹`), and at the tight inputs of `tests/it/tight_bounds.rs`. Costs a few more
 /// operations than the dot product (in `f32`: about 30 `f64` operations, no square root or
 /// division); where `cos ≤ 0` (including the zero `h` of `l = −v`) the lobe is 0 as for the
-/// other tiers. `f64`: `x = |v − r|²/2` of the crate's `reflect` / `halfway`, whose roundings
-/// (a few `ε` per component) move `x` by about `4ε·√(2x)` absolute; no rounding of `x` to a
-/// narrower type.
+/// other tiers. `f64`: `x = |v − r|²/2` of the crate's `reflect` / `halfway` (`|n − h|²/2` of
+/// a given `h`), no rounding of `x` to a narrower type; the bound is `P`'s
+/// [`Pow::bound_one_minus`] plus the lobe's change `exact·expm1(α·Δx/(1 − x))` where `x` moves
+/// by `Δx = 4ε·x` from a given `h` (the subtractions, squares and sum, and the vectors'
+/// deviation from unit length, all relative to `x`) and by `Δx = 2ε·√(2x) + 4ε·x` through
+/// `reflect` or `halfway` (their roundings, about `1.5ε` per vector, enter through the
+/// difference `|v − r| = √(2x)`), `ε = 2⁻⁵²`. `tests/it/near_mirror_f64.rs` checks it against
+/// double-double lobes at `x` just above each `2⁻ᵏ`, `k = 1 … 50`, exponents `10⁻³` to `MAX`:
+/// reached 0.40 (given `h`), 0.30 (`reflect`) and 0.28 (`halfway`); loose because it adds the
+/// worst case of every rounding, which random directions do not align.
 ///
 /// Huge exponents: the other tiers see a rounded cosine, which is 1 or at most `1 − ε/2`, so at
 /// `α = 1e30` or `MAX` their lobes are the mirror limit 0 or 1. This form gives `(1 − x)^α` for

@@ -14,6 +14,7 @@ mod geometry;
 mod kernel_bits;
 mod kit;
 mod near_mirror;
+mod near_mirror_f64;
 mod precision;
 // The property tests use the crate's strategies, behind its `proptest` feature.
 #[cfg(feature = "proptest")]

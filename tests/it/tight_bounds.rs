@@ -13,7 +13,8 @@ use phong::precision::*;
 use phong::registry::{TierVisitor, for_each_tier};
 use phong::{Exponent, Float};
 
-mod dd {
+/// Double-double arithmetic for the `f64` references (also `near_mirror_f64`'s).
+pub(crate) mod dd {
     /// (hi, lo) = a + b exactly.
     pub fn two_sum(a: f64, b: f64) -> (f64, f64) {
         let s = a + b;
