@@ -16,11 +16,11 @@
 //! ```
 //! prints the largest error as a fraction of the allowance per tier and lobe.
 
-use crate::tight_bounds::dd;
 use phong::precision::Pow;
 use phong::registry::{TierVisitor, for_each_tier};
 use phong::{BlinnPhong, Exponent, Light, Material, NoDiffuse, Phong, Shader, Vec3};
 use phong_support::Rng;
+use phong_support::dd;
 
 type D = (f64, f64);
 
@@ -33,7 +33,10 @@ fn sub(a: D, b: D) -> D {
     dd::add(a, neg(b))
 }
 fn dot(a: [D; 3], b: [D; 3]) -> D {
-    dd::add(dd::add(dd::mul(a[0], b[0]), dd::mul(a[1], b[1])), dd::mul(a[2], b[2]))
+    dd::add(
+        dd::add(dd::mul(a[0], b[0]), dd::mul(a[1], b[1])),
+        dd::mul(a[2], b[2]),
+    )
 }
 fn exact(v: [f64; 3]) -> [D; 3] {
     v.map(|c| (c, 0.0))
@@ -152,7 +155,17 @@ fn v3(a: [f64; 3]) -> Vec3<f64> {
 /// `10⁴` and huge ones up to `f64::MAX`.
 fn alphas(k: i32) -> [f64; 9] {
     let p = f64::from(k).exp2();
-    [1e-3, 1.0, p, 10.0 * p, 500.0 * p, 1e4, 1e12, 1e300, f64::MAX]
+    [
+        1e-3,
+        1.0,
+        p,
+        10.0 * p,
+        500.0 * p,
+        1e4,
+        1e12,
+        1e300,
+        f64::MAX,
+    ]
 }
 
 /// The exact `1 − cos` between `n` and the bisector of `l` and `v`, all normalised in
@@ -254,9 +267,13 @@ impl TierVisitor for NearMirrorTiers {
         let name = core::any::type_name::<P>()
             .replace("phong::precision::", "")
             .replace("faithful::", "");
-        for (i, path) in ["Blinn-Phong given h", "Phong (reflect)", "Blinn-Phong (halfway)"]
-            .iter()
-            .enumerate()
+        for (i, path) in [
+            "Blinn-Phong given h",
+            "Phong (reflect)",
+            "Blinn-Phong (halfway)",
+        ]
+        .iter()
+        .enumerate()
         {
             // Where the tier's own bound is a few ε (not `Fast`'s 5e-13), the inputs reach
             // beyond it: the part for x is needed.

@@ -10,7 +10,7 @@
 //! - [`tiers`]: what the examples and benches that iterate the tier registry show of a tier.
 //! - [`ulps`]: the spacing of `f32` at a real value, the measure of the faithful tier's bound.
 //! - with the `std` feature, `checks` (what the fuzz targets assert), `codec` (the byte layout of a fuzz input and the seed corpus from
-//!   `phong::edge`), `dd` (double-`f64` references: TwoSum, the length of a vector) and
+//!   `phong::edge`), `dd` (double-`f64` references: TwoSum, the length of a vector, `c^α`, `(1 − x)^α`) and
 //!   `furnace` (the white-furnace models and their semi-analytic reference).
 #![no_std]
 #![forbid(unsafe_code)]
