@@ -1,5 +1,5 @@
 //! Fixed workloads for instruction counts under `valgrind --tool=callgrind` (load-independent,
-//! unlike the timings of `examples/tradeoff.rs`):
+//! unlike the timings of `pictures/src/bin/tradeoff.rs`):
 //!
 //! ```sh
 //! cargo build --release --example pow_count

@@ -1,6 +1,6 @@
 // The demo's picture: two unit spheres side by side, the left lit by a directional light (the
 // sun), the right by a point light (the bulb), seen along -z. The numbers are those of the
-// scene of the crate's `examples/spheres.rs` (a red plastic-like sphere under a white light
+// scene of the crate's `pictures/src/bin/spheres.rs` (a red plastic-like sphere under a white light
 // from the upper left); `src/bin/cases.rs` (`DEMO`) repeats them for the native render the
 // browser test compares with.
 

@@ -1,4 +1,4 @@
-//! Kernels shared by `bench/benches/tiers.rs` and `examples/tradeoff.rs`, so the benchmark and the
+//! Kernels shared by `bench/benches/tiers.rs` and `pictures/src/bin/tradeoff.rs`, so the benchmark and the
 //! table time the same loops.
 #![allow(dead_code)]
 

@@ -1,7 +1,7 @@
 //! Errors in ulps at the real value: the measure of
 //! [`Faithful::MAX_ULPS_F32`](phong::precision::Faithful::MAX_ULPS_F32), shared by its test
 //! (`tests/it/faithful.rs`), its exhaustive sweep (`examples/faithful_sweep.rs`) and the speed
-//! against accuracy table (`examples/tradeoff.rs`).
+//! against accuracy table (`pictures/src/bin/tradeoff.rs`).
 
 /// The spacing of `f32` at the real value `v ≥ 0`: `2^(k − 23)` for `v ∈ [2^k, 2^(k+1))`,
 /// `2⁻¹⁴⁹` below `2⁻¹²⁶` (the smallest normal `f32`).
