@@ -1,14 +1,15 @@
-//! The `f64` near-mirror lobes (`BlinnPhong<NearMirror<P>>::lobe` from a given `h`,
-//! `Phong<NearMirror<P>>::lobe` through the crate's `reflect`) within their documented bound
-//! (`NearMirror`'s docs: `P`'s own bound for `(1 − x)^α` plus what the `f64` computation of
-//! `x = |a − b|²/2` costs, `Δx ≤ 4ε·√(2x) + 4ε·x` absolute, `ε = 2⁻⁵²`, which moves the lobe by
-//! `exact·expm1(α·Δx/(1 − x))`) where that bound is tight: `x = 1 − cos` just above each power
-//! of two from `2⁻¹` to `2⁻⁵⁰`, at exponents from `10⁻³` to `f64::MAX` (among them `2ᵏ`, `10·2ᵏ`
-//! and `500·2ᵏ` for `x ≈ 2⁻ᵏ`: lobes near `e⁻¹`, `e⁻¹⁰` and `e⁻⁵⁰⁰`).
+//! The `f64` near-mirror lobes within their documented bound (`NearMirror`'s docs: `P`'s own
+//! bound for `(1 − x)^α` plus the lobe's change `exact·expm1(α·Δx/(1 − x))` where the `f64`
+//! computation moves `x` by `Δx = 4ε·x` from a given `h`, by `2ε·√(2x) + 4ε·x` through the
+//! crate's `reflect` or `halfway`, `ε = 2⁻⁵²`): `BlinnPhong<NearMirror<P>>::lobe` from a given
+//! `h`, `Phong<NearMirror<P>>::lobe` and `Shader<NoDiffuse, BlinnPhong<NearMirror<P>>>::shade`
+//! from `l` and `v`, where that bound is tight: `x = 1 − cos` just above each power of two from
+//! `2⁻¹` to `2⁻⁵⁰`, at exponents from `10⁻³` to `f64::MAX` (among them `2ᵏ`, `10·2ᵏ` and
+//! `500·2ᵏ` for `x ≈ 2⁻ᵏ`: lobes near `e⁻¹`, `e⁻¹⁰` and `e⁻⁵⁰⁰`).
 //!
 //! The reference does not share the crate's roundings: `x` from the given `f64` vectors,
 //! normalised and (for Phong) mirrored in double-double arithmetic, and `(1 − x)^α` in
-//! double-double (`tight_bounds`' `exp`, a series for `ln(1 − x)` at small `x`), to about
+//! double-double (`phong_support::dd`'s `exp`, a series for `ln(1 − x)` at small `x`), to about
 //! `2⁻⁷⁰` relative of `x`, far below the `2⁻⁵²` under test.
 //!
 //! ```sh
