@@ -3,7 +3,8 @@
 //!
 //! ```sh
 //! cargo run --release -p phong-pictures --bin tradeoff                    # the tables
-//! cargo run --release -p phong-pictures --bin tradeoff -- --plot doc/img/tradeoff.png
+//! cargo run --release -p phong-pictures --bin tradeoff -- \
+//!     --instructions doc/img/tradeoff.png --plot doc/img/tradeoff_ns.png    # and the plots
 //! cargo run -p phong-pictures --bin tradeoff -- --quick --plot out.png    # CI: fewer rounds
 //! cargo run -p phong-pictures --bin tradeoff -- --list-tiers              # the registry's tiers
 //! ```
@@ -35,9 +36,12 @@
 //! `--quick` (for CI, which checks the plot's contents, not its figures): 5 timing rounds,
 //! about a sixteenth of the error sweeps' inputs, no whole-buffer tables.
 //!
-//! The plot (`--plot PATH`): the maximum relative error (log scale) against ns per evaluation
-//! (log scale) for every registered tier, one point per tier and float type, and the contenders
-//! as grey crosses; the points are also written as CSV beside it (`PATH` with extension `csv`).
+//! The plots: the maximum relative error (log scale) against ns per evaluation (`--plot PATH`)
+//! or against instructions per evaluation (`--instructions PATH`: this program under callgrind,
+//! once per row with `--workload ROW` and once with `--workload none`, so `valgrind` must be
+//! installed; load-independent), log scale, for every registered tier, one point per tier and
+//! float type, and the contenders as grey crosses; the points are also written as CSV beside
+//! each (`PATH` with extension `csv`).
 
 #[path = "../../../bench/benches/tier_kernels/mod.rs"]
 mod common;
@@ -406,13 +410,14 @@ struct Point {
     label: String,
     kind: Kind,
     ty: Ty,
-    ns: f64,
+    /// ns per evaluation, or instructions per evaluation (`--instructions`).
+    x: f64,
     rel: f64,
 }
 
 /// The plot: max relative error against ns per evaluation, both log scale; registered tiers as
 /// filled circles (`f32`) and triangles (`f64`) named beside them, contenders as grey crosses.
-fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>> {
+fn plot(path: &Path, points: &[Point], x_desc: &str, note: &str) -> Result<(), Box<dyn Error>> {
     phong_pictures::register_font();
     let (w, h) = (1100u32, 720u32);
     let mut rgb = vec![255u8; (w * h * 3) as usize];
@@ -429,8 +434,8 @@ fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>>
             points.iter().map(g).fold(init, f)
         };
         let (x0, x1) = (
-            fold(f64::min, f64::INFINITY, |p| p.ns) / 1.5,
-            fold(f64::max, 0.0, |p| p.ns) * 2.5,
+            fold(f64::min, f64::INFINITY, |p| p.x) / 1.5,
+            fold(f64::max, 0.0, |p| p.x) * 2.5,
         );
         let (y0, y1) = (
             fold(f64::min, f64::INFINITY, |p| p.rel.max(1e-18)) / 10.0,
@@ -447,7 +452,7 @@ fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>>
             .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())?;
         chart
             .configure_mesh()
-            .x_desc("ns per evaluation (α = 100, 4096 cosines, best of the interleaved rounds)")
+            .x_desc(x_desc)
             .y_desc("max relative error (α from 1 to 10⁴, where c^α ≥ 2⁻³²)")
             .label_style((FONT, 14))
             .axis_desc_style((FONT, 15))
@@ -465,14 +470,14 @@ fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>>
         };
         chart
             .draw_series(
-                of(Ty::F32, false).map(|p| Circle::new((p.ns, p.rel), 6, f32_colour.filled())),
+                of(Ty::F32, false).map(|p| Circle::new((p.x, p.rel), 6, f32_colour.filled())),
             )?
             .label("tier, f32")
             .legend(move |(x, y)| Circle::new((x + 10, y), 6, f32_colour.filled()));
         chart
             .draw_series(
                 of(Ty::F64, false)
-                    .map(|p| TriangleMarker::new((p.ns, p.rel), 7, f64_colour.filled())),
+                    .map(|p| TriangleMarker::new((p.x, p.rel), 7, f64_colour.filled())),
             )?
             .label("tier, f64")
             .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 7, f64_colour.filled()));
@@ -480,7 +485,7 @@ fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>>
             .draw_series(
                 of(Ty::F32, true)
                     .chain(of(Ty::F64, true))
-                    .map(|p| Cross::new((p.ns, p.rel), 6, grey.stroke_width(2))),
+                    .map(|p| Cross::new((p.x, p.rel), 6, grey.stroke_width(2))),
             )?
             .label("f32::powf, libm, micromath; f64::powf, libm::pow")
             .legend(move |(x, y)| Cross::new((x + 10, y), 6, grey.stroke_width(2)));
@@ -489,7 +494,7 @@ fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>>
         let font = (FONT, 13).into_font();
         let centres: Vec<(i32, i32)> = points
             .iter()
-            .map(|p| chart.backend_coord(&(p.ns, p.rel)))
+            .map(|p| chart.backend_coord(&(p.x, p.rel)))
             .collect();
         let mut taken: Vec<[i32; 4]> = centres
             .iter()
@@ -536,7 +541,14 @@ fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>>
         root.present()?;
     }
     phong_pictures::write_png(path, w as usize, h as usize, &rgb)?;
-    let mut csv = String::from("kind,name,type,ns_per_eval,max_rel_error\n");
+    let mut csv = format!(
+        "kind,name,type,{},max_rel_error\n",
+        if x_desc.starts_with("ns") {
+            "ns_per_eval"
+        } else {
+            "instructions_per_eval"
+        }
+    );
     for p in points {
         let kind = if p.kind == Kind::Contender {
             "contender"
@@ -547,7 +559,7 @@ fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>>
             "{kind},{},{},{:.4},{:.4e}\n",
             p.label,
             p.ty.name(),
-            p.ns,
+            p.x,
             p.rel
         );
     }
@@ -555,11 +567,41 @@ fn plot(path: &Path, points: &[Point], note: &str) -> Result<(), Box<dyn Error>>
     Ok(())
 }
 
-/// `--plot PATH`, `--quick`, `--list-tiers`.
+/// How many times `--workload` runs its kernel (over the 4096 cosines).
+const WORKLOAD_ROUNDS: usize = 16;
+
+/// Instructions per evaluation of every row, from callgrind: this program under
+/// `valgrind --tool=callgrind` once per row with `--workload <row>` (its kernel
+/// [`WORKLOAD_ROUNDS`] times) and once with `--workload none` (the same inputs, no kernel), the
+/// difference over the evaluations. Load-independent, unlike the timings.
+fn instructions(rows: usize) -> Result<Vec<f64>, Box<dyn Error>> {
+    let exe = std::env::current_exe()?;
+    let run = |w: &str| -> Result<f64, Box<dyn Error>> {
+        let out = std::process::Command::new("valgrind")
+            .args(["--tool=callgrind", "--callgrind-out-file=/dev/null"])
+            .arg(&exe)
+            .args(["--workload", w])
+            .output()?;
+        let err = String::from_utf8_lossy(&out.stderr);
+        let n = err
+            .lines()
+            .find_map(|l| l.split("Collected :").nth(1))
+            .ok_or_else(|| format!("no instruction count from callgrind: {err}"))?;
+        Ok(n.trim().parse::<f64>()?)
+    };
+    let none = run("none")?;
+    (0..rows)
+        .map(|k| Ok((run(&k.to_string())? - none) / (WORKLOAD_ROUNDS * LEN) as f64))
+        .collect()
+}
+
+/// `--plot PATH`, `--quick`, `--list-tiers`, `--instructions`, `--workload ROW`.
 struct Args {
     plot: Option<PathBuf>,
     quick: bool,
     list_tiers: bool,
+    instructions: Option<PathBuf>,
+    workload: Option<String>,
 }
 
 fn args() -> Result<Args, Box<dyn Error>> {
@@ -567,6 +609,8 @@ fn args() -> Result<Args, Box<dyn Error>> {
         plot: None,
         quick: false,
         list_tiers: false,
+        instructions: None,
+        workload: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(s) = it.next() {
@@ -574,6 +618,10 @@ fn args() -> Result<Args, Box<dyn Error>> {
             "--plot" => a.plot = Some(it.next().ok_or("--plot needs a path")?.into()),
             "--quick" => a.quick = true,
             "--list-tiers" => a.list_tiers = true,
+            "--instructions" => {
+                a.instructions = Some(it.next().ok_or("--instructions needs a path")?.into());
+            }
+            "--workload" => a.workload = Some(it.next().ok_or("--workload needs a row")?),
             other => return Err(format!("unknown argument {other}").into()),
         }
     }
@@ -599,12 +647,16 @@ fn main() -> Result<(), Box<dyn Error>> {
         cos64: Rc::new(cos.iter().map(|&c| f64::from(c)).collect()),
         x64: Rc::new(cos.iter().map(|&c| 1.0 - f64::from(c)).collect()),
         cos: Rc::new(cos),
-        bases: Rc::new(if args.quick {
+        bases: Rc::new(if args.workload.is_some() {
+            Vec::new()
+        } else if args.quick {
             bases(4099, 16)
         } else {
             bases(257, 1)
         }),
-        bases64: Rc::new(if args.quick {
+        bases64: Rc::new(if args.workload.is_some() {
+            Vec::new()
+        } else if args.quick {
             bases64(262_147, 1024)
         } else {
             bases64(65_537, 4096)
@@ -659,6 +711,17 @@ fn main() -> Result<(), Box<dyn Error>> {
     let n32 = rows.len();
     rows.append(&mut rows64);
 
+    if let Some(w) = &args.workload {
+        if w != "none" {
+            let k: usize = w.parse()?;
+            let kernel = &mut rows.get_mut(k).ok_or("no such row")?.kernel;
+            for _ in 0..WORKLOAD_ROUNDS {
+                kernel();
+            }
+        }
+        return Ok(());
+    }
+
     // Timings first (interleaved over every row of both types, best of ROUNDS), then the error
     // sweeps.
     let rounds: usize = if args.quick { 5 } else { 400 };
@@ -673,6 +736,11 @@ fn main() -> Result<(), Box<dyn Error>> {
     }
     let load = load();
     let errs: Vec<Errors> = rows.iter().map(|r| (r.errors)()).collect();
+    let instr = if args.instructions.is_some() {
+        Some(instructions(rows.len())?)
+    } else {
+        None
+    };
 
     for (ty, range, first) in [
         (Ty::F32, 0..n32, first_other),
@@ -690,10 +758,15 @@ fn main() -> Result<(), Box<dyn Error>> {
             "(max rel error and ulps where the exact value >= 2^-32; best of {rounds} interleaved rounds; load average {load})"
         );
         println!();
+        let (ih, il) = if instr.is_some() {
+            (" instructions/eval |", "---|")
+        } else {
+            ("", "")
+        };
         println!(
-            "| tier | max abs error | max rel error | {ulps} | ns/eval | vs {libm} | vs {t}::powf |"
+            "| tier | max abs error | max rel error | {ulps} | ns/eval | vs {libm} | vs {t}::powf |{ih}"
         );
-        println!("|---|---|---|---|---|---|---|");
+        println!("|---|---|---|---|---|---|---|{il}");
         for i in range {
             let e = errs[i];
             let ulps = if e.ulps < 1e4 {
@@ -701,8 +774,11 @@ fn main() -> Result<(), Box<dyn Error>> {
             } else {
                 format!("{:.2e}", e.ulps)
             };
+            let ir = instr
+                .as_ref()
+                .map_or(String::new(), |v| format!(" {:.1} |", v[i]));
             println!(
-                "| {} | {:.2e} | {:.2e} | {ulps} | {:.2} | {} | {} |",
+                "| {} | {:.2e} | {:.2e} | {ulps} | {:.2} | {} | {} |{ir}",
                 rows[i].name,
                 e.abs,
                 e.rel,
@@ -714,12 +790,12 @@ fn main() -> Result<(), Box<dyn Error>> {
         println!();
     }
 
-    if let Some(path) = &args.plot {
-        let points: Vec<Point> = rows
-            .iter()
-            .zip(&best)
+    // The plots: time per evaluation (`--plot`), instructions per evaluation (`--instructions`).
+    let points = |x: &dyn Fn(usize) -> f64| -> Vec<Point> {
+        rows.iter()
+            .enumerate()
             .zip(&errs)
-            .filter_map(|((r, &ns), e)| {
+            .filter_map(|((i, r), e)| {
                 let label = match &r.kind {
                     Kind::Tier(l) => l.clone(),
                     Kind::Contender => r.name.replace(" (std)", ""),
@@ -729,21 +805,29 @@ fn main() -> Result<(), Box<dyn Error>> {
                     label,
                     kind: r.kind.clone(),
                     ty: r.ty,
-                    ns,
+                    x: x(i),
                     rel: e.rel,
                 })
             })
-            .collect();
+            .collect()
+    };
+    let arch = std::env::consts::ARCH;
+    let command = "cargo run --release -p phong-pictures --bin tradeoff --";
+    if let Some(path) = &args.plot {
         let note = format!(
-            "{} in one run, best of {rounds} interleaved rounds, load average {load}; `cargo run --release -p phong-pictures --bin tradeoff -- --plot PATH`",
-            std::env::consts::ARCH
+            "{arch}, one run, best of {rounds} interleaved rounds, load average {load}; `{command} --plot PATH`"
         );
-        plot(path, &points, &note)?;
-        println!(
-            "wrote {} and {}",
-            path.display(),
-            path.with_extension("csv").display()
+        let x_desc = "ns per evaluation (α = 100, 4096 cosines, best of the interleaved rounds)";
+        plot(path, &points(&|i| best[i]), x_desc, &note)?;
+        println!("wrote {} and its csv", path.display());
+    }
+    if let (Some(path), Some(v)) = (&args.instructions, &instr) {
+        let note = format!(
+            "{arch}, instructions counted by callgrind (load-independent); `{command} --instructions PATH`"
         );
+        let x_desc = "instructions per evaluation (callgrind; α = 100, 4096 cosines)";
+        plot(path, &points(&|i| v[i]), x_desc, &note)?;
+        println!("wrote {} and its csv", path.display());
     }
     if args.quick {
         return Ok(());
