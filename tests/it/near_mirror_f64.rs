@@ -314,3 +314,26 @@ fn reference_checks() {
     let (a, b) = (ln_one_minus(x), dd::ln(sub((1.0, 0.0), x)));
     assert!(((a.0 - b.0) + (a.1 - b.1)).abs() <= 1e-28, "{a:?} {b:?}");
 }
+
+/// `NearMirror<Faithful>` in `f32` states the faithful tier's own 0.55 ulp (which the
+/// exhaustive sweep and `faithful::pow_one_minus_within_bound_on_a_sample` check), not `libm`'s
+/// `(2 + 1.5·|ln result|)·ε`; in `f64`, where it is `libm`, `Exact`'s.
+#[test]
+fn faithful_near_mirror_states_its_own_f32_bound() {
+    use phong::precision::{Exact, Faithful, NearMirror};
+    for a in [1.0, 100.0, 1e4, 1e6] {
+        assert_eq!(
+            NearMirror::<Faithful>::bound::<f32>(a),
+            Faithful::bound::<f32>(a)
+        );
+        assert_eq!(
+            NearMirror::<Faithful>::bound::<f64>(a),
+            Exact::bound_one_minus::<f64>(a)
+        );
+    }
+    // At a lobe of e⁻⁸⁰ the former bound allowed 122·ε relative (122 to 244 ulps); this one
+    // 0.55·ε, at most 1.1 ulps.
+    let exact = (-80.0f64).exp();
+    let allowed = Faithful::bound_one_minus::<f32>(1e4).allowance(exact);
+    assert!(allowed <= 0.55 * 2.0 * phong_support::ulps::f32_ulp_at(exact));
+}
