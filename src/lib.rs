@@ -43,7 +43,8 @@
 //!   [`IntoVec3`] (glam, nalgebra, mint with their features). Classic gains above 1:
 //!   [`Material::with_gains`]; per-hit colours: [`Material::with_diffuse`].
 //! - **Constant tables**: [`reflectance!`], [`intensity!`], [`exponent!`] check a `static`
-//!   material at compile time ([`constants`]).
+//!   material at compile time, [`directional!`], [`point_light!`] (with [`gl!`]) and
+//!   [`spot!`] a `static` light ([`constants`]).
 //! - **Energy conservation**: [`normalized`] BRDF factors, [`albedo`] quadrature,
 //!   [`phong_to_blinn_phong`].
 //! - **Testing**: [`invariants`] (named physical invariants), [`tolerance`] (the float

@@ -376,13 +376,10 @@ impl Pow for Fast {
     }
 }
 
-/// `γₖ = k·u/(1 − k·u)` for `k = N − 1` (0 for `N ≤ 1`), as a constant expression (float
-/// arithmetic in a `const fn` needs Rust 1.82; the crate's MSRV is 1.81).
-macro_rules! gamma {
-    ($n:expr, $u:expr) => {{
-        let k = $n.saturating_sub(1) as f64;
-        k * $u / (1.0 - k * $u)
-    }};
+/// `γₖ = k·u/(1 − k·u)` for `k = n − 1` (0 for `n ≤ 1`).
+const fn gamma(n: u32, u: f64) -> f64 {
+    let k = n.saturating_sub(1) as f64;
+    k * u / (1.0 - k * u)
 }
 
 /// Small integer exponents by repeated squaring: `c^N`, with `N` fixed by the type (the
@@ -407,17 +404,17 @@ pub struct Integer<const N: u32>;
 impl<const N: u32> Integer<N> {
     /// `(N − 1)·u/(1 − (N − 1)·u)`, `u = 2⁻²⁴`: the relative error bound in `f32` for results
     /// at least `f32::MIN_POSITIVE`.
-    pub const MAX_REL_ERROR_F32: f64 = gamma!(N, 1.0 / 16_777_216.0);
+    pub const MAX_REL_ERROR_F32: f64 = gamma(N, 1.0 / 16_777_216.0);
     /// As [`Integer::MAX_REL_ERROR_F32`] with `u = 2⁻⁵³`, for `f64`.
-    pub const MAX_REL_ERROR_F64: f64 = gamma!(N, 1.0 / 9_007_199_254_740_992.0);
+    pub const MAX_REL_ERROR_F64: f64 = gamma(N, 1.0 / 9_007_199_254_740_992.0);
 
     /// `N·u/(1 − N·u)`, `u = 2⁻²⁴`: the relative error bound of [`Pow::pow_one_minus`] in `f32`
     /// against the exact `(1 − x)^N` for results at least `f32::MIN_POSITIVE` (one rounding more
     /// than [`Integer::MAX_REL_ERROR_F32`]: `(1 − x)` itself is generally not representable, so
     /// even `N = 1` is only correctly rounded).
-    pub const MAX_REL_ERROR_ONE_MINUS_F32: f64 = gamma!(N + 1, 1.0 / 16_777_216.0);
+    pub const MAX_REL_ERROR_ONE_MINUS_F32: f64 = gamma(N + 1, 1.0 / 16_777_216.0);
     /// As [`Integer::MAX_REL_ERROR_ONE_MINUS_F32`] with `u = 2⁻⁵³`, for `f64`.
-    pub const MAX_REL_ERROR_ONE_MINUS_F64: f64 = gamma!(N + 1, 1.0 / 9_007_199_254_740_992.0);
+    pub const MAX_REL_ERROR_ONE_MINUS_F64: f64 = gamma(N + 1, 1.0 / 9_007_199_254_740_992.0);
 
     /// The exponent `N` as a validated [`Exponent`], for the material.
     #[must_use]

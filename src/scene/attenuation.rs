@@ -135,8 +135,23 @@ impl<T: Float> Gl<T> {
     /// The coefficients `(k_c, k_l, k_q)`.
     #[inline]
     #[must_use]
-    pub fn coefficients(&self) -> (T, T, T) {
+    pub const fn coefficients(&self) -> (T, T, T) {
         (self.constant, self.linear, self.quadratic)
+    }
+}
+
+impl<T> Gl<T> {
+    /// For [`gl!`](crate::gl!), which has checked the coefficients at compile time. Not part
+    /// of the API.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    pub const fn __checked_at_compile_time(constant: T, linear: T, quadratic: T) -> Self {
+        Self {
+            constant,
+            linear,
+            quadratic,
+        }
     }
 }
 

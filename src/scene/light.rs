@@ -142,8 +142,19 @@ impl<T: Float> DirectionalLight<T> {
     /// The unit direction `l` from any surface point towards the light.
     #[inline]
     #[must_use]
-    pub fn l(&self) -> Vec3<T> {
+    pub const fn l(&self) -> Vec3<T> {
         self.l
+    }
+}
+
+impl<T> DirectionalLight<T> {
+    /// For [`directional!`](crate::directional!), which has checked and normalised the
+    /// direction at compile time. Not part of the API.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    pub const fn __checked_at_compile_time(light: Light<T>, l: Vec3<T>) -> Self {
+        Self { light, l }
     }
 }
 
@@ -194,6 +205,25 @@ impl<T: Float> PointLight<T> {
     }
 }
 
+impl<T, A> PointLight<T, A> {
+    /// For [`point_light!`](crate::point_light!), which has checked the position at compile
+    /// time. Not part of the API.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    pub const fn __checked_at_compile_time(
+        light: Light<T>,
+        position: Vec3<T>,
+        attenuation: A,
+    ) -> Self {
+        Self {
+            light,
+            position,
+            attenuation,
+        }
+    }
+}
+
 impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// The same light with falloff `attenuation` instead.
     #[inline]
@@ -209,7 +239,7 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// The light's falloff.
     #[inline]
     #[must_use]
-    pub fn attenuation(&self) -> A {
+    pub const fn attenuation(&self) -> A {
         self.attenuation
     }
 
@@ -223,7 +253,7 @@ impl<T: Float, A: Attenuation<T>> PointLight<T, A> {
     /// The light's position.
     #[inline]
     #[must_use]
-    pub fn position(&self) -> Vec3<T> {
+    pub const fn position(&self) -> Vec3<T> {
         self.position
     }
 

@@ -205,6 +205,27 @@ pub struct Spot<T, A = NoFalloff> {
     cos_outer: T,
 }
 
+impl<T, A> Spot<T, A> {
+    /// For [`spot!`](crate::spot!), which has checked the cone and normalised the axis at
+    /// compile time. Not part of the API.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    pub const fn __checked_at_compile_time(
+        point: PointLight<T, A>,
+        axis: Vec3<T>,
+        cos_inner: T,
+        cos_outer: T,
+    ) -> Self {
+        Self {
+            point,
+            axis,
+            cos_inner,
+            cos_outer,
+        }
+    }
+}
+
 impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     /// A spot at `point` shining along `axis` (any finite non-zero vector, normalised with
     /// [`Vec3::try_normalize`]), fully lit within `inner` radians of the axis and dark beyond
@@ -243,7 +264,7 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     /// The unit axis the spot shines along (away from the light).
     #[inline]
     #[must_use]
-    pub fn axis(&self) -> Vec3<T> {
+    pub const fn axis(&self) -> Vec3<T> {
         self.axis
     }
 
