@@ -1,0 +1,14 @@
+//! The sums over lights (`shade_directional`, `shade_point`, `shade_lights`) of ambient +
+//! clamped Lambert + Blinn-Phong at the fast tier.
+#![no_std]
+#![no_main]
+
+use phong::{BlinnPhong, Clamped, Fast};
+use phong_size as _;
+
+#[cortex_m_rt::entry]
+fn main() -> ! {
+    loop {
+        phong_size::run_sums::<Clamped, BlinnPhong<Fast>>();
+    }
+}
