@@ -4,10 +4,14 @@
 // α = 100 (the integer-N tiers ignore α and raise to N).
 // Runs in the browser (bench/index.html, driven by bench/browser.mjs) and under node
 // (bench/node.mjs). Each figure is the best of `rounds` rounds, the candidates interleaved
-// within each round.
+// within each round; each timing covers REPEATS calls, so that chromium's coarsened clock
+// (0.1 ms steps) resolves 0.14 ns per pixel rather than 0.57.
 import { sphereNormals, MATERIAL, LIGHT, TOWARDS_SUN, VIEW } from '../demo/scene.js';
 
 const ALPHA = 100;
+
+/** Calls per timing: the clock's step divided by this many buffers. */
+const REPEATS = 4;
 
 /** The plain-JavaScript loop: Ra·La + Rd·Ld·max(0, n·l) + Rs·Ls·max(0, n·h)^α where n·l > 0. */
 function shadeJs(normals, out, l, h, alpha) {
@@ -49,8 +53,8 @@ export function runBench(phong, { px = 512, rounds = 30 } = {}) {
   for (let r = 0; r < rounds; r++) {
     candidates.forEach((c, k) => {
       const t0 = performance.now();
-      c.run();
-      best[k] = Math.min(best[k], performance.now() - t0);
+      for (let i = 0; i < REPEATS; i++) c.run();
+      best[k] = Math.min(best[k], (performance.now() - t0) / REPEATS);
     });
   }
   // The JS loop computes in f64; its largest difference from the default tier's f32 result.
@@ -69,7 +73,7 @@ export function runBench(phong, { px = 512, rounds = 30 } = {}) {
 /** The result as a markdown table. */
 export function table(result) {
   const lines = [
-    `${result.pixels} sphere normals, one directional light, α = 100, best of ${result.rounds} interleaved rounds`,
+    `${result.pixels} sphere normals, one directional light, α = 100, best of ${result.rounds} interleaved rounds of ${REPEATS} calls`,
     '',
     '| loop | ns/pixel | speed vs plain JS |',
     '|---|---:|---:|',

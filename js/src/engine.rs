@@ -9,8 +9,9 @@
 //! the crate's type parameter. Adding a tier of the crate is one line there.
 //!
 //! A point light's falloff ([`Falloff`]) is chosen at run time too; each light is shaded by the
-//! crate's point-light entry points with its own attenuation type, and the lights' colours are
-//! added in the order they were added, as the crate adds them.
+//! crate's point-light entry points as a [`Gl`] falloff, whose `(1, 0, 0)` and `(0, 0, 1)`
+//! give the bits of no falloff and of `1/d²`, and the lights' colours are added in the order
+//! they were added, as the crate adds them.
 
 use core::fmt;
 use phong::precision::{Exact, Faithful, Fast, Integer, NearMirror, SchlickPow, SphericalGaussian};
@@ -344,12 +345,17 @@ impl PointLight {
     }
 
     /// This light alone over a chunk of surface points: [`Shader::shade_point_slice`] over a
-    /// one-light slice of the crate's `PointLight<f32, A>`, `A` the falloff's type. An
-    /// inverse-square light is shaded as [`Gl`]`(0, 0, 1)`, whose factor `1/(0 + d·(0 + 1·d))`
-    /// is `1/(d·d)` with the same roundings (each added 0 and each product by 1 is exact for
-    /// a distance `d ≥ 0`, and NaN stays NaN), so the bits are [`InverseSquare`]'s with one
-    /// falloff type less in the module; the tests compare it with the crate's
-    /// `PointLight<f32, InverseSquare>`.
+    /// one-light slice of the crate's `PointLight<f32, Gl<f32>>`, for every falloff: one
+    /// falloff type, so one copy of the point-light loop per (model, tier) pair in the module.
+    /// An inverse-square light is shaded as [`Gl`]`(0, 0, 1)`, whose factor
+    /// `1/(0 + d·(0 + 1·d))` is `1/(d·d)` with the same roundings (each added 0 and each
+    /// product by 1 is exact for a distance `d ≥ 0`, and NaN stays NaN), so the bits are
+    /// [`InverseSquare`]'s; a light without falloff as `Gl(1, 0, 0)`, whose factor is exactly
+    /// 1 at every finite or infinite `d` (and 0 at a NaN `d`, which only a non-finite point
+    /// gives, where `l` is zero and every direct term 0 either way), so the bits are
+    /// [`phong::NoFalloff`]'s, at the price of the distance and one division per pixel. The
+    /// tests compare both with the crate's `PointLight<f32, InverseSquare>` and
+    /// `PointLight<f32>`.
     fn shade_slice<S: Specular>(
         &self,
         m: &Material<f32, S::Params<f32>>,
@@ -358,20 +364,13 @@ impl PointLight {
         normals: &[Vec3<f32>],
         out: &mut [Rgb<f32>],
     ) {
-        type M<S> = Shader<Clamped, S>;
-        match self.falloff {
-            Falloff::None => {
-                M::<S>::shade_point_slice(m, &[self.point], v, positions, normals, out);
-            }
-            Falloff::InverseSquare | Falloff::Gl(_) => {
-                let g = match self.falloff {
-                    Falloff::Gl(g) => g,
-                    _ => Gl::new(0.0, 0.0, 1.0).unwrap_or_default(),
-                };
-                let l = [self.point.with_attenuation(g)];
-                M::<S>::shade_point_slice(m, &l, v, positions, normals, out);
-            }
-        }
+        let g = match self.falloff {
+            Falloff::Gl(g) => g,
+            Falloff::InverseSquare => Gl::new(0.0, 0.0, 1.0).unwrap_or_default(),
+            Falloff::None => Gl::default(),
+        };
+        let l = [self.point.with_attenuation(g)];
+        Shader::<Clamped, S>::shade_point_slice(m, &l, v, positions, normals, out);
     }
 }
 
@@ -982,7 +981,10 @@ mod tests {
                     })
                     .collect();
                 let (v, n) = (rng.unit_vector::<f32>(), rng.unit_vector::<f32>());
-                let p = rng.unit_vector::<f32>() * rng.uniform::<f32>(0.0, 0.5);
+                let mut p = rng.unit_vector::<f32>() * rng.uniform::<f32>(0.0, 0.5);
+                if rng.below(10) == 0 {
+                    p = lights[0].point.position(); // no direction towards that light
+                }
                 let set = Lights {
                     directional: vec![],
                     point: lights.clone(),
