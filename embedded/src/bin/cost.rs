@@ -406,6 +406,20 @@ fn main() -> ! {
         fast,
     });
 
+    // The crate's one square root (libm's `sqrtf`: its generic integer routine on this target,
+    // not VSQRT.F32), which every normalisation calls, over the same cosines.
+    let sqrt = |c: f32, _| Float::sqrt(c);
+    let n = per_evaluation(time_pow(&sqrt, c, alpha, ROUNDS), base);
+    let (lo, hi) = spread(&sqrt, c, alpha, base_one);
+    hprintln!(
+        "\nsquare root (`Float::sqrt`, libm's `sqrtf`): {:.1} instructions per call (min {:.0}, \
+         max {:.0}), {:.2} × `Fast`'s `c^α`",
+        n,
+        lo,
+        hi,
+        n / fast
+    );
+
     let materials = inputs.alpha.map(|a| {
         Material::new([0.1; 3], [0.6, 0.2, 0.2], [0.3; 3], a.get()).expect("valid material")
     });
