@@ -100,6 +100,7 @@ impl<T: Float> Default for Gl<T> {
 
 impl<T: Float> Gl<T> {
     /// Checks and builds the falloff `1/(k_c + k_l·d + k_q·d²)`. `−0` is stored as `+0`.
+    /// For a `static` or `const`, checked at compile time: [`gl!`](crate::gl!).
     ///
     /// # Errors
     /// [`Error::InvalidAttenuation`] naming the first coefficient that is negative, infinite

@@ -128,6 +128,8 @@ impl<T: Float> DirectionalLight<T> {
     /// A directional light shining from `towards_light` (any finite non-zero vector; it is
     /// normalised with [`Vec3::try_normalize`]).
     ///
+    /// For a `static` or `const`, checked at compile time: [`directional!`](crate::directional!).
+    ///
     /// # Errors
     /// [`Error::ZeroVector`] or [`Error::NonFiniteVector`] for a direction that has none, with
     /// the field `"direction towards the directional light"` and the vector.
@@ -184,6 +186,7 @@ pub struct PointLight<T, A = NoFalloff> {
 
 impl<T: Float> PointLight<T> {
     /// A point light at `position` (finite), with no falloff; see [`PointLight::with_attenuation`].
+    /// For a `static` or `const`, checked at compile time: [`point_light!`](crate::point_light!).
     ///
     /// # Errors
     /// [`Error::NonFiniteVector`] for a position with an infinite or NaN component, with the

@@ -236,6 +236,8 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     /// `f32` one, `0x40490fdb`, lies `8.7·10⁻⁸` above π, the `f64` one `1.2·10⁻¹⁶` below it),
     /// so the `f32` value of π widened to `f64` is an angle above `f64`'s π and is rejected.
     ///
+    /// For a `static` or `const`, checked at compile time: [`spot!`](crate::spot!).
+    ///
     /// # Errors
     /// [`Error::ZeroVector`] / [`Error::NonFiniteVector`] for the axis; [`Error::InvalidCone`]
     /// for angles outside `0 ≤ inner ≤ outer ≤ π` or NaN.
