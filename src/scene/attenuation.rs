@@ -100,6 +100,7 @@ impl<T: Float> Default for Gl<T> {
 
 impl<T: Float> Gl<T> {
     /// Checks and builds the falloff `1/(k_c + k_l·d + k_q·d²)`. `−0` is stored as `+0`.
+    /// For a `static` or `const`, checked at compile time: [`gl!`](crate::gl!).
     ///
     /// # Errors
     /// [`Error::InvalidAttenuation`] naming the first coefficient that is negative, infinite
@@ -135,8 +136,23 @@ impl<T: Float> Gl<T> {
     /// The coefficients `(k_c, k_l, k_q)`.
     #[inline]
     #[must_use]
-    pub fn coefficients(&self) -> (T, T, T) {
+    pub const fn coefficients(&self) -> (T, T, T) {
         (self.constant, self.linear, self.quadratic)
+    }
+}
+
+impl<T> Gl<T> {
+    /// For [`gl!`](crate::gl!), which has checked the coefficients at compile time. Not part
+    /// of the API.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    pub const fn __checked_at_compile_time(constant: T, linear: T, quadratic: T) -> Self {
+        Self {
+            constant,
+            linear,
+            quadratic,
+        }
     }
 }
 

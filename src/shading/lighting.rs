@@ -205,6 +205,27 @@ pub struct Spot<T, A = NoFalloff> {
     cos_outer: T,
 }
 
+impl<T, A> Spot<T, A> {
+    /// For [`spot!`](crate::spot!), which has checked the cone and normalised the axis at
+    /// compile time. Not part of the API.
+    #[doc(hidden)]
+    #[inline]
+    #[must_use]
+    pub const fn __checked_at_compile_time(
+        point: PointLight<T, A>,
+        axis: Vec3<T>,
+        cos_inner: T,
+        cos_outer: T,
+    ) -> Self {
+        Self {
+            point,
+            axis,
+            cos_inner,
+            cos_outer,
+        }
+    }
+}
+
 impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     /// A spot at `point` shining along `axis` (any finite non-zero vector, normalised with
     /// [`Vec3::try_normalize`]), fully lit within `inner` radians of the axis and dark beyond
@@ -214,6 +235,8 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     /// for both types: each type's `PI` is accepted as `outer`. The two values differ (the
     /// `f32` one, `0x40490fdb`, lies `8.7·10⁻⁸` above π, the `f64` one `1.2·10⁻¹⁶` below it),
     /// so the `f32` value of π widened to `f64` is an angle above `f64`'s π and is rejected.
+    ///
+    /// For a `static` or `const`, checked at compile time: [`spot!`](crate::spot!).
     ///
     /// # Errors
     /// [`Error::ZeroVector`] / [`Error::NonFiniteVector`] for the axis; [`Error::InvalidCone`]
@@ -243,7 +266,7 @@ impl<T: Float, A: Attenuation<T>> Spot<T, A> {
     /// The unit axis the spot shines along (away from the light).
     #[inline]
     #[must_use]
-    pub fn axis(&self) -> Vec3<T> {
+    pub const fn axis(&self) -> Vec3<T> {
         self.axis
     }
 
