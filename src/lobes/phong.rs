@@ -79,6 +79,7 @@ impl<P: Pow> Phong<P> {
 impl<P: Pow> Specular for Phong<P> {
     const PRESENT: bool = true;
     const FAST_GEOMETRY: bool = P::FAST_GEOMETRY;
+    const ZERO_AT_ZERO_COSINE: bool = P::ZERO_AT_ZERO && !P::NEAR_MIRROR;
     /// The exponent `α`.
     type Params<T: Float> = Exponent<T>;
     type Geometry = WithoutHalfway;

@@ -231,6 +231,15 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// root and divisions where the squared length is ordinary, see
     /// [`PointLight::l_at`](crate::PointLight::l_at)).
     const FAST_GEOMETRY: bool = false;
+    /// Whether [`Specular::lobe_at`] is `+0` (bits 0) wherever [`Specular::lobe_cosine`] is
+    /// `+0` (the cosine clamped from `v·r ≤ 0` or `n·h ≤ 0`, or NaN), for every parameter: the
+    /// per-hit sums ([`Shader::shade_lights`](crate::Shader::shade_lights)) then leave the
+    /// power out there, with the same bits. For [`Phong`](crate::Phong) and
+    /// [`BlinnPhong`](crate::BlinnPhong) the tier's
+    /// [`Pow::ZERO_AT_ZERO`](crate::precision::Pow::ZERO_AT_ZERO), except at the near-mirror
+    /// tiers (whose lobe is not raised from that cosine); `false` by default.
+    #[doc(hidden)]
+    const ZERO_AT_ZERO_COSINE: bool = false;
     /// The lobe's parameters, validated when built: [`Exponent`] for [`Phong`](crate::Phong),
     /// [`BlinnPhong`](crate::BlinnPhong) and [`NoSpecular`] (which does not read it, so a
     /// material made for a lobe shades matte unchanged).
@@ -342,10 +351,12 @@ mod tests {
     /// and tier, `f32` and `f64`: on the edge configurations and every pairing of the edge
     /// vectors (zero, subnormal, huge, infinite and NaN components) as `l`, `v` and `n`, at the
     /// edge exponents. The batch kernels rely on it: they compute the cosine once per pixel.
+    /// And where a lobe states [`Specular::ZERO_AT_ZERO_COSINE`], `lobe_at` is `+0` wherever
+    /// its cosine is `+0` (the per-hit sums leave the power out there).
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn lobe_at_cosine_is_lobe_at() {
-        struct Check<T>(core::marker::PhantomData<T>, usize);
+        struct Check<T>(core::marker::PhantomData<T>, usize, usize);
         impl<T: Float> SpecularVisitor for Check<T> {
             fn visit<S: Specular>(&mut self) {
                 let configs = edge::configs::<T>().map(|c| (c.l, c.v, c.n));
@@ -368,15 +379,26 @@ mod tests {
                             "{} at l = {l:?}, v = {v:?}, n = {n:?}, α = {a:?}",
                             core::any::type_name::<S>()
                         );
+                        if S::ZERO_AT_ZERO_COSINE && c.to_bits_u64() == 0 {
+                            assert_eq!(
+                                at.to_bits_u64(),
+                                0,
+                                "{} is not +0 at a zero cosine: l = {l:?}, v = {v:?}, n = {n:?}, α = {a:?}",
+                                core::any::type_name::<S>()
+                            );
+                            self.2 += 1;
+                        }
                         self.1 += 1;
                     }
                 }
             }
         }
-        let mut c32 = Check::<f32>(core::marker::PhantomData, 0);
+        let mut c32 = Check::<f32>(core::marker::PhantomData, 0, 0);
         for_each_specular(&mut c32);
-        let mut c64 = Check::<f64>(core::marker::PhantomData, 0);
+        let mut c64 = Check::<f64>(core::marker::PhantomData, 0, 0);
         for_each_specular(&mut c64);
         assert!(c32.1 > 100_000 && c64.1 == c32.1, "{} {}", c32.1, c64.1);
+        // The zero-cosine check met many cases (a light behind the viewer's mirror side).
+        assert!(c32.2 > 1000 && c64.2 > 1000, "{} {}", c32.2, c64.2);
     }
 }

@@ -96,6 +96,7 @@ impl Faithful {
 }
 
 impl Pow for Faithful {
+    const ZERO_AT_ZERO: bool = true;
     const NAME: &'static str = if Faithful::F32_ARITHMETIC {
         "faithful (double-f32 log/exp, one rounding)"
     } else {

@@ -75,6 +75,15 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// and [`PointLight::incident_at`](crate::PointLight::incident_at), and their bounds).
     const FAST_GEOMETRY: bool = false;
 
+    /// Whether [`Pow::pow`] of a cosine of `+0` is `+0`, bit for bit, for every exponent
+    /// (`α = 0` included), in `f32` and `f64`: then the per-hit sums
+    /// ([`Shader::shade_lights`](crate::Shader::shade_lights)) skip the power where the lobe's
+    /// clamped cosine is 0 (`v·r ≤ 0` or `n·h ≤ 0`), which gives the bits the power would. Each
+    /// of the crate's tiers returns exactly `+0` there (checked against the tier's own
+    /// `pow(+0, α)` at every edge exponent by the tiers' test); `false` by default, so a tier
+    /// that does not state it is always evaluated.
+    const ZERO_AT_ZERO: bool = false;
+
     /// What the tier guarantees (bound, flush rule, monotonicity, limits): the one place the
     /// docs, the tests, the fuzz targets and the harnesses read it from.
     const FACTS: Facts;
@@ -195,6 +204,7 @@ pub struct Exact;
 
 impl Pow for Exact {
     const NAME: &'static str = "exact (libm pow)";
+    const ZERO_AT_ZERO: bool = true;
     const FACTS: Facts = Facts {
         // 1 ulp of the result is at most 2⁻²³ (2⁻⁵²) of it; below the smallest normal, one
         // subnormal step.
@@ -337,6 +347,7 @@ impl Fast {
 
 impl Pow for Fast {
     const NAME: &'static str = "fast (exp2/log2 polynomial)";
+    const ZERO_AT_ZERO: bool = true;
     const FAST_GEOMETRY: bool = true;
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(Fast::MAX_REL_ERROR_F32, Fast::FLUSH_BELOW_F32),
@@ -428,6 +439,7 @@ impl<const N: u32> Integer<N> {
 
 impl<const N: u32> Pow for Integer<N> {
     const NAME: &'static str = "integer (repeated squaring)";
+    const ZERO_AT_ZERO: bool = true;
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(Self::MAX_REL_ERROR_F32, MIN_POSITIVE_F32),
         bound_f64: Bound::new(Self::MAX_REL_ERROR_F64, f64::MIN_POSITIVE),
@@ -540,6 +552,7 @@ impl SphericalGaussian {
 
 impl Pow for SphericalGaussian {
     const NAME: &'static str = "spherical Gaussian exp(-a(1-c))";
+    const ZERO_AT_ZERO: bool = true;
     const FACTS: Facts = Facts {
         // The largest of `max_abs_error` (at α = 1); `bound` gives the one at each α.
         bound_f32: Bound::new(0.0, 0.367_879_441_171_442_33 + Self::EVAL_ABS_ERROR),
@@ -604,6 +617,7 @@ impl SchlickPow {
 
 impl Pow for SchlickPow {
     const NAME: &'static str = "Schlick c/(a(1-c)+c)";
+    const ZERO_AT_ZERO: bool = true;
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(0.0, Self::MAX_ABS_ERROR),
         bound_f64: Bound::new(0.0, Self::MAX_ABS_ERROR),
@@ -750,6 +764,8 @@ impl<P: Pow> NearMirror<P> {
 impl<P: Pow> Pow for NearMirror<P> {
     const NAME: &'static str = "near-mirror";
     const NEAR_MIRROR: bool = true;
+    /// `P`'s: [`Pow::pow`] is `P`'s own (the lobes raise [`Pow::pow_one_minus`] instead).
+    const ZERO_AT_ZERO: bool = P::ZERO_AT_ZERO;
     /// `P`'s facts, with the bound of what this form evaluates: `P`'s
     /// [`Pow::pow_one_minus`] bound (which also holds for [`Pow::pow`], `P`'s own).
     const FACTS: Facts = Facts {
@@ -840,6 +856,32 @@ mod tests {
     )]
     fn zero_cut_is_below_every_nonzero_result() {
         for_each_tier(&mut CutHolds);
+    }
+
+    /// `Pow::ZERO_AT_ZERO` is what the tier computes: a tier that states it gives `+0` (bits
+    /// 0) for a cosine of `+0` at every edge exponent, `f32` and `f64`; and every tier of the
+    /// registry states it (the per-hit sums skip the power at a zero cosine for each).
+    #[test]
+    fn zero_at_zero_is_the_tiers_own_value() {
+        struct Check(usize);
+        impl TierVisitor for Check {
+            fn visit<P: Pow>(&mut self) {
+                fn each<P: Pow, T: Float>() {
+                    for a in crate::edge::exponents::<T>() {
+                        let alpha = Exponent::saturating(a);
+                        let r = P::pow(T::ZERO, alpha);
+                        assert_eq!(r.to_bits_u64(), 0, "{} at α = {a:?}: {r:?}", P::NAME);
+                    }
+                }
+                assert!(P::ZERO_AT_ZERO, "{} does not state ZERO_AT_ZERO", P::NAME);
+                each::<P, f32>();
+                each::<P, f64>();
+                self.0 += 1;
+            }
+        }
+        let mut c = Check(0);
+        for_each_tier(&mut c);
+        assert!(c.0 >= 7, "{}", c.0);
     }
 
     /// The tiers the batch kernels skip dark chunks for have a cut at the usual exponents, and
