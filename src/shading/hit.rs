@@ -211,6 +211,14 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// (no halfway vector, no power), the same bits: a weight that is not positive (an ambient
     /// light, outside a spot's cone) or, for the diffuse terms that are `+0` facing away
     /// ([`Diffuse::ZERO_FACING_AWAY`]), `n·l ≤ 0` (see [`Shader::shade_lights_visible`]).
+    /// Likewise, the same bits: a lit light's power is left out where the lobe's cosine is
+    /// `+0` (`v·r ≤ 0`, `n·h ≤ 0`) at the tiers whose `c^α` is `+0` there
+    /// ([`Pow::ZERO_AT_ZERO`](crate::precision::Pow::ZERO_AT_ZERO), every tier of the crate but
+    /// the near-mirror forms, whose lobe is not raised from that cosine), and with a material
+    /// whose `Ra` is 0 every `Ia` is left out, so a light that is not lit costs no arithmetic. These skips give the bits of
+    /// the full shading wherever `Rs·Ls` and `Rd·Ld` are finite, as for reflectances in
+    /// `[0, 1]`; with gains whose products overflow, a skipped term gives what it would
+    /// without the overflow where shading it would saturate to `T::MAX` (`∞·0`).
     ///
     /// Preconditions and degenerate input: those of [`Hit`] and [`Shader::shade`].
     #[inline(always)]
@@ -249,20 +257,63 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         hit: &Hit<T>,
         mut visible: impl FnMut(Vec3<T>, T) -> bool,
     ) -> Rgb<T> {
+        // `Ia = Ra·La` is `+0` for every light where `Ra` is (`La` finite): then it is left
+        // out (the same bits: `+0 + x = x` for the non-negative `x` of the direct part, and
+        // `acc + 0 = acc`). Tested once per call; a test per light of its `La` costs more
+        // than the product it would save.
+        let no_ambient = is_black(m.ambient.rgb());
         let mut acc = Rgb::BLACK;
         for light in lights {
             let incident = light.incident(hit.point);
             let facing = !D::ZERO_FACING_AWAY || hit.normal.dot(incident.l) > T::ZERO;
             let part =
                 if incident.weight > T::ZERO && facing && visible(incident.l, incident.distance) {
-                    Self::shade_incident(m, &incident, hit)
+                    Self::lit_part(m, &incident, hit, no_ambient)
+                } else if no_ambient {
+                    continue;
                 } else {
-                    saturate(m.ambient.rgb() * incident.light.ambient.rgb())
+                    m.ambient.rgb() * incident.light.ambient.rgb()
                 };
+            // One saturation per light: a part that overflowed (`∞`, or NaN from `∞·0` with
+            // gains) saturates here as it would have on its own, to `T::MAX`.
             acc = saturate(acc + part);
         }
         acc
     }
+
+    /// A lit light's part at `hit`, unsaturated: [`Shader::shade_incident`]'s sum before its
+    /// saturation, bit for bit, with `Ia` left out where `no_ambient` (it is `+0` there), and
+    /// the power left out where the lobe's cosine is `+0` at a tier whose `c^α` is `+0` there
+    /// ([`Specular::ZERO_AT_ZERO_COSINE`]; `Rs·Ls·(+0)·w = +0` for finite `Rs·Ls`).
+    #[inline(always)]
+    fn lit_part<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        incident: &Incident<T>,
+        hit: &Hit<T>,
+        no_ambient: bool,
+    ) -> Rgb<T> {
+        let inc = Self::prepare(incident.l, hit.view);
+        let cos = Self::cosines(&inc, hit.normal);
+        let w = incident.weight;
+        let w = if w <= T::MAX { w } else { T::MAX }; // positive: the caller checked
+        let id = D::diffuse(m.diffuse, incident.light.diffuse, cos.n_dot_l) * w;
+        let ia_id = if no_ambient {
+            id
+        } else {
+            m.ambient.rgb() * incident.light.ambient.rgb() + id
+        };
+        if S::PRESENT && (!S::ZERO_AT_ZERO_COSINE || cos.lobe > T::ZERO) {
+            ia_id + Self::specular_part(m, &incident.light, &inc, hit.normal, cos) * w
+        } else {
+            ia_id
+        }
+    }
+}
+
+/// Whether every channel of `c` is `+0` (bits 0).
+#[inline(always)]
+fn is_black<T: Float>(c: Rgb<T>) -> bool {
+    (c.r.to_bits_u64() | c.g.to_bits_u64() | c.b.to_bits_u64()) == 0
 }
 
 #[cfg(test)]
@@ -400,8 +451,9 @@ mod tests {
     /// The one call agrees bit for bit, light by light and summed in the same order, with the
     /// per-kind calls (`shade_directional`, `shade_point` at every tier without fast geometry,
     /// the documented `incident_at` + `shade_scaled` composition at the others, and spots as
-    /// `shade_scaled` by `factor_at`), for every composition of the registry; and the form
-    /// with a shadow test that always says visible gives the same bits.
+    /// `shade_scaled` by `factor_at`), for every composition of the registry, with and
+    /// without an ambient reflectance (the sum leaves out a zero `Ia`, and a zero-cosine
+    /// power); and the form with a shadow test that always says visible gives the same bits.
     #[test]
     #[cfg_attr(
         miri,
@@ -412,10 +464,15 @@ mod tests {
         impl CompositionVisitor for Check {
             fn visit<D: Diffuse, S: Specular>(&mut self) {
                 let lights = scene();
-                let m = Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 60.0)
+                // With an ambient reflectance and without one (the sum leaves `Ia` out).
+                let m0 = Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 60.0)
                     .unwrap()
                     .for_lobe::<S>();
-                for hit in hits() {
+                let m1 = Material {
+                    ambient: crate::Reflectance::ZERO,
+                    ..m0
+                };
+                for (m, hit) in hits().flat_map(|h| [(m0, h), (m1, h)]) {
                     let mut want = Rgb::BLACK;
                     for light in &lights {
                         want = saturate(want + per_kind::<D, S>(&m, light, &hit));
@@ -439,7 +496,7 @@ mod tests {
         }
         let mut c = Check(0);
         for_each_composition(&mut c);
-        assert_eq!(c.0, 64 * crate::registry::composition_count());
+        assert_eq!(c.0, 2 * 64 * crate::registry::composition_count());
     }
 
     /// The shadow test gets exactly the `l` and `d` of the light's [`Incident`] (at every tier,
