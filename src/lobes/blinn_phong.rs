@@ -73,7 +73,6 @@ impl<P: Pow> BlinnPhong<P> {
 impl<P: Pow> Specular for BlinnPhong<P> {
     const PRESENT: bool = true;
     const FAST_GEOMETRY: bool = P::FAST_GEOMETRY;
-    const ZERO_AT_ZERO_COSINE: bool = P::ZERO_AT_ZERO && !P::NEAR_MIRROR;
     /// The exponent `α`.
     type Params<T: Float> = Exponent<T>;
     type Geometry = WithHalfway;
@@ -108,6 +107,10 @@ impl<P: Pow> Specular for BlinnPhong<P> {
     #[inline]
     fn zero_cut<T: Float>(alpha: Exponent<T>) -> T {
         crate::precision::zero_cut::<P, T>(alpha)
+    }
+    #[inline(always)]
+    fn lobe_is_zero<T: Float>(c: T, alpha: Exponent<T>) -> bool {
+        !P::NEAR_MIRROR && crate::precision::pow_is_zero::<P, T>(c, alpha)
     }
     #[inline(always)]
     fn lobe_cosine<T: Float>(inc: &Incidence<T, WithHalfway>, n: Vec3<T>) -> T {

@@ -231,15 +231,6 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// root and divisions where the squared length is ordinary, see
     /// [`PointLight::l_at`](crate::PointLight::l_at)).
     const FAST_GEOMETRY: bool = false;
-    /// Whether [`Specular::lobe_at`] is `+0` (bits 0) wherever [`Specular::lobe_cosine`] is
-    /// `+0` (the cosine clamped from `v·r ≤ 0` or `n·h ≤ 0`, or NaN), for every parameter: the
-    /// per-hit sums ([`Shader::shade_lights`](crate::Shader::shade_lights)) then leave the
-    /// power out there, with the same bits. For [`Phong`](crate::Phong) and
-    /// [`BlinnPhong`](crate::BlinnPhong) the tier's
-    /// [`Pow::ZERO_AT_ZERO`](crate::precision::Pow::ZERO_AT_ZERO), except at the near-mirror
-    /// tiers (whose lobe is not raised from that cosine); `false` by default.
-    #[doc(hidden)]
-    const ZERO_AT_ZERO_COSINE: bool = false;
     /// The lobe's parameters, validated when built: [`Exponent`] for [`Phong`](crate::Phong),
     /// [`BlinnPhong`](crate::BlinnPhong) and [`NoSpecular`] (which does not read it, so a
     /// material made for a lobe shades matte unchanged).
@@ -305,6 +296,22 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
         T::ONE
     }
 
+    /// Whether [`Specular::lobe_at`] is known to be `+0` (bits 0) from `c`, its
+    /// [`Specular::lobe_cosine`], without evaluating it: for [`Phong`](crate::Phong) and
+    /// [`BlinnPhong`](crate::BlinnPhong) the tier's
+    /// [`pow_is_zero`](crate::precision::Pow::ZERO_AT_ZERO) (a zero cosine, or
+    /// `α'·(1 − c)` beyond [`Pow::ZERO_BEYOND_F32`](crate::precision::Pow::ZERO_BEYOND_F32)),
+    /// except at the near-mirror tiers (whose lobe is not raised from that cosine); `false` by
+    /// default. The per-hit sums ([`Shader::shade_lights`](crate::Shader::shade_lights)) then
+    /// leave the power out, with the same bits.
+    #[doc(hidden)]
+    #[inline(always)]
+    #[must_use]
+    fn lobe_is_zero<T: Float>(c: T, params: Self::Params<T>) -> bool {
+        let _ = (c, params);
+        false
+    }
+
     /// [`Specular::lobe_at`] given `c`, the [`Specular::lobe_cosine`] of the same `inc` and
     /// `n`, bit for bit: a lobe that raises that cosine raises `c` (so a caller that has it
     /// does not compute it twice), any other computes `lobe_at`, as by default.
@@ -351,8 +358,8 @@ mod tests {
     /// and tier, `f32` and `f64`: on the edge configurations and every pairing of the edge
     /// vectors (zero, subnormal, huge, infinite and NaN components) as `l`, `v` and `n`, at the
     /// edge exponents. The batch kernels rely on it: they compute the cosine once per pixel.
-    /// And where a lobe states [`Specular::ZERO_AT_ZERO_COSINE`], `lobe_at` is `+0` wherever
-    /// its cosine is `+0` (the per-hit sums leave the power out there).
+    /// And `lobe_at` is `+0` wherever [`Specular::lobe_is_zero`] says so (the per-hit sums
+    /// leave the power out there).
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn lobe_at_cosine_is_lobe_at() {
@@ -379,11 +386,11 @@ mod tests {
                             "{} at l = {l:?}, v = {v:?}, n = {n:?}, α = {a:?}",
                             core::any::type_name::<S>()
                         );
-                        if S::ZERO_AT_ZERO_COSINE && c.to_bits_u64() == 0 {
+                        if S::lobe_is_zero(c, p) {
                             assert_eq!(
                                 at.to_bits_u64(),
                                 0,
-                                "{} is not +0 at a zero cosine: l = {l:?}, v = {v:?}, n = {n:?}, α = {a:?}",
+                                "{} is not +0 where lobe_is_zero: l = {l:?}, v = {v:?}, n = {n:?}, α = {a:?}",
                                 core::any::type_name::<S>()
                             );
                             self.2 += 1;

@@ -97,6 +97,9 @@ impl Faithful {
 
 impl Pow for Faithful {
     const ZERO_AT_ZERO: bool = true;
+    /// As [`Exact`]'s: no flush, results below `2⁻¹⁵⁰` round to `+0` (`f64`: `libm`).
+    const ZERO_BEYOND_F32: f64 = Exact::ZERO_BEYOND_F32;
+    const ZERO_BEYOND_F64: f64 = Exact::ZERO_BEYOND_F64;
     const NAME: &'static str = if Faithful::F32_ARITHMETIC {
         "faithful (double-f32 log/exp, one rounding)"
     } else {

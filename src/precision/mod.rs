@@ -84,6 +84,21 @@ pub trait Pow: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
     /// that does not state it is always evaluated.
     const ZERO_AT_ZERO: bool = false;
 
+    /// `z` such that [`Pow::pow`]`(c, α)` in `f32` is `+0` (bits 0) wherever
+    /// `α'·(1 − c) ≥ z` (`α'` the [effective exponent](Pow::effective_exponent), the product
+    /// computed in `f32`), `∞` where the tier states none (the default). Then the per-hit sums
+    /// ([`Shader::shade_lights`](crate::Shader::shade_lights)) leave the power out there, with
+    /// the same bits. Derivation for the tiers whose result is within a relative bound of
+    /// `c^α'`: `ln c ≤ c − 1`, so `c^α' ≤ e^(−α'(1 − c))`, which at `α'(1 − c) ≥ (k + 2)·ln 2`
+    /// is at most `2^−(k+2)`, two binades below `2^−k`, under which every result of the tier
+    /// is `+0` (its flush threshold, or half the smallest subnormal); `z` is that rounded up
+    /// (the rounding of `1 − c` and of the product is far inside the margin). Checked by the
+    /// tiers' test on cosines at and beyond `z` at exponents up to `10⁶`, and against
+    /// `(k + 2)·ln 2`.
+    const ZERO_BEYOND_F32: f64 = f64::INFINITY;
+    /// [`Pow::ZERO_BEYOND_F32`] for `f64`.
+    const ZERO_BEYOND_F64: f64 = f64::INFINITY;
+
     /// What the tier guarantees (bound, flush rule, monotonicity, limits): the one place the
     /// docs, the tests, the fuzz targets and the harnesses read it from.
     const FACTS: Facts;
@@ -191,6 +206,26 @@ pub(crate) fn zero_cut<P: Pow, T: Float>(alpha: Exponent<T>) -> T {
     }
 }
 
+/// Whether [`Pow::pow`]`(c, alpha)` is known to be `+0` for the clamped cosine `c` without
+/// evaluating it: `c = +0` at a tier with [`Pow::ZERO_AT_ZERO`], or `α'·(1 − c)` at least the
+/// tier's [`Pow::ZERO_BEYOND_F32`] / [`Pow::ZERO_BEYOND_F64`]. A few instructions against the
+/// power's dozens; the per-hit sums leave the power out where it is `true`.
+#[inline(always)]
+#[must_use]
+pub(crate) fn pow_is_zero<P: Pow, T: Float>(c: T, alpha: Exponent<T>) -> bool {
+    let z = if T::BITS == 32 {
+        P::ZERO_BEYOND_F32
+    } else {
+        P::ZERO_BEYOND_F64
+    };
+    let a = if P::FACTS.uses_exponent {
+        alpha.get()
+    } else {
+        T::from_f64(P::effective_exponent(0.0))
+    };
+    (P::ZERO_AT_ZERO && c <= T::ZERO) || (z < f64::INFINITY && (T::ONE - c) * a >= T::from_f64(z))
+}
+
 /// The exact tier: `libm`'s `pow`, within 1 ulp of the correctly rounded `c^α` (measured in the
 /// crate's reference tests against an `f64` evaluation for `f32`).
 ///
@@ -205,6 +240,9 @@ pub struct Exact;
 impl Pow for Exact {
     const NAME: &'static str = "exact (libm pow)";
     const ZERO_AT_ZERO: bool = true;
+    /// `2^−152` (`f32`) and `2^−1077` (`f64`): below the smallest subnormal's half.
+    const ZERO_BEYOND_F32: f64 = 106.0;
+    const ZERO_BEYOND_F64: f64 = 747.0;
     const FACTS: Facts = Facts {
         // 1 ulp of the result is at most 2⁻²³ (2⁻⁵²) of it; below the smallest normal, one
         // subnormal step.
@@ -348,6 +386,9 @@ impl Fast {
 impl Pow for Fast {
     const NAME: &'static str = "fast (exp2/log2 polynomial)";
     const ZERO_AT_ZERO: bool = true;
+    /// Two binades below the flush thresholds `2⁻³²` and `2⁻¹⁰²²`.
+    const ZERO_BEYOND_F32: f64 = 24.0;
+    const ZERO_BEYOND_F64: f64 = 710.0;
     const FAST_GEOMETRY: bool = true;
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(Fast::MAX_REL_ERROR_F32, Fast::FLUSH_BELOW_F32),
@@ -440,6 +481,9 @@ impl<const N: u32> Integer<N> {
 impl<const N: u32> Pow for Integer<N> {
     const NAME: &'static str = "integer (repeated squaring)";
     const ZERO_AT_ZERO: bool = true;
+    /// Two binades below the flush threshold, the smallest normal.
+    const ZERO_BEYOND_F32: f64 = 89.0;
+    const ZERO_BEYOND_F64: f64 = 710.0;
     const FACTS: Facts = Facts {
         bound_f32: Bound::new(Self::MAX_REL_ERROR_F32, MIN_POSITIVE_F32),
         bound_f64: Bound::new(Self::MAX_REL_ERROR_F64, f64::MIN_POSITIVE),
@@ -766,6 +810,8 @@ impl<P: Pow> Pow for NearMirror<P> {
     const NEAR_MIRROR: bool = true;
     /// `P`'s: [`Pow::pow`] is `P`'s own (the lobes raise [`Pow::pow_one_minus`] instead).
     const ZERO_AT_ZERO: bool = P::ZERO_AT_ZERO;
+    const ZERO_BEYOND_F32: f64 = P::ZERO_BEYOND_F32;
+    const ZERO_BEYOND_F64: f64 = P::ZERO_BEYOND_F64;
     /// `P`'s facts, with the bound of what this form evaluates: `P`'s
     /// [`Pow::pow_one_minus`] bound (which also holds for [`Pow::pow`], `P`'s own).
     const FACTS: Facts = Facts {
@@ -882,6 +928,84 @@ mod tests {
         let mut c = Check(0);
         for_each_tier(&mut c);
         assert!(c.0 >= 7, "{}", c.0);
+    }
+
+    /// `Pow::ZERO_BEYOND_*`: at least `(k + 2)·ln 2` (`k` of [`zero_below_log2`]), and
+    /// wherever [`pow_is_zero`] says so the tier's own `pow` is `+0`: at the largest cosines it
+    /// accepts (found by bisection on the floats, and the 64 floats below), at 256 cosines
+    /// spread below them, and at `c = 0`, for exponents from just above `z` to `10⁶`, `f32`
+    /// and `f64`; and it accepts something wherever `z` is finite.
+    #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
+    fn zero_beyond_is_the_tiers_own_value() {
+        struct Check(usize);
+        impl TierVisitor for Check {
+            fn visit<P: Pow>(&mut self) {
+                fn each<P: Pow, T: Float>() -> usize {
+                    let from_bits = |b: u64| -> T {
+                        if T::BITS == 32 {
+                            T::from_f64(f64::from(f32::from_bits(b as u32)))
+                        } else {
+                            T::from_f64(f64::from_bits(b))
+                        }
+                    };
+                    let z = if T::BITS == 32 {
+                        P::ZERO_BEYOND_F32
+                    } else {
+                        P::ZERO_BEYOND_F64
+                    };
+                    if z == f64::INFINITY {
+                        return 0;
+                    }
+                    let k = zero_below_log2::<P, T>();
+                    assert!(
+                        z >= (k + 2.0) * core::f64::consts::LN_2,
+                        "{} {z} {k}",
+                        P::NAME
+                    );
+                    let mut hits = 0;
+                    for a in [1.001, 1.1, 2.0, 5.0, 30.0, 1e3, 1e4] {
+                        let alpha = Exponent::saturating(T::from_f64(z * a).min(T::from_f64(1e6)));
+                        // The largest c it accepts: bisection on the bits of c in [0, 1].
+                        let (mut lo, mut hi) = (0u64, T::ONE.to_bits_u64());
+                        if !pow_is_zero::<P, T>(T::ZERO, alpha) {
+                            continue;
+                        }
+                        while hi - lo > 1 {
+                            let mid = lo + (hi - lo) / 2;
+                            if pow_is_zero::<P, T>(from_bits(mid), alpha) {
+                                lo = mid
+                            } else {
+                                hi = mid
+                            }
+                        }
+                        let top = lo;
+                        let cs = (0..64)
+                            .map(|d| top.saturating_sub(d))
+                            .chain((0..256).map(|j| top / 256 * j));
+                        for bits in cs {
+                            let c = from_bits(bits);
+                            if pow_is_zero::<P, T>(c, alpha) {
+                                let r = P::pow(c, alpha);
+                                assert_eq!(
+                                    r.to_bits_u64(),
+                                    0,
+                                    "{} c = {c:?} α = {alpha:?}: {r:?}",
+                                    P::NAME
+                                );
+                                hits += 1;
+                            }
+                        }
+                    }
+                    assert!(hits > 1000, "{} {hits}", P::NAME);
+                    hits
+                }
+                self.0 += each::<P, f32>() + each::<P, f64>();
+            }
+        }
+        let mut c = Check(0);
+        for_each_tier(&mut c);
+        assert!(c.0 > 10_000, "{}", c.0);
     }
 
     /// The tiers the batch kernels skip dark chunks for have a cut at the usual exponents, and

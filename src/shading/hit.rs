@@ -211,14 +211,18 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// (no halfway vector, no power), the same bits: a weight that is not positive (an ambient
     /// light, outside a spot's cone) or, for the diffuse terms that are `+0` facing away
     /// ([`Diffuse::ZERO_FACING_AWAY`]), `n·l ≤ 0` (see [`Shader::shade_lights_visible`]).
-    /// Likewise, the same bits: a lit light's power is left out where the lobe's cosine is
-    /// `+0` (`v·r ≤ 0`, `n·h ≤ 0`) at the tiers whose `c^α` is `+0` there
-    /// ([`Pow::ZERO_AT_ZERO`](crate::precision::Pow::ZERO_AT_ZERO), every tier of the crate but
-    /// the near-mirror forms, whose lobe is not raised from that cosine), and with a material
-    /// whose `Ra` is 0 every `Ia` is left out, so a light that is not lit costs no arithmetic. These skips give the bits of
-    /// the full shading wherever `Rs·Ls` and `Rd·Ld` are finite, as for reflectances in
-    /// `[0, 1]`; with gains whose products overflow, a skipped term gives what it would
-    /// without the overflow where shading it would saturate to `T::MAX` (`∞·0`).
+    /// Likewise, the same bits: a lit light's power is left out where the tier's `c^α` is
+    /// known to be `+0` from the lobe's cosine `c` alone: `c = +0` (`v·r ≤ 0`, `n·h ≤ 0`;
+    /// [`Pow::ZERO_AT_ZERO`](crate::precision::Pow::ZERO_AT_ZERO)) or `α·(1 − c)` so large
+    /// that `c^α` lies two binades below what the tier rounds or flushes to `+0`
+    /// ([`Pow::ZERO_BEYOND_F32`](crate::precision::Pow::ZERO_BEYOND_F32): 106 for the default
+    /// tier in `f32`, so at `α = 1000` every `c < 0.894`), at every tier of the crate but the
+    /// near-mirror forms (whose lobe is not raised from that cosine); and with a material
+    /// whose `Ra` is 0 every `Ia` is left out, so a light that is not lit costs no arithmetic.
+    /// These skips give the bits of the full shading wherever `Rs·Ls` and `Rd·Ld` are finite,
+    /// as for reflectances in `[0, 1]`; with gains whose products overflow, a skipped term
+    /// gives what it would without the overflow where shading it would saturate to `T::MAX`
+    /// (`∞·0`).
     ///
     /// Preconditions and degenerate input: those of [`Hit`] and [`Shader::shade`].
     #[inline(always)]
@@ -283,8 +287,8 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 
     /// A lit light's part at `hit`, unsaturated: [`Shader::shade_incident`]'s sum before its
     /// saturation, bit for bit, with `Ia` left out where `no_ambient` (it is `+0` there), and
-    /// the power left out where the lobe's cosine is `+0` at a tier whose `c^α` is `+0` there
-    /// ([`Specular::ZERO_AT_ZERO_COSINE`]; `Rs·Ls·(+0)·w = +0` for finite `Rs·Ls`).
+    /// the power left out where the lobe is known to be `+0` from its cosine
+    /// ([`Specular::lobe_is_zero`]; `Rs·Ls·(+0)·w = +0` for finite `Rs·Ls`).
     #[inline(always)]
     fn lit_part<T: Float>(
         m: &Material<T, S::Params<T>>,
@@ -302,7 +306,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         } else {
             m.ambient.rgb() * incident.light.ambient.rgb() + id
         };
-        if S::PRESENT && (!S::ZERO_AT_ZERO_COSINE || cos.lobe > T::ZERO) {
+        if S::PRESENT && !S::lobe_is_zero(cos.lobe, m.lobe) {
             ia_id + Self::specular_part(m, &incident.light, &inc, hit.normal, cos) * w
         } else {
             ia_id
@@ -451,9 +455,10 @@ mod tests {
     /// The one call agrees bit for bit, light by light and summed in the same order, with the
     /// per-kind calls (`shade_directional`, `shade_point` at every tier without fast geometry,
     /// the documented `incident_at` + `shade_scaled` composition at the others, and spots as
-    /// `shade_scaled` by `factor_at`), for every composition of the registry, with and
-    /// without an ambient reflectance (the sum leaves out a zero `Ia`, and a zero-cosine
-    /// power); and the form with a shadow test that always says visible gives the same bits.
+    /// `shade_scaled` by `factor_at`), for every composition of the registry, with an ambient
+    /// reflectance and `α = 60`, and without one at `α = 2000` (the sum leaves out a zero
+    /// `Ia`, and powers known to be `+0`); and the form with a shadow test that always says
+    /// visible gives the same bits.
     #[test]
     #[cfg_attr(
         miri,
@@ -468,9 +473,12 @@ mod tests {
                 let m0 = Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 60.0)
                     .unwrap()
                     .for_lobe::<S>();
+                // No ambient, and a sharp lobe: the power left out beyond `ZERO_BEYOND`.
                 let m1 = Material {
                     ambient: crate::Reflectance::ZERO,
-                    ..m0
+                    ..Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 2000.0)
+                        .unwrap()
+                        .for_lobe::<S>()
                 };
                 for (m, hit) in hits().flat_map(|h| [(m0, h), (m1, h)]) {
                     let mut want = Rgb::BLACK;
