@@ -39,7 +39,7 @@
 use crate::lobes::specular::Specular;
 use crate::math::Float;
 use crate::scene::lights::{Incident, LightSource};
-use crate::shading::model::saturate;
+use crate::shading::model::{Cosines, saturate};
 use crate::terms::lambert::Diffuse;
 use crate::{IntoVec3, Material, Rgb, Shader, Vec3};
 
@@ -217,8 +217,9 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// that `c^α` lies two binades below what the tier rounds or flushes to `+0`
     /// ([`Pow::ZERO_BEYOND_F32`](crate::precision::Pow::ZERO_BEYOND_F32): 106 for the default
     /// tier in `f32`, so at `α = 1000` every `c < 0.894`), at every tier of the crate but the
-    /// near-mirror forms (whose lobe is not raised from that cosine); and with a material
-    /// whose `Ra` is 0 every `Ia` is left out, so a light that is not lit costs no arithmetic.
+    /// near-mirror forms (whose lobe is not raised from that cosine); with a material whose
+    /// `Rs` is 0 no halfway vector and no power is computed; and with a material whose `Ra` is
+    /// 0 every `Ia` is left out, so a light that is not lit costs no arithmetic.
     /// These skips give the bits of the full shading wherever `Rs·Ls` and `Rd·Ld` are finite,
     /// as for reflectances in `[0, 1]`; with gains whose products overflow, a skipped term
     /// gives what it would without the overflow where shading it would saturate to `T::MAX`
@@ -266,13 +267,16 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         // `acc + 0 = acc`). Tested once per call; a test per light of its `La` costs more
         // than the product it would save.
         let no_ambient = is_black(m.ambient.rgb());
+        // Likewise a material without specular (`Rs = +0`) shades no halfway vector and no
+        // power.
+        let no_specular = is_black(m.specular.rgb());
         let mut acc = Rgb::BLACK;
         for light in lights {
             let incident = light.incident(hit.point);
             let facing = !D::ZERO_FACING_AWAY || hit.normal.dot(incident.l) > T::ZERO;
             let part =
                 if incident.weight > T::ZERO && facing && visible(incident.l, incident.distance) {
-                    Self::lit_part(m, &incident, hit, no_ambient)
+                    Self::lit_part(m, &incident, hit, no_ambient, no_specular)
                 } else if no_ambient {
                     continue;
                 } else {
@@ -287,29 +291,40 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
 
     /// A lit light's part at `hit`, unsaturated: [`Shader::shade_incident`]'s sum before its
     /// saturation, bit for bit, with `Ia` left out where `no_ambient` (it is `+0` there), and
-    /// the power left out where the lobe is known to be `+0` from its cosine
-    /// ([`Specular::lobe_is_zero`]; `Rs·Ls·(+0)·w = +0` for finite `Rs·Ls`).
+    /// the specular part (its halfway vector and power) left out where it is `+0`: a material
+    /// without specular (`no_specular`: `Rs = +0`) or a lobe known to be `+0` from its cosine
+    /// ([`Specular::lobe_is_zero`]); `Rs·Ls·(+0)·w` and `(+0)·Ls·lobe·w` are `+0` for finite
+    /// `Rs·Ls` and `Ls`.
     #[inline(always)]
     fn lit_part<T: Float>(
         m: &Material<T, S::Params<T>>,
         incident: &Incident<T>,
         hit: &Hit<T>,
         no_ambient: bool,
+        no_specular: bool,
     ) -> Rgb<T> {
-        let inc = Self::prepare(incident.l, hit.view);
-        let cos = Self::cosines(&inc, hit.normal);
+        let n_dot_l = hit.normal.dot(incident.l);
         let w = incident.weight;
         let w = if w <= T::MAX { w } else { T::MAX }; // positive: the caller checked
-        let id = D::diffuse(m.diffuse, incident.light.diffuse, cos.n_dot_l) * w;
+        let id = D::diffuse(m.diffuse, incident.light.diffuse, n_dot_l) * w;
         let ia_id = if no_ambient {
             id
         } else {
             m.ambient.rgb() * incident.light.ambient.rgb() + id
         };
-        if S::PRESENT && !S::lobe_is_zero(cos.lobe, m.lobe) {
-            ia_id + Self::specular_part(m, &incident.light, &inc, hit.normal, cos) * w
-        } else {
+        if !S::PRESENT || no_specular {
+            return ia_id;
+        }
+        let inc = Self::prepare(incident.l, hit.view);
+        // `cosines(inc, n)`: `inc.l` is `incident.l`.
+        let cos = Cosines {
+            n_dot_l,
+            lobe: S::lobe_cosine(&inc, hit.normal),
+        };
+        if S::lobe_is_zero(cos.lobe, m.lobe) {
             ia_id
+        } else {
+            ia_id + Self::specular_part(m, &incident.light, &inc, hit.normal, cos) * w
         }
     }
 }
@@ -456,9 +471,9 @@ mod tests {
     /// per-kind calls (`shade_directional`, `shade_point` at every tier without fast geometry,
     /// the documented `incident_at` + `shade_scaled` composition at the others, and spots as
     /// `shade_scaled` by `factor_at`), for every composition of the registry, with an ambient
-    /// reflectance and `α = 60`, and without one at `α = 2000` (the sum leaves out a zero
-    /// `Ia`, and powers known to be `+0`); and the form with a shadow test that always says
-    /// visible gives the same bits.
+    /// reflectance and `α = 60`, without one at `α = 2000`, and without specular (the sum
+    /// leaves out a zero `Ia`, powers known to be `+0`, and a zero `Rs`'s whole specular
+    /// part); and the form with a shadow test that always says visible gives the same bits.
     #[test]
     #[cfg_attr(
         miri,
@@ -480,7 +495,12 @@ mod tests {
                         .unwrap()
                         .for_lobe::<S>()
                 };
-                for (m, hit) in hits().flat_map(|h| [(m0, h), (m1, h)]) {
+                // No specular: no halfway vector, no power.
+                let m2 = Material {
+                    specular: crate::Reflectance::ZERO,
+                    ..m0
+                };
+                for (m, hit) in hits().flat_map(|h| [(m0, h), (m1, h), (m2, h)]) {
                     let mut want = Rgb::BLACK;
                     for light in &lights {
                         want = saturate(want + per_kind::<D, S>(&m, light, &hit));
@@ -504,7 +524,7 @@ mod tests {
         }
         let mut c = Check(0);
         for_each_composition(&mut c);
-        assert_eq!(c.0, 2 * 64 * crate::registry::composition_count());
+        assert_eq!(c.0, 3 * 64 * crate::registry::composition_count());
     }
 
     /// The shadow test gets exactly the `l` and `d` of the light's [`Incident`] (at every tier,
