@@ -246,8 +246,12 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// anyway: a weight that is not positive (an ambient light, outside a spot's cone, a
     /// falloff of 0, NaN) or, for the diffuse terms that are `+0` facing away
     /// ([`Diffuse::ZERO_FACING_AWAY`]: [`Clamped`](crate::Clamped),
-    /// [`NoDiffuse`](crate::NoDiffuse)), `n·l ≤ 0` or NaN. So a ray tracer casts no shadow
-    /// ray towards a light behind the surface. A light skipped so gives the bits its full
+    /// [`NoDiffuse`](crate::NoDiffuse)), `n·l ≤ 0` or NaN; and, for a material without
+    /// diffuse (`Rd = 0`, or [`NoDiffuse`](crate::NoDiffuse)), where its specular part is
+    /// known to be 0 (`Rs = 0`, or the lobe `+0` from its cosine, see
+    /// [`Shader::shade_lights`]: a mirror-like material's sharp lobe asks about few lights).
+    /// So a ray tracer casts no shadow ray towards a light behind the surface, nor towards
+    /// one that could not show on it. A light skipped so gives the bits its full
     /// shading would (`Ia + (+0)·w + (+0)`), wherever `Rs·Ls` and `Rd·Ld` are finite, as for
     /// reflectances in `[0, 1]`; with gains whose products overflow, the skipped light gives
     /// `Ia` where shading it would saturate to `T::MAX` (`∞·0`). With every test `true` this is
@@ -270,23 +274,67 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         // Likewise a material without specular (`Rs = +0`) shades no halfway vector and no
         // power.
         let no_specular = is_black(m.specular.rgb());
+        // And without diffuse (`Rd = +0`, or no diffuse term) a light's direct part is its
+        // specular part alone: where that is known to be `+0` the shadow test is not asked.
+        let no_diffuse = !D::PRESENT || is_black(m.diffuse.rgb());
         let mut acc = Rgb::BLACK;
         for light in lights {
             let incident = light.incident(hit.point);
             let facing = !D::ZERO_FACING_AWAY || hit.normal.dot(incident.l) > T::ZERO;
-            let part =
-                if incident.weight > T::ZERO && facing && visible(incident.l, incident.distance) {
-                    Self::lit_part(m, &incident, hit, no_ambient, no_specular)
-                } else if no_ambient {
-                    continue;
-                } else {
-                    m.ambient.rgb() * incident.light.ambient.rgb()
-                };
+            let lit = if !(incident.weight > T::ZERO && facing) {
+                None
+            } else if no_diffuse {
+                Self::specular_only(m, &incident, hit, no_ambient, no_specular, &mut visible)
+            } else if visible(incident.l, incident.distance) {
+                Some(Self::lit_part(m, &incident, hit, no_ambient, no_specular))
+            } else {
+                None
+            };
+            let part = match lit {
+                Some(part) => part,
+                None if no_ambient => continue,
+                None => m.ambient.rgb() * incident.light.ambient.rgb(),
+            };
             // One saturation per light: a part that overflowed (`∞`, or NaN from `∞·0` with
             // gains) saturates here as it would have on its own, to `T::MAX`.
             acc = saturate(acc + part);
         }
         acc
+    }
+
+    /// [`Shader::lit_part`] for a material without diffuse, asking `visible` only where the
+    /// specular part may be other than `+0`: `None` (the light adds `Ia` alone) where `Rs = +0`,
+    /// where the lobe is known to be `+0` ([`Specular::lobe_is_zero`]) or where the light is
+    /// hidden. The same bits as `lit_part` where it is visible: `Id = (+0)·Ld·cos·w = +0`, and
+    /// `Ia + (+0) = Ia`.
+    #[inline(always)]
+    fn specular_only<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        incident: &Incident<T>,
+        hit: &Hit<T>,
+        no_ambient: bool,
+        no_specular: bool,
+        visible: &mut impl FnMut(Vec3<T>, T) -> bool,
+    ) -> Option<Rgb<T>> {
+        if !S::PRESENT || no_specular {
+            return None;
+        }
+        let inc = Self::prepare(incident.l, hit.view);
+        let cos = Cosines {
+            n_dot_l: hit.normal.dot(incident.l),
+            lobe: S::lobe_cosine(&inc, hit.normal),
+        };
+        if S::lobe_is_zero(cos.lobe, m.lobe) || !visible(incident.l, incident.distance) {
+            return None;
+        }
+        let w = incident.weight;
+        let w = if w <= T::MAX { w } else { T::MAX }; // positive: the caller checked
+        let is = Self::specular_part(m, &incident.light, &inc, hit.normal, cos) * w;
+        Some(if no_ambient {
+            is
+        } else {
+            m.ambient.rgb() * incident.light.ambient.rgb() + is
+        })
     }
 
     /// A lit light's part at `hit`, unsaturated: [`Shader::shade_incident`]'s sum before its
@@ -471,9 +519,10 @@ mod tests {
     /// per-kind calls (`shade_directional`, `shade_point` at every tier without fast geometry,
     /// the documented `incident_at` + `shade_scaled` composition at the others, and spots as
     /// `shade_scaled` by `factor_at`), for every composition of the registry, with an ambient
-    /// reflectance and `α = 60`, without one at `α = 2000`, and without specular (the sum
-    /// leaves out a zero `Ia`, powers known to be `+0`, and a zero `Rs`'s whole specular
-    /// part); and the form with a shadow test that always says visible gives the same bits.
+    /// reflectance and `α = 60`, without one at `α = 2000`, without specular, and without
+    /// diffuse at `α = 2000` (the sum leaves out a zero `Ia`, powers known to be `+0`, a zero
+    /// `Rs`'s whole specular part, and the lights a diffuse-free material's lobe cannot light);
+    /// and the form with a shadow test that always says visible gives the same bits.
     #[test]
     #[cfg_attr(
         miri,
@@ -500,7 +549,12 @@ mod tests {
                     specular: crate::Reflectance::ZERO,
                     ..m0
                 };
-                for (m, hit) in hits().flat_map(|h| [(m0, h), (m1, h), (m2, h)]) {
+                // No diffuse and a sharp lobe: a mirror's specular alone.
+                let m3 = Material {
+                    diffuse: crate::Reflectance::ZERO,
+                    ..m1
+                };
+                for (m, hit) in hits().flat_map(|h| [(m0, h), (m1, h), (m2, h), (m3, h)]) {
                     let mut want = Rgb::BLACK;
                     for light in &lights {
                         want = saturate(want + per_kind::<D, S>(&m, light, &hit));
@@ -524,22 +578,23 @@ mod tests {
         }
         let mut c = Check(0);
         for_each_composition(&mut c);
-        assert_eq!(c.0, 3 * 64 * crate::registry::composition_count());
+        assert_eq!(c.0, 4 * 64 * crate::registry::composition_count());
     }
 
     /// The shadow test gets exactly the `l` and `d` of the light's [`Incident`] (at every tier,
     /// including the fast-geometry ones: `incident_at`'s bits), is asked only about lights that
     /// can light the hit (not the ambient light, not a light below a clamped surface, not
-    /// outside a spot's cone), and a hidden light adds its ambient part alone.
+    /// outside a spot's cone, not one whose direct part is known to be `+0` for a material
+    /// without diffuse), and a hidden light adds its ambient part alone.
     #[test]
     #[cfg_attr(
         miri,
         ignore = "a sweep over every composition: interpreted it takes minutes"
     )]
     fn the_shadow_test_gets_the_shaded_l_and_hides_lights() {
-        fn each<D: Diffuse, S: Specular>() -> (usize, usize) {
+        fn each<D: Diffuse, S: Specular>(rd: f64, alpha: f64) -> (usize, usize) {
             let lights = scene();
-            let m = Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 60.0)
+            let m = Material::new([0.1, 0.2, 0.3], [rd, 0.5 * rd, 0.2 * rd], [0.4; 3], alpha)
                 .unwrap()
                 .for_lobe::<S>();
             let (mut asked, mut facing_away) = (0, 0);
@@ -553,7 +608,12 @@ mod tests {
                         false
                     });
                     let n_dot_l = hit.normal.dot(inc.l);
-                    let may = inc.weight > 0.0 && (!D::ZERO_FACING_AWAY || n_dot_l > 0.0);
+                    // Without diffuse, a light whose specular part is known to be +0 is not
+                    // asked about either.
+                    let p = Shader::<D, S>::prepare(inc.l, hit.view);
+                    let dark = (!D::PRESENT || rd == 0.0)
+                        && (!S::PRESENT || S::lobe_is_zero(S::lobe_cosine(&p, hit.normal), m.lobe));
+                    let may = inc.weight > 0.0 && (!D::ZERO_FACING_AWAY || n_dot_l > 0.0) && !dark;
                     assert_eq!(calls.len(), usize::from(may), "{k} {}", light.name());
                     if let Some(&(l, d)) = calls.first() {
                         asked += 1;
@@ -572,15 +632,22 @@ mod tests {
             }
             (asked, facing_away)
         }
-        let (asked, _) = each::<Clamped, crate::BlinnPhong>();
+        let (asked, _) = each::<Clamped, crate::BlinnPhong>(0.7, 60.0);
         assert!(asked > 100, "{asked}");
-        let (_, away) = each::<TwoSided, crate::Phong<crate::precision::Fast>>();
+        let (_, away) = each::<TwoSided, crate::Phong<crate::precision::Fast>>(0.7, 60.0);
         assert!(
             away > 10,
             "two-sided diffuse asks about lights behind: {away}"
         );
-        each::<Clamped, crate::BlinnPhong<crate::precision::Fast>>();
-        each::<crate::NoDiffuse, crate::NoSpecular>();
+        each::<Clamped, crate::BlinnPhong<crate::precision::Fast>>(0.7, 60.0);
+        assert_eq!(
+            each::<crate::NoDiffuse, crate::NoSpecular>(0.7, 60.0),
+            (0, 0)
+        );
+        // A mirror-like material (no diffuse, a sharp lobe): asked only where the lobe may
+        // light the hit, far fewer times than with diffuse.
+        let (sharp, _) = each::<Clamped, crate::Phong>(0.0, 2000.0);
+        assert!(sharp > 0 && sharp * 4 < asked, "{sharp} {asked}");
     }
 
     /// `Hit`'s constructors keep the bits of what they are given; `along` negates exactly;
