@@ -223,7 +223,10 @@ pub(crate) fn pow_is_zero<P: Pow, T: Float>(c: T, alpha: Exponent<T>) -> bool {
     } else {
         T::from_f64(P::effective_exponent(0.0))
     };
-    (P::ZERO_AT_ZERO && c <= T::ZERO) || (z < f64::INFINITY && (T::ONE - c) * a >= T::from_f64(z))
+    // `a ≥ z` first: `1 − c ≤ 1`, so below it the product never reaches `z`, and the test
+    // of the exponent alone is the same for every light of a call.
+    let z = T::from_f64(z);
+    (P::ZERO_AT_ZERO && c <= T::ZERO) || (z < T::INFINITY && a >= z && (T::ONE - c) * a >= z)
 }
 
 /// The exact tier: `libm`'s `pow`, within 1 ulp of the correctly rounded `c^α` (measured in the
