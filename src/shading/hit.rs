@@ -36,7 +36,7 @@
 //! let hit = Hit::new(Normal(n), At(p), ToViewer(v)); // expected `At<_>`, found `Normal<_>`
 //! ```
 
-use crate::lobes::specular::Specular;
+use crate::lobes::specular::{Incidence, Specular};
 use crate::math::Float;
 use crate::scene::lights::{Incident, LightSource};
 use crate::shading::model::{Cosines, saturate};
@@ -302,6 +302,18 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         acc
     }
 
+    /// A light's incidence at `hit` ([`Shader::prepare`]) and its [`Cosines`] there (as
+    /// [`Shader::cosines`]): what the specular part reads.
+    #[inline(always)]
+    fn lobe_geometry<T: Float>(
+        incident: &Incident<T>,
+        hit: &Hit<T>,
+    ) -> (Incidence<T, S::Geometry>, Cosines<T>) {
+        let inc = Self::prepare(incident.l, hit.view);
+        let cos = Self::cosines(&inc, hit.normal);
+        (inc, cos)
+    }
+
     /// [`Shader::lit_part`] for a material without diffuse, asking `visible` only where the
     /// specular part may be other than `+0`: `None` (the light adds `Ia` alone) where `Rs = +0`,
     /// where the lobe is known to be `+0` ([`Specular::lobe_is_zero`]) or where the light is
@@ -319,22 +331,17 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         if !S::PRESENT || no_specular {
             return None;
         }
-        let inc = Self::prepare(incident.l, hit.view);
-        let cos = Cosines {
-            n_dot_l: hit.normal.dot(incident.l),
-            lobe: S::lobe_cosine(&inc, hit.normal),
-        };
+        let (inc, cos) = Self::lobe_geometry(incident, hit);
         if S::lobe_is_zero(cos.lobe, m.lobe) || !visible(incident.l, incident.distance) {
             return None;
         }
-        let w = incident.weight;
-        let w = if w <= T::MAX { w } else { T::MAX }; // positive: the caller checked
-        let is = Self::specular_part(m, &incident.light, &inc, hit.normal, cos) * w;
-        Some(if no_ambient {
-            is
-        } else {
-            m.ambient.rgb() * incident.light.ambient.rgb() + is
-        })
+        let is = Self::specular_part(m, &incident.light, &inc, hit.normal, cos);
+        Some(plus_ambient(
+            m,
+            incident,
+            no_ambient,
+            is * limited(incident.weight),
+        ))
     }
 
     /// A lit light's part at `hit`, unsaturated: [`Shader::shade_incident`]'s sum before its
@@ -352,28 +359,39 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         no_specular: bool,
     ) -> Rgb<T> {
         let n_dot_l = hit.normal.dot(incident.l);
-        let w = incident.weight;
-        let w = if w <= T::MAX { w } else { T::MAX }; // positive: the caller checked
+        let w = limited(incident.weight);
         let id = D::diffuse(m.diffuse, incident.light.diffuse, n_dot_l) * w;
-        let ia_id = if no_ambient {
-            id
-        } else {
-            m.ambient.rgb() * incident.light.ambient.rgb() + id
-        };
+        let ia_id = plus_ambient(m, incident, no_ambient, id);
         if !S::PRESENT || no_specular {
             return ia_id;
         }
-        let inc = Self::prepare(incident.l, hit.view);
-        // `cosines(inc, n)`: `inc.l` is `incident.l`.
-        let cos = Cosines {
-            n_dot_l,
-            lobe: S::lobe_cosine(&inc, hit.normal),
-        };
+        let (inc, cos) = Self::lobe_geometry(incident, hit);
         if S::lobe_is_zero(cos.lobe, m.lobe) {
             ia_id
         } else {
             ia_id + Self::specular_part(m, &incident.light, &inc, hit.normal, cos) * w
         }
+    }
+}
+
+/// A positive weight limited to `T::MAX` (as [`Shader::shade_scaled`] limits it).
+#[inline(always)]
+fn limited<T: Float>(w: T) -> T {
+    if w <= T::MAX { w } else { T::MAX }
+}
+
+/// `Ia + x` with `Ia = Ra·La` of the light, or `x` alone where `no_ambient` (`Ia = +0`).
+#[inline(always)]
+fn plus_ambient<T: Float, P>(
+    m: &Material<T, P>,
+    incident: &Incident<T>,
+    no_ambient: bool,
+    x: Rgb<T>,
+) -> Rgb<T> {
+    if no_ambient {
+        x
+    } else {
+        m.ambient.rgb() * incident.light.ambient.rgb() + x
     }
 }
 
