@@ -216,8 +216,11 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// [`Pow::ZERO_AT_ZERO`](crate::precision::Pow::ZERO_AT_ZERO)) or `α·(1 − c)` so large
     /// that `c^α` lies two binades below what the tier rounds or flushes to `+0`
     /// ([`Pow::ZERO_BEYOND_F32`](crate::precision::Pow::ZERO_BEYOND_F32): 106 for the default
-    /// tier in `f32`, so at `α = 1000` every `c < 0.894`), at every tier of the crate but the
-    /// near-mirror forms (whose lobe is not raised from that cosine); with a material whose
+    /// tier in `f32`, so at `α = 1000` every `c < 0.894`; stated by the tiers whose result is
+    /// within a relative bound of `c^α`: [`Faithful`](crate::precision::Faithful),
+    /// [`Exact`](crate::precision::Exact), [`Fast`](crate::precision::Fast),
+    /// [`Integer`](crate::precision::Integer)), never at the near-mirror forms (whose lobe is
+    /// not raised from that cosine); with a material whose
     /// `Rs` is 0 no halfway vector and no power is computed; and with a material whose `Ra` is
     /// 0 every `Ia` is left out, so a light that is not lit costs no arithmetic.
     /// These skips give the bits of the full shading wherever `Rs·Ls` and `Rd·Ld` are finite,
