@@ -109,6 +109,10 @@ impl<P: Pow> Specular for BlinnPhong<P> {
         crate::precision::zero_cut::<P, T>(alpha)
     }
     #[inline(always)]
+    fn lobe_is_zero<T: Float>(c: T, alpha: Exponent<T>) -> bool {
+        !P::NEAR_MIRROR && crate::precision::pow_is_zero::<P, T>(c, alpha)
+    }
+    #[inline(always)]
     fn lobe_cosine<T: Float>(inc: &Incidence<T, WithHalfway>, n: Vec3<T>) -> T {
         n.dot(inc.h()).clamp01()
     }

@@ -96,6 +96,10 @@ impl<P: Pow> Specular for Phong<P> {
         crate::precision::zero_cut::<P, T>(alpha)
     }
     #[inline(always)]
+    fn lobe_is_zero<T: Float>(c: T, alpha: Exponent<T>) -> bool {
+        !P::NEAR_MIRROR && crate::precision::pow_is_zero::<P, T>(c, alpha)
+    }
+    #[inline(always)]
     fn lobe_cosine<T: Float>(inc: &Incidence<T, WithoutHalfway>, n: Vec3<T>) -> T {
         inc.v().dot(reflect(inc.l(), n)).clamp01()
     }

@@ -296,6 +296,22 @@ pub trait Specular: Copy + Default + Debug + PartialEq + Send + Sync + 'static {
         T::ONE
     }
 
+    /// Whether [`Specular::lobe_at`] is known to be `+0` (bits 0) from `c`, its
+    /// [`Specular::lobe_cosine`], without evaluating it: for [`Phong`](crate::Phong) and
+    /// [`BlinnPhong`](crate::BlinnPhong) the tier's
+    /// [`pow_is_zero`](crate::precision::Pow::ZERO_AT_ZERO) (a zero cosine, or
+    /// `α'·(1 − c)` beyond [`Pow::ZERO_BEYOND_F32`](crate::precision::Pow::ZERO_BEYOND_F32)),
+    /// except at the near-mirror tiers (whose lobe is not raised from that cosine); `false` by
+    /// default. The per-hit sums ([`Shader::shade_lights`](crate::Shader::shade_lights)) then
+    /// leave the power out, with the same bits.
+    #[doc(hidden)]
+    #[inline(always)]
+    #[must_use]
+    fn lobe_is_zero<T: Float>(c: T, params: Self::Params<T>) -> bool {
+        let _ = (c, params);
+        false
+    }
+
     /// [`Specular::lobe_at`] given `c`, the [`Specular::lobe_cosine`] of the same `inc` and
     /// `n`, bit for bit: a lobe that raises that cosine raises `c` (so a caller that has it
     /// does not compute it twice), any other computes `lobe_at`, as by default.
@@ -342,10 +358,12 @@ mod tests {
     /// and tier, `f32` and `f64`: on the edge configurations and every pairing of the edge
     /// vectors (zero, subnormal, huge, infinite and NaN components) as `l`, `v` and `n`, at the
     /// edge exponents. The batch kernels rely on it: they compute the cosine once per pixel.
+    /// And `lobe_at` is `+0` wherever [`Specular::lobe_is_zero`] says so (the per-hit sums
+    /// leave the power out there).
     #[test]
     #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn lobe_at_cosine_is_lobe_at() {
-        struct Check<T>(core::marker::PhantomData<T>, usize);
+        struct Check<T>(core::marker::PhantomData<T>, usize, usize);
         impl<T: Float> SpecularVisitor for Check<T> {
             fn visit<S: Specular>(&mut self) {
                 let configs = edge::configs::<T>().map(|c| (c.l, c.v, c.n));
@@ -368,15 +386,26 @@ mod tests {
                             "{} at l = {l:?}, v = {v:?}, n = {n:?}, α = {a:?}",
                             core::any::type_name::<S>()
                         );
+                        if S::lobe_is_zero(c, p) {
+                            assert_eq!(
+                                at.to_bits_u64(),
+                                0,
+                                "{} is not +0 where lobe_is_zero: l = {l:?}, v = {v:?}, n = {n:?}, α = {a:?}",
+                                core::any::type_name::<S>()
+                            );
+                            self.2 += 1;
+                        }
                         self.1 += 1;
                     }
                 }
             }
         }
-        let mut c32 = Check::<f32>(core::marker::PhantomData, 0);
+        let mut c32 = Check::<f32>(core::marker::PhantomData, 0, 0);
         for_each_specular(&mut c32);
-        let mut c64 = Check::<f64>(core::marker::PhantomData, 0);
+        let mut c64 = Check::<f64>(core::marker::PhantomData, 0, 0);
         for_each_specular(&mut c64);
         assert!(c32.1 > 100_000 && c64.1 == c32.1, "{} {}", c32.1, c64.1);
+        // The zero-cosine check met many cases (a light behind the viewer's mirror side).
+        assert!(c32.2 > 1000 && c64.2 > 1000, "{} {}", c32.2, c64.2);
     }
 }

@@ -36,10 +36,10 @@
 //! let hit = Hit::new(Normal(n), At(p), ToViewer(v)); // expected `At<_>`, found `Normal<_>`
 //! ```
 
-use crate::lobes::specular::Specular;
+use crate::lobes::specular::{Incidence, Specular};
 use crate::math::Float;
 use crate::scene::lights::{Incident, LightSource};
-use crate::shading::model::saturate;
+use crate::shading::model::{Cosines, saturate};
 use crate::terms::lambert::Diffuse;
 use crate::{IntoVec3, Material, Rgb, Shader, Vec3};
 
@@ -211,6 +211,22 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// (no halfway vector, no power), the same bits: a weight that is not positive (an ambient
     /// light, outside a spot's cone) or, for the diffuse terms that are `+0` facing away
     /// ([`Diffuse::ZERO_FACING_AWAY`]), `n·l ≤ 0` (see [`Shader::shade_lights_visible`]).
+    /// Likewise, the same bits: a lit light's power is left out where the tier's `c^α` is
+    /// known to be `+0` from the lobe's cosine `c` alone: `c = +0` (`v·r ≤ 0`, `n·h ≤ 0`;
+    /// [`Pow::ZERO_AT_ZERO`](crate::precision::Pow::ZERO_AT_ZERO)) or `α·(1 − c)` so large
+    /// that `c^α` lies two binades below what the tier rounds or flushes to `+0`
+    /// ([`Pow::ZERO_BEYOND_F32`](crate::precision::Pow::ZERO_BEYOND_F32): 106 for the default
+    /// tier in `f32`, so at `α = 1000` every `c < 0.894`; stated by the tiers whose result is
+    /// within a relative bound of `c^α`: [`Faithful`](crate::precision::Faithful),
+    /// [`Exact`](crate::precision::Exact), [`Fast`](crate::precision::Fast),
+    /// [`Integer`](crate::precision::Integer)), never at the near-mirror forms (whose lobe is
+    /// not raised from that cosine); with a material whose
+    /// `Rs` is 0 no halfway vector and no power is computed; and with a material whose `Ra` is
+    /// 0 every `Ia` is left out, so a light that is not lit costs no arithmetic.
+    /// These skips give the bits of the full shading wherever `Rs·Ls` and `Rd·Ld` are finite,
+    /// as for reflectances in `[0, 1]`; with gains whose products overflow, a skipped term
+    /// gives what it would without the overflow where shading it would saturate to `T::MAX`
+    /// (`∞·0`).
     ///
     /// Preconditions and degenerate input: those of [`Hit`] and [`Shader::shade`].
     #[inline(always)]
@@ -233,8 +249,12 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
     /// anyway: a weight that is not positive (an ambient light, outside a spot's cone, a
     /// falloff of 0, NaN) or, for the diffuse terms that are `+0` facing away
     /// ([`Diffuse::ZERO_FACING_AWAY`]: [`Clamped`](crate::Clamped),
-    /// [`NoDiffuse`](crate::NoDiffuse)), `n·l ≤ 0` or NaN. So a ray tracer casts no shadow
-    /// ray towards a light behind the surface. A light skipped so gives the bits its full
+    /// [`NoDiffuse`](crate::NoDiffuse)), `n·l ≤ 0` or NaN; and, for a material without
+    /// diffuse (`Rd = 0`, or [`NoDiffuse`](crate::NoDiffuse)), where its specular part is
+    /// known to be 0 (`Rs = 0`, or the lobe `+0` from its cosine, see
+    /// [`Shader::shade_lights`]: a mirror-like material's sharp lobe asks about few lights).
+    /// So a ray tracer casts no shadow ray towards a light behind the surface, nor towards
+    /// one that could not show on it. A light skipped so gives the bits its full
     /// shading would (`Ia + (+0)·w + (+0)`), wherever `Rs·Ls` and `Rd·Ld` are finite, as for
     /// reflectances in `[0, 1]`; with gains whose products overflow, the skipped light gives
     /// `Ia` where shading it would saturate to `T::MAX` (`∞·0`). With every test `true` this is
@@ -249,20 +269,139 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
         hit: &Hit<T>,
         mut visible: impl FnMut(Vec3<T>, T) -> bool,
     ) -> Rgb<T> {
+        // `Ia = Ra·La` is `+0` for every light where `Ra` is (`La` finite): then it is left
+        // out (the same bits: `+0 + x = x` for the non-negative `x` of the direct part, and
+        // `acc + 0 = acc`). Tested once per call; a test per light of its `La` costs more
+        // than the product it would save.
+        let no_ambient = is_black(m.ambient.rgb());
+        // Likewise a material without specular (`Rs = +0`) shades no halfway vector and no
+        // power.
+        let no_specular = is_black(m.specular.rgb());
+        // And without diffuse (`Rd = +0`, or no diffuse term) a light's direct part is its
+        // specular part alone: where that is known to be `+0` the shadow test is not asked.
+        let no_diffuse = !D::PRESENT || is_black(m.diffuse.rgb());
         let mut acc = Rgb::BLACK;
         for light in lights {
             let incident = light.incident(hit.point);
             let facing = !D::ZERO_FACING_AWAY || hit.normal.dot(incident.l) > T::ZERO;
-            let part =
-                if incident.weight > T::ZERO && facing && visible(incident.l, incident.distance) {
-                    Self::shade_incident(m, &incident, hit)
-                } else {
-                    saturate(m.ambient.rgb() * incident.light.ambient.rgb())
-                };
+            let lit = if !(incident.weight > T::ZERO && facing) {
+                None
+            } else if no_diffuse {
+                Self::specular_only(m, &incident, hit, no_ambient, no_specular, &mut visible)
+            } else if visible(incident.l, incident.distance) {
+                Some(Self::lit_part(m, &incident, hit, no_ambient, no_specular))
+            } else {
+                None
+            };
+            let part = match lit {
+                Some(part) => part,
+                None if no_ambient => continue,
+                None => m.ambient.rgb() * incident.light.ambient.rgb(),
+            };
+            // One saturation per light: a part that overflowed (`∞`, or NaN from `∞·0` with
+            // gains) saturates here as it would have on its own, to `T::MAX`.
             acc = saturate(acc + part);
         }
         acc
     }
+
+    /// A light's incidence at `hit` ([`Shader::prepare`]) and its [`Cosines`] there (as
+    /// [`Shader::cosines`]): what the specular part reads.
+    #[inline(always)]
+    fn lobe_geometry<T: Float>(
+        incident: &Incident<T>,
+        hit: &Hit<T>,
+    ) -> (Incidence<T, S::Geometry>, Cosines<T>) {
+        let inc = Self::prepare(incident.l, hit.view);
+        let cos = Self::cosines(&inc, hit.normal);
+        (inc, cos)
+    }
+
+    /// [`Shader::lit_part`] for a material without diffuse, asking `visible` only where the
+    /// specular part may be other than `+0`: `None` (the light adds `Ia` alone) where `Rs = +0`,
+    /// where the lobe is known to be `+0` ([`Specular::lobe_is_zero`]) or where the light is
+    /// hidden. The same bits as `lit_part` where it is visible: `Id = (+0)·Ld·cos·w = +0`, and
+    /// `Ia + (+0) = Ia`.
+    #[inline(always)]
+    fn specular_only<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        incident: &Incident<T>,
+        hit: &Hit<T>,
+        no_ambient: bool,
+        no_specular: bool,
+        visible: &mut impl FnMut(Vec3<T>, T) -> bool,
+    ) -> Option<Rgb<T>> {
+        if !S::PRESENT || no_specular {
+            return None;
+        }
+        let (inc, cos) = Self::lobe_geometry(incident, hit);
+        if S::lobe_is_zero(cos.lobe, m.lobe) || !visible(incident.l, incident.distance) {
+            return None;
+        }
+        let is = Self::specular_part(m, &incident.light, &inc, hit.normal, cos);
+        Some(plus_ambient(
+            m,
+            incident,
+            no_ambient,
+            is * limited(incident.weight),
+        ))
+    }
+
+    /// A lit light's part at `hit`, unsaturated: [`Shader::shade_incident`]'s sum before its
+    /// saturation, bit for bit, with `Ia` left out where `no_ambient` (it is `+0` there), and
+    /// the specular part (its halfway vector and power) left out where it is `+0`: a material
+    /// without specular (`no_specular`: `Rs = +0`) or a lobe known to be `+0` from its cosine
+    /// ([`Specular::lobe_is_zero`]); `Rs·Ls·(+0)·w` and `(+0)·Ls·lobe·w` are `+0` for finite
+    /// `Rs·Ls` and `Ls`.
+    #[inline(always)]
+    fn lit_part<T: Float>(
+        m: &Material<T, S::Params<T>>,
+        incident: &Incident<T>,
+        hit: &Hit<T>,
+        no_ambient: bool,
+        no_specular: bool,
+    ) -> Rgb<T> {
+        let n_dot_l = hit.normal.dot(incident.l);
+        let w = limited(incident.weight);
+        let id = D::diffuse(m.diffuse, incident.light.diffuse, n_dot_l) * w;
+        let ia_id = plus_ambient(m, incident, no_ambient, id);
+        if !S::PRESENT || no_specular {
+            return ia_id;
+        }
+        let (inc, cos) = Self::lobe_geometry(incident, hit);
+        if S::lobe_is_zero(cos.lobe, m.lobe) {
+            ia_id
+        } else {
+            ia_id + Self::specular_part(m, &incident.light, &inc, hit.normal, cos) * w
+        }
+    }
+}
+
+/// A positive weight limited to `T::MAX` (as [`Shader::shade_scaled`] limits it).
+#[inline(always)]
+fn limited<T: Float>(w: T) -> T {
+    if w <= T::MAX { w } else { T::MAX }
+}
+
+/// `Ia + x` with `Ia = Ra·La` of the light, or `x` alone where `no_ambient` (`Ia = +0`).
+#[inline(always)]
+fn plus_ambient<T: Float, P>(
+    m: &Material<T, P>,
+    incident: &Incident<T>,
+    no_ambient: bool,
+    x: Rgb<T>,
+) -> Rgb<T> {
+    if no_ambient {
+        x
+    } else {
+        m.ambient.rgb() * incident.light.ambient.rgb() + x
+    }
+}
+
+/// Whether every channel of `c` is `+0` (bits 0).
+#[inline(always)]
+fn is_black<T: Float>(c: Rgb<T>) -> bool {
+    (c.r.to_bits_u64() | c.g.to_bits_u64() | c.b.to_bits_u64()) == 0
 }
 
 #[cfg(test)]
@@ -400,8 +539,11 @@ mod tests {
     /// The one call agrees bit for bit, light by light and summed in the same order, with the
     /// per-kind calls (`shade_directional`, `shade_point` at every tier without fast geometry,
     /// the documented `incident_at` + `shade_scaled` composition at the others, and spots as
-    /// `shade_scaled` by `factor_at`), for every composition of the registry; and the form
-    /// with a shadow test that always says visible gives the same bits.
+    /// `shade_scaled` by `factor_at`), for every composition of the registry, with an ambient
+    /// reflectance and `α = 60`, without one at `α = 2000`, without specular, and without
+    /// diffuse at `α = 2000` (the sum leaves out a zero `Ia`, powers known to be `+0`, a zero
+    /// `Rs`'s whole specular part, and the lights a diffuse-free material's lobe cannot light);
+    /// and the form with a shadow test that always says visible gives the same bits.
     #[test]
     #[cfg_attr(
         miri,
@@ -412,10 +554,28 @@ mod tests {
         impl CompositionVisitor for Check {
             fn visit<D: Diffuse, S: Specular>(&mut self) {
                 let lights = scene();
-                let m = Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 60.0)
+                // With an ambient reflectance and without one (the sum leaves `Ia` out).
+                let m0 = Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 60.0)
                     .unwrap()
                     .for_lobe::<S>();
-                for hit in hits() {
+                // No ambient, and a sharp lobe: the power left out beyond `ZERO_BEYOND`.
+                let m1 = Material {
+                    ambient: crate::Reflectance::ZERO,
+                    ..Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 2000.0)
+                        .unwrap()
+                        .for_lobe::<S>()
+                };
+                // No specular: no halfway vector, no power.
+                let m2 = Material {
+                    specular: crate::Reflectance::ZERO,
+                    ..m0
+                };
+                // No diffuse and a sharp lobe: a mirror's specular alone.
+                let m3 = Material {
+                    diffuse: crate::Reflectance::ZERO,
+                    ..m1
+                };
+                for (m, hit) in hits().flat_map(|h| [(m0, h), (m1, h), (m2, h), (m3, h)]) {
                     let mut want = Rgb::BLACK;
                     for light in &lights {
                         want = saturate(want + per_kind::<D, S>(&m, light, &hit));
@@ -439,22 +599,23 @@ mod tests {
         }
         let mut c = Check(0);
         for_each_composition(&mut c);
-        assert_eq!(c.0, 64 * crate::registry::composition_count());
+        assert_eq!(c.0, 4 * 64 * crate::registry::composition_count());
     }
 
     /// The shadow test gets exactly the `l` and `d` of the light's [`Incident`] (at every tier,
     /// including the fast-geometry ones: `incident_at`'s bits), is asked only about lights that
     /// can light the hit (not the ambient light, not a light below a clamped surface, not
-    /// outside a spot's cone), and a hidden light adds its ambient part alone.
+    /// outside a spot's cone, not one whose direct part is known to be `+0` for a material
+    /// without diffuse), and a hidden light adds its ambient part alone.
     #[test]
     #[cfg_attr(
         miri,
         ignore = "a sweep over every composition: interpreted it takes minutes"
     )]
     fn the_shadow_test_gets_the_shaded_l_and_hides_lights() {
-        fn each<D: Diffuse, S: Specular>() -> (usize, usize) {
+        fn each<D: Diffuse, S: Specular>(rd: f64, alpha: f64) -> (usize, usize) {
             let lights = scene();
-            let m = Material::new([0.1, 0.2, 0.3], [0.7, 0.5, 0.2], [0.4; 3], 60.0)
+            let m = Material::new([0.1, 0.2, 0.3], [rd, 0.5 * rd, 0.2 * rd], [0.4; 3], alpha)
                 .unwrap()
                 .for_lobe::<S>();
             let (mut asked, mut facing_away) = (0, 0);
@@ -468,7 +629,12 @@ mod tests {
                         false
                     });
                     let n_dot_l = hit.normal.dot(inc.l);
-                    let may = inc.weight > 0.0 && (!D::ZERO_FACING_AWAY || n_dot_l > 0.0);
+                    // Without diffuse, a light whose specular part is known to be +0 is not
+                    // asked about either.
+                    let p = Shader::<D, S>::prepare(inc.l, hit.view);
+                    let dark = (!D::PRESENT || rd == 0.0)
+                        && (!S::PRESENT || S::lobe_is_zero(S::lobe_cosine(&p, hit.normal), m.lobe));
+                    let may = inc.weight > 0.0 && (!D::ZERO_FACING_AWAY || n_dot_l > 0.0) && !dark;
                     assert_eq!(calls.len(), usize::from(may), "{k} {}", light.name());
                     if let Some(&(l, d)) = calls.first() {
                         asked += 1;
@@ -487,15 +653,22 @@ mod tests {
             }
             (asked, facing_away)
         }
-        let (asked, _) = each::<Clamped, crate::BlinnPhong>();
+        let (asked, _) = each::<Clamped, crate::BlinnPhong>(0.7, 60.0);
         assert!(asked > 100, "{asked}");
-        let (_, away) = each::<TwoSided, crate::Phong<crate::precision::Fast>>();
+        let (_, away) = each::<TwoSided, crate::Phong<crate::precision::Fast>>(0.7, 60.0);
         assert!(
             away > 10,
             "two-sided diffuse asks about lights behind: {away}"
         );
-        each::<Clamped, crate::BlinnPhong<crate::precision::Fast>>();
-        each::<crate::NoDiffuse, crate::NoSpecular>();
+        each::<Clamped, crate::BlinnPhong<crate::precision::Fast>>(0.7, 60.0);
+        assert_eq!(
+            each::<crate::NoDiffuse, crate::NoSpecular>(0.7, 60.0),
+            (0, 0)
+        );
+        // A mirror-like material (no diffuse, a sharp lobe): asked only where the lobe may
+        // light the hit, far fewer times than with diffuse.
+        let (sharp, _) = each::<Clamped, crate::Phong>(0.0, 2000.0);
+        assert!(sharp > 0 && sharp * 4 < asked, "{sharp} {asked}");
     }
 
     /// `Hit`'s constructors keep the bits of what they are given; `along` negates exactly;
