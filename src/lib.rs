@@ -92,6 +92,8 @@ mod scene;
 mod shading;
 mod terms;
 mod testing;
+#[cfg(feature = "wgsl")]
+pub mod wgsl;
 
 pub use crate::energy::conversion::{blinn_phong_to_phong, phong_to_blinn_phong};
 pub use crate::energy::{albedo, normalized};
