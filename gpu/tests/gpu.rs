@@ -14,13 +14,18 @@ use phong_gpu::gpu;
 /// Random cases per chunk (edge cases come on top).
 const CASES: usize = 100_000;
 
-// ---- the stated bounds (doc/gpu.md): the error `|gpu − cpu|/max(1, |cpu|)`, absolute below
-// 1 and relative above (lit colours under `1/d²` exceed 1) ----
-/// `reflect`, `halfway` components, for unit inputs.
+// ---- The stated bounds (doc/gpu.md), each on `|gpu − cpu|/max(1, |cpu|)` (absolute below 1,
+// relative above: lit colours under `1/d²` exceed 1). Measured on lavapipe (Mesa 22.3.6, LLVM
+// 15.0.6) by `PHONG_GPU_REPORT=1 cargo test --test gpu -- --nocapture`: every chunk but the
+// hardware `pow` and `exp2` gives the crate's bits (PHONG_GPU_EXACT=1 asserts it); the bounds
+// below leave other adapters a few ulps of fused multiply-adds. ----
+
+/// `reflect`, `halfway` components, for unit-range input (measured 0).
 const BOUND_GEOMETRY: f64 = 1.0e-6;
-/// `lambert`, `lambert_two_sided`.
-const BOUND_LAMBERT: f64 = 4.0e-7;
-/// The `c^α` tiers against the crate's same tier (hardware against `Faithful`), absolute.
+/// `lambert`, `lambert_two_sided` (measured 0).
+const BOUND_LAMBERT: f64 = 1.0e-6;
+/// The `c^α` tiers against the crate's same tier (hardware against `Faithful`): hardware
+/// measured 4.03e-2 (at `c = 1 − 2⁻²⁴`, `α = 10⁶`), the others 0.
 const BOUND_POW: [(&str, f64); 5] = [
     ("hardware", 5.0e-2),
     ("fast", 1.0e-6),
@@ -28,22 +33,24 @@ const BOUND_POW: [(&str, f64); 5] = [
     ("spherical_gaussian", 1.0e-6),
     ("schlick", 1.0e-6),
 ];
-/// Lobes, models and BRDF values per tier, absolute (the cosine's rounding, amplified by `α`
-/// near the peak, dominates: see doc/gpu.md).
+/// Lobes and models per tier: hardware measured 4.03e-2 (lobes) and 2.64e-2 (models), at the
+/// edge exponent `α = 10⁶`; 9.0e-4 where `α ≤ 10⁴` (random cases); the others 0.
 const BOUND_SHADE: [(&str, f64); 5] = [
     ("hardware", 5.0e-2),
-    ("fast", 4.0e-5),
-    ("integer", 4.0e-5),
-    ("spherical_gaussian", 4.0e-5),
-    ("schlick", 4.0e-5),
+    ("fast", 1.0e-6),
+    ("integer", 1.0e-6),
+    ("spherical_gaussian", 1.0e-6),
+    ("schlick", 1.0e-6),
 ];
-
-/// The hardware `pow`'s relative error in units of `2^-23·max(1, α, |α·log2 c|)`.
+/// The hardware `pow`'s relative error in units of `2⁻²³·max(1, α, |α·log2 c|)`, for normal
+/// `c` in `(0, 1)` and results at least the smallest normal (measured 2.18).
 const BOUND_HARDWARE_POW_PER_Y: f64 = 4.0;
-/// The normalisation factors, relative to their size (for `α <= 10⁶`).
-const BOUND_NORMALIZATION: f64 = 1.0e-3;
-/// The normalised BRDFs at the hardware tier, absolute.
+/// The normalisation factors for `α ≤ 10⁶` (hardware `exp2` in Blinn-Phong's; measured 1.19e-7).
+const BOUND_NORMALIZATION: f64 = 1.0e-6;
+/// The normalised BRDFs at the hardware tier (measured 4.27e-2, at `α = 10⁶`).
 const BOUND_BRDF: f64 = 5.0e-2;
+/// `phong_towards` (direction, distance), the falloffs and the spot cone (measured 0).
+const BOUND_LIGHTS: f64 = 1.0e-6;
 
 fn bound(table: &[(&str, f64)], tier: &str) -> f64 {
     table.iter().find(|(t, _)| *t == tier).unwrap().1
@@ -123,6 +130,8 @@ struct Measure {
     zero_mismatch: usize,
     worst_input: Vec<f32>,
     worst_pair: (f32, f32),
+    /// Outputs whose bits differ from the crate's (NaN and NaN count as equal).
+    differ: usize,
 }
 
 impl Measure {
@@ -137,11 +146,15 @@ impl Measure {
             zero_mismatch: 0,
             worst_input: Vec::new(),
             worst_pair: (0.0, 0.0),
+            differ: 0,
         }
     }
     /// One output: `energy` outputs must be finite and `>= 0`, and 0 where the crate's is 0 on
     /// degenerate input (`degenerate`).
     fn add(&mut self, k: usize, x: &[f32], gpu: f32, cpu: f32, energy: bool, degenerate: bool) {
+        if gpu.to_bits() != cpu.to_bits() && !(gpu.is_nan() && cpu.is_nan()) && !cpu.is_nan() {
+            self.differ += 1;
+        }
         if energy {
             if !gpu.is_finite() {
                 self.non_finite += 1;
@@ -150,7 +163,7 @@ impl Measure {
             if gpu < 0.0 {
                 self.negative += 1;
             }
-            if degenerate && (cpu == 0.0) != (gpu == 0.0) {
+            if degenerate && !cpu.is_nan() && (cpu == 0.0) != (gpu == 0.0) {
                 self.zero_mismatch += 1;
             }
         }
@@ -171,14 +184,15 @@ impl Measure {
     fn check(&self, bound: f64) {
         if report() {
             println!(
-                "{:<44} max err {:.3e} (case {}), max rel (|ref| >= 1e-3) {:.3e}; non-finite {}, negative {}, zero mismatches {}",
+                "{:<44} max err {:.3e} (case {}), max rel (|ref| >= 1e-3) {:.3e}; non-finite {}, negative {}, zero mismatches {}, bits differ {}",
                 self.name,
                 self.worst,
                 self.at,
                 self.rel_worst,
                 self.non_finite,
                 self.negative,
-                self.zero_mismatch
+                self.zero_mismatch,
+                self.differ
             );
             if std::env::var_os("PHONG_GPU_WORST").is_some() {
                 println!(
@@ -191,6 +205,16 @@ impl Measure {
             return;
         }
         assert_eq!(self.non_finite, 0, "{}: NaN or infinite energy", self.name);
+        // On an adapter that rounds as IEEE without contracting (lavapipe; the CI step sets
+        // PHONG_GPU_EXACT=1), every chunk but the hardware `pow`/`exp2` gives the crate's bits.
+        let hardware = self.name.contains("hardware") || self.name.starts_with("normalized");
+        if std::env::var_os("PHONG_GPU_EXACT").is_some() && !hardware {
+            assert_eq!(
+                self.differ, 0,
+                "{}: bits differ from the crate's",
+                self.name
+            );
+        }
         assert_eq!(self.negative, 0, "{}: negative energy", self.name);
         assert!(
             self.worst <= bound,
@@ -539,9 +563,7 @@ fn model_case(
     let axis = (-l + rng.v() * 0.3).try_normalize().unwrap_or(Vec3::Z);
     let inner = (rng.next() * 0.5) as f32;
     let outer = inner + (rng.next() * 0.5) as f32;
-    // The axis as `Spot::new` stores it (normalised again).
-    let pl = PointLight::new(Light::white(1.0).unwrap(), Vec3::ZERO).unwrap();
-    push3(input, Spot::new(pl, axis, inner, outer).unwrap().axis());
+    push3(input, near_stable_axis(rng, axis));
     input.extend([inner, outer]);
     push3(input, v);
     push3(input, p);
@@ -550,6 +572,26 @@ fn model_case(
         <f32 as phong::Float>::cos(inner),
         <f32 as phong::Float>::cos(input[input.len() - 10]),
     ]);
+}
+
+/// `axis` as `Spot::new` stores it, if normalising that again leaves it as it is (normalising a
+/// rounded unit vector may move it by an ulp, and the shader takes the stored axis).
+fn stable_axis(axis: Vec3<f32>) -> Option<Vec3<f32>> {
+    let pl = PointLight::new(Light::white(1.0).unwrap(), Vec3::ZERO).unwrap();
+    let a = Spot::new(pl, axis, 0.0, 0.0).ok()?.axis();
+    let b = Spot::new(pl, a, 0.0, 0.0).ok()?.axis();
+    (a == b).then_some(a)
+}
+
+/// A stable axis near `axis` (perturbed until [`stable_axis`] accepts it).
+fn near_stable_axis(rng: &mut Rng, axis: Vec3<f32>) -> Vec3<f32> {
+    let mut a = axis;
+    loop {
+        if let Some(b) = stable_axis(a) {
+            return b;
+        }
+        a = axis + rng.v() * 1e-3;
+    }
 }
 
 fn model_ref<S: Specular<Params<f32> = Exponent<f32>>>(x: &[f32]) -> Vec<f32> {
@@ -712,4 +754,140 @@ fn normalized() {
     );
     ms[0].check(BOUND_NORMALIZATION);
     ms[1].check(BOUND_BRDF);
+}
+
+#[test]
+fn lights() {
+    use phong::Attenuation;
+    let mut rng = Rng(0x7777_1111_9999_3333);
+    let mut input = Vec::new();
+    let case = |input: &mut Vec<f32>,
+                rng: &mut Rng,
+                pos: Vec3<f32>,
+                p: Vec3<f32>,
+                axis: Vec3<f32>,
+                inner: f32,
+                outer: f32,
+                k: [f32; 3],
+                d: f32| {
+        let axis = near_stable_axis(rng, axis);
+        push3(input, pos);
+        push3(input, p);
+        push3(input, axis);
+        input.extend([
+            inner,
+            outer,
+            <f32 as phong::Float>::cos(inner),
+            <f32 as phong::Float>::cos(outer),
+        ]);
+        input.extend(k);
+        input.push(d);
+    };
+    // Edge points (huge, tiny, non-finite offsets; the light at the point), edge distances.
+    for a in edge::vectors::<f32>() {
+        for b in edge::vectors::<f32>() {
+            case(
+                &mut input,
+                &mut rng,
+                a,
+                b,
+                -Vec3::Z,
+                0.2,
+                0.4,
+                [1.0, 0.09, 0.032],
+                1.0,
+            );
+        }
+    }
+    for d in edge::scalars::<f32>() {
+        if d >= 0.0 || d.is_nan() {
+            for k in [
+                [1.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0],
+                [1.0, 0.09, 0.032],
+                [0.0, 0.0, 1.0],
+                [3e38, 3e38, 3e38],
+            ] {
+                case(
+                    &mut input,
+                    &mut rng,
+                    Vec3::Z,
+                    Vec3::ZERO,
+                    -Vec3::Z,
+                    0.0,
+                    0.0,
+                    k,
+                    d,
+                );
+            }
+        }
+    }
+    for _ in 0..CASES {
+        let p = rng.v() * 4.0;
+        let pos = p + rng.v() * (10f64.powf(rng.next() * 6.0 - 3.0) as f32);
+        let inner = (rng.next() * 0.5) as f32;
+        let outer = inner + (rng.next() * 0.5) as f32;
+        let k = [
+            (rng.next() * 2.0) as f32,
+            (rng.next() * 0.5) as f32,
+            (rng.next() * 0.1) as f32,
+        ];
+        let d = 10f64.powf(rng.next() * 12.0 - 6.0) as f32;
+        let axis = rng.v();
+        case(&mut input, &mut rng, pos, p, axis, inner, outer, k, d);
+    }
+    let body = "fn body(k: u32) {
+        let b = k * 17u; let o = k * 7u;
+        let inc = phong_towards(v3(b), v3(b + 3u));
+        put3(o, inc.l); put(o + 3u, inc.distance);
+        put(o + 4u, phong_falloff_inverse_square(f(b + 16u)));
+        put(o + 5u, phong_falloff_gl(v3(b + 13u), f(b + 16u)));
+        put(o + 6u, phong_spot_cone(v3(b + 6u), f(b + 11u), f(b + 12u), inc.l)); }";
+    let v = |x: &[f32], i: usize| Vec3::new(x[i], x[i + 1], x[i + 2]);
+    let ms = compare(
+        wgsl::HARDWARE,
+        body,
+        &input,
+        17,
+        &[
+            ("incident l", 3, false),
+            ("distance", 1, false),
+            ("falloffs", 2, true),
+            ("cone", 1, true),
+        ],
+        &any_non_finite,
+        &|x| {
+            let pl = PointLight::new(Light::white(1.0).unwrap(), v(x, 0));
+            let (l, d) = match pl {
+                Ok(pl) => pl.incident_at(v(x, 3)),
+                Err(_) => (Vec3::new(f32::NAN, f32::NAN, f32::NAN), f32::NAN),
+            };
+            let gl = Gl::new(x[13], x[14], x[15]).unwrap();
+            let cone = match (
+                pl,
+                Spot::new(
+                    PointLight::new(Light::white(1.0).unwrap(), Vec3::ZERO).unwrap(),
+                    v(x, 6),
+                    x[9],
+                    x[10],
+                ),
+            ) {
+                (Ok(_), Ok(s)) => s.cone(l),
+                _ => f32::NAN,
+            };
+            vec![
+                l.x,
+                l.y,
+                l.z,
+                d,
+                InverseSquare.factor(x[16]),
+                gl.factor(x[16]),
+                cone,
+            ]
+        },
+        "lights",
+    );
+    for m in &ms {
+        m.check(BOUND_LIGHTS);
+    }
 }
