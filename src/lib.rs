@@ -53,6 +53,8 @@
 //!   glam's `Vec3`, `Vec3A`, `DVec3`; `nalgebra` (0.33): `Vector3`, `Point3`, `Unit<Vector3>`;
 //!   `approx`: `AbsDiffEq`, `RelativeEq`, `UlpsEq` for [`Vec3`], [`Rgb`] and the value types;
 //!   `mint` and `bytemuck`. Each is `no_std` and adds no dependency unless enabled.
+//! - **On the GPU** (feature `wgsl`, no dependency): `wgsl`, the terms, tiers and models as WGSL
+//!   chunks (GLSL through `naga`), run against this crate on a Vulkan adapter (`doc/gpu.md`).
 //!
 //! ## Totality
 //! Materials and lights are validated when built ([`Material::new`], [`Light::new`], returning

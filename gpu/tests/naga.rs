@@ -89,6 +89,14 @@ fn every_chunk_validates_and_translates_to_glsl_es_300() {
         .unwrap_or_else(|e| panic!("{tier}: {e}"));
         writer.write().unwrap_or_else(|e| panic!("{tier}: {e}"));
         assert!(glsl.starts_with("#version 300 es"), "{tier}");
+        // `PHONG_GLSL_OUT=dir` writes each library's GLSL ES 300 fragment shader there.
+        if let Some(dir) = std::env::var_os("PHONG_GLSL_OUT") {
+            std::fs::write(
+                std::path::Path::new(&dir).join(format!("{tier}.frag")),
+                &glsl,
+            )
+            .unwrap();
+        }
         assert!(glsl.contains("blinn_phong"), "{tier}");
     }
 }

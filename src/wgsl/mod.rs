@@ -53,7 +53,8 @@ macro_rules! library {
 /// Formulas and degenerate input as the Rust functions: `reflect(l, n) = 2(n·l)n − l`;
 /// `halfway` is `(l + v)/|l + v|`, the zero vector where `|l + v|²` is outside
 /// `[MIN_POSITIVE, MAX]` (`l = −v`, NaN, infinity); the Lambert cosines are clamped to
-/// `[0, 1]` with NaN → 0. Bounds against the crate's `f32` results on the adapter: `doc/gpu.md`.
+/// `[0, 1]` with NaN → 0. Bound: within `1e−6` of the crate's `f32` results (absolute for unit
+/// input), measured bit-equal on lavapipe, edge vectors included (`doc/gpu.md`).
 pub const TERMS: &str = include_str!("terms.wgsl");
 
 /// The precision tiers of `c^α`: `phong_pow_hardware` (WGSL's `pow`), `phong_pow_fast` (the
@@ -62,6 +63,11 @@ pub const TERMS: &str = include_str!("terms.wgsl");
 /// ([`SphericalGaussian`](crate::SphericalGaussian)), `phong_pow_schlick`
 /// ([`SchlickPow`](crate::SchlickPow)). Each gives a value in `[0, 1]`, 0 for `c = 0` or NaN
 /// whatever `α` (no `pow(0, 0)` artefact), 1 for `α = 0` where `c > 0`. Needs [`TERMS`].
+///
+/// Bounds against the crate's same tier in `f32` (`doc/gpu.md`): the four ported tiers within
+/// `1e−6` absolute, measured bit-equal on lavapipe; the hardware `pow` (against
+/// [`Faithful`](crate::Faithful)) within `5e−2` absolute and `4·2⁻²³·max(1, α, |α·log2 c|)`
+/// relative for normal `c` (measured 4.03e−2 at `α = 10⁶`, and 2.18 in those units).
 pub const TIERS: &str = include_str!("pow.wgsl");
 
 /// `phong_pow` = `phong_pow_hardware`: the lobes raise with WGSL's `pow`.
@@ -80,7 +86,10 @@ pub const TIER_SCHLICK: &str = include_str!("tier_schlick.wgsl");
 /// `phong_lobe(n, l, v, alpha)`, `blinn_phong_lobe(n, h, alpha)`,
 /// `phong_specular(rs, ls, alpha, n, l, v)`, `blinn_phong_specular(rs, ls, alpha, n, h)`:
 /// `max(0, v·r)^α`, `max(0, n·h)^α` and `Rs·Ls` times them, at the tier `phong_pow` selects.
-/// The bare formulas (no cut below the surface), in `[0, 1]` (`[0, Rs·Ls]`) for every input.
+/// The bare formulas (no cut below the surface), in `[0, 1]` (`[0, Rs·Ls]`) for every input,
+/// NaN and infinity included. Bound: the tier's against the crate's `Phong::<P>::lobe` and
+/// `BlinnPhong::<P>::lobe`, `1e−6` (measured bit-equal on lavapipe) but for the hardware tier,
+/// `5e−2` (measured 4.03e−2 at `α = 10⁶`, 9.0e−4 on random cases with `α ≤ 10⁴`).
 pub const LOBES: &str = include_str!("lobes.wgsl");
 
 /// The full models: `struct PhongMaterial`, `struct PhongLight`, `struct PhongIncident`;
@@ -94,13 +103,19 @@ pub const LOBES: &str = include_str!("lobes.wgsl");
 /// `phong_point_inverse_square`, `phong_point_gl`, `phong_spot` and their `blinn_phong_`
 /// twins (argument order of [`Shader::shade_point`](crate::Shader::shade_point): material,
 /// light, the light's placement, viewer, point, normal). Clamped diffuse; no specular where
-/// `n·l ≤ 0` or NaN; finite and `≥ 0` for finite input, each channel saturating at `MAX`.
+/// `n·l ≤ 0` or NaN; finite and `≥ 0` for every input, each channel saturating at `MAX`.
+/// Bound against [`Shader::shade`](crate::Shader::shade), `shade_point` (each falloff) and
+/// `shade_scaled` with [`Spot::factor_at`](crate::Spot::factor_at): `|gpu − cpu|/max(1, |cpu|)`
+/// within `1e−6` (measured bit-equal on lavapipe) but for the hardware tier, `5e−2` (measured
+/// 2.64e−2 at `α = 10⁶`).
 pub const MODEL: &str = include_str!("model.wgsl");
 
 /// The normalised forms ([`normalized`](crate::normalized)): `lambert_normalization()`,
 /// `lambert_brdf(rd)`, `phong_normalization(alpha)`, `blinn_phong_normalization(alpha)`,
 /// `blinn_phong_normalization_approx(alpha)`, `phong_brdf(n, l, v, alpha)`,
-/// `blinn_phong_brdf(n, l, v, alpha)`.
+/// `blinn_phong_brdf(n, l, v, alpha)`. Formulas as the Rust functions; with the hardware `exp2`
+/// the factors are within `1e−6` relative of the crate's (measured 1.19e−7), the BRDFs within
+/// the lobe's bound times the factor.
 pub const NORMALIZED: &str = include_str!("normalized.wgsl");
 
 /// Every chunk at the hardware `pow` tier, in order, as one WGSL module.

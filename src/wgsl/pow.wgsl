@@ -4,8 +4,10 @@
 // and 1 for `alpha = 0` where `c > 0`. `alpha` is the material's validated exponent (finite,
 // >= 0). A tier is chosen for the lobes by one of the `phong_pow` selector chunks.
 
-// The hardware tier: WGSL's `pow` (in practice `exp2(alpha * log2(c))`, whose error grows with
-// `|alpha * log2 c|`; WGSL requires only `exp2`/`log2` accuracy of it). No flush of its own.
+// The hardware tier: WGSL's `pow` (in practice `exp2(alpha * log2(c))`: `log2` near 1 errs
+// absolutely, which `alpha` amplifies). Measured on lavapipe against the crate's `Faithful`:
+// relative error at most 4.2^-23.max(1, alpha, |alpha.log2 c|) for normal `c` (4e-2 absolute at
+// alpha = 1e6 next to c = 1: prefer the fast tier at large exponents). No flush of its own.
 fn phong_pow_hardware(c: f32, alpha: f32) -> f32 {
     let b = phong_clamp01(c);
     return select(0.0, phong_clamp01(pow(b, alpha)), b > 0.0);
@@ -55,8 +57,9 @@ fn phong_fast_exp2_nonpos(y_in: f32) -> f32 {
 }
 
 // The fast tier (`phong::Fast`): `2^(alpha.log2 c)`; relative error within the Rust tier's
-// `Fast::MAX_REL_ERROR_F32` (8e-6) plus what the GPU's division adds (doc/gpu.md) where `c^alpha`
-// is at least 2^-32; +0 below. NaN `c` gives 0, `c = 1` gives 1.
+// `Fast::MAX_REL_ERROR_F32` (8e-6) where `c^alpha` is at least 2^-32, +0 below (bit-equal to the
+// crate's on an adapter that rounds as IEEE and does not contract: lavapipe, doc/gpu.md).
+// NaN `c` gives 0, `c = 1` gives 1.
 fn phong_pow_fast(c: f32, alpha: f32) -> f32 {
     let b = phong_clamp01(c);
     let r = phong_fast_exp2_nonpos(alpha * phong_fast_log2_unit(b));
