@@ -663,7 +663,30 @@ fn models() {
         let a = rng.alpha();
         model_case(&mut rng, &mut input, n, l, v, a);
     }
-    for lobe in ["phong", "blinn_phong"] {
+    // The model functions by lobe: directional, point (no falloff, 1/d², Gl), spot.
+    const MODELS: [(&str, [&str; 5]); 2] = [
+        (
+            "phong",
+            [
+                "phong",
+                "phong_point",
+                "phong_point_inverse_square",
+                "phong_point_gl",
+                "phong_spot",
+            ],
+        ),
+        (
+            "blinn_phong",
+            [
+                "blinn_phong",
+                "blinn_phong_point",
+                "blinn_phong_point_inverse_square",
+                "blinn_phong_point_gl",
+                "blinn_phong_spot",
+            ],
+        ),
+    ];
+    for (lobe, [direct, point, inverse_square, gl, spot]) in MODELS {
         let body = format!(
             "fn body(k: u32) {{
             let b = k * 41u;
@@ -673,11 +696,11 @@ fn models() {
             let ci = f(b + 39u); let co = f(b + 40u);
             let v = v3(b + 30u); let p = v3(b + 33u); let n = v3(b + 36u);
             let o = k * 15u;
-            put3(o, {lobe}(m, light, n, phong_towards(pos, p).l, v));
-            put3(o + 3u, {lobe}_point(m, light, pos, v, p, n));
-            put3(o + 6u, {lobe}_point_inverse_square(m, light, pos, v, p, n));
-            put3(o + 9u, {lobe}_point_gl(m, light, pos, kk, v, p, n));
-            put3(o + 12u, {lobe}_spot(m, light, pos, axis, ci, co, v, p, n)); }}"
+            put3(o, {direct}(m, light, n, phong_towards(pos, p).l, v));
+            put3(o + 3u, {point}(m, light, pos, v, p, n));
+            put3(o + 6u, {inverse_square}(m, light, pos, v, p, n));
+            put3(o + 9u, {gl}(m, light, pos, kk, v, p, n));
+            put3(o + 12u, {spot}(m, light, pos, axis, ci, co, v, p, n)); }}"
         );
         for (tier, lib) in libraries() {
             let ms = compare(
@@ -889,5 +912,157 @@ fn lights() {
     );
     for m in &ms {
         m.check(BOUND_LIGHTS);
+    }
+}
+
+/// The colour terms: `ambient`, `diffuse`, `diffuse_two_sided`, `phong_specular`,
+/// `blinn_phong_specular` (hardware tier, against the crate's, whose lobe is `Faithful`),
+/// `lambert_brdf`, and `reflect_incident`.
+#[test]
+fn colour_terms() {
+    use phong::{Intensity, Reflectance};
+    let mut rng = Rng(0x3141_5926_5358_9793);
+    let mut input = Vec::new();
+    let case =
+        |input: &mut Vec<f32>, rng: &mut Rng, n: Vec3<f32>, l: Vec3<f32>, v: Vec3<f32>, a: f32| {
+            for _ in 0..3 {
+                input.push(rng.next() as f32);
+            }
+            for _ in 0..3 {
+                input.push((2.0 * rng.next()) as f32);
+            }
+            push3(input, n);
+            push3(input, l);
+            push3(input, v);
+            input.push(a);
+        };
+    for c in edge::configs::<f32>() {
+        for a in edge::exponents::<f32>() {
+            case(&mut input, &mut rng, c.n, c.l, c.v, a);
+        }
+    }
+    for n in edge::vectors::<f32>() {
+        for l in edge::vectors::<f32>() {
+            case(&mut input, &mut rng, n, l, n, 10.0);
+        }
+    }
+    for _ in 0..CASES {
+        let (n, l, v) = rng.config();
+        let a = rng.alpha();
+        case(&mut input, &mut rng, n, l, v, a);
+    }
+    let body = "fn body(k: u32) {
+        let b = k * 16u; let o = k * 21u;
+        let r = v3(b); let li = v3(b + 3u); let n = v3(b + 6u); let l = v3(b + 9u); let v = v3(b + 12u); let a = f(b + 15u);
+        put3(o, ambient(r, li)); put3(o + 3u, diffuse(r, li, n, l)); put3(o + 6u, diffuse_two_sided(r, li, n, l));
+        put3(o + 9u, phong_specular(r, li, a, n, l, v)); put3(o + 12u, blinn_phong_specular(r, li, a, n, halfway(l, v)));
+        put3(o + 15u, lambert_brdf(r)); put3(o + 18u, reflect_incident(-l, n)); }";
+    let v = |x: &[f32], i: usize| Vec3::new(x[i], x[i + 1], x[i + 2]);
+    let rgb = |c: phong::Rgb<f32>| [c.r, c.g, c.b];
+    let ms = compare(
+        wgsl::HARDWARE,
+        body,
+        &input,
+        16,
+        &[
+            ("ambient, diffuse", 9, true),
+            ("specular terms (hardware)", 6, true),
+            ("lambert_brdf", 3, true),
+            ("reflect_incident", 3, false),
+        ],
+        &any_non_finite,
+        &|x| {
+            let r = Reflectance::new([x[0], x[1], x[2]]).unwrap();
+            let li = Intensity::new([x[3], x[4], x[5]]).unwrap();
+            let (n, l, vv) = (v(x, 6), v(x, 9), v(x, 12));
+            let a = Exponent::new(x[15]).unwrap();
+            let ri = phong::reflect_incident(-l, n);
+            let ri = if finite_unitish(&x[6..12]) {
+                [ri.x, ri.y, ri.z]
+            } else {
+                [f32::NAN; 3]
+            };
+            [
+                rgb(phong::ambient(r, li)),
+                rgb(phong::diffuse(r, li, n, l)),
+                rgb(phong::diffuse_two_sided(r, li, n, l)),
+                rgb(phong::phong_specular(r, li, a, n, l, vv)),
+                rgb(phong::blinn_phong_specular(
+                    r,
+                    li,
+                    a,
+                    n,
+                    phong::halfway(l, vv),
+                )),
+                rgb(phong::normalized::lambert_brdf(r)),
+                ri,
+            ]
+            .concat()
+        },
+        "colour terms",
+    );
+    ms[0].check(BOUND_LAMBERT);
+    ms[1].check(bound(&BOUND_SHADE, "hardware"));
+    ms[2].check(BOUND_LAMBERT);
+    ms[3].check(BOUND_GEOMETRY);
+}
+
+/// `phong_scaled` and `blinn_phong_scaled` (fast tier) with weights from the edge scalars
+/// (negative, NaN, infinite, huge: limited to `[0, MAX]`, NaN to 0) and random ones in `[0, 2]`,
+/// against `Shader::shade_scaled`.
+#[test]
+fn scaled() {
+    let mut rng = Rng(0x2718_2818_2845_9045);
+    let mut input = Vec::new();
+    let case = |input: &mut Vec<f32>, rng: &mut Rng, w: f32| {
+        let (n, l, v) = rng.config();
+        for _ in 0..9 {
+            input.push(rng.next() as f32);
+        }
+        input.push(rng.alpha());
+        for _ in 0..9 {
+            input.push((2.0 * rng.next()) as f32);
+        }
+        push3(input, n);
+        push3(input, l);
+        push3(input, v);
+        input.push(w);
+    };
+    for w in edge::scalars::<f32>() {
+        for _ in 0..100 {
+            case(&mut input, &mut rng, w);
+        }
+    }
+    for _ in 0..CASES {
+        let w = (2.0 * rng.next()) as f32;
+        case(&mut input, &mut rng, w);
+    }
+    let body = "fn body(k: u32) {
+        let b = k * 29u;
+        let m = PhongMaterial(v3(b), v3(b + 3u), v3(b + 6u), f(b + 9u));
+        let light = PhongLight(v3(b + 10u), v3(b + 13u), v3(b + 16u));
+        let n = v3(b + 19u); let l = v3(b + 22u); let v = v3(b + 25u); let w = f(b + 28u);
+        put3(k * 6u, phong_scaled(m, light, n, l, v, w)); put3(k * 6u + 3u, blinn_phong_scaled(m, light, n, l, v, w)); }";
+    fn one<S: Specular<Params<f32> = Exponent<f32>>>(x: &[f32]) -> [f32; 3] {
+        let v3 = |i: usize| Vec3::new(x[i], x[i + 1], x[i + 2]);
+        let c3 = |i: usize| [x[i], x[i + 1], x[i + 2]];
+        let m = Material::new(c3(0), c3(3), c3(6), x[9]).unwrap();
+        let light = Light::new(c3(10), c3(13), c3(16)).unwrap();
+        let inc = Shader::<Clamped, S>::prepare(v3(22), v3(25));
+        let c = Shader::<Clamped, S>::shade_scaled(&m, &light, &inc, v3(19), x[28]);
+        [c.r, c.g, c.b]
+    }
+    let ms = compare(
+        wgsl::FAST,
+        body,
+        &input,
+        29,
+        &[("phong_scaled", 3, true), ("blinn_phong_scaled", 3, true)],
+        &|x| !x[28].is_finite(),
+        &|x| [one::<Phong<Fast>>(x), one::<BlinnPhong<Fast>>(x)].concat(),
+        "scaled fast",
+    );
+    for m in &ms {
+        m.check(bound(&BOUND_SHADE, "fast"));
     }
 }

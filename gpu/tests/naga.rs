@@ -100,3 +100,35 @@ fn every_chunk_validates_and_translates_to_glsl_es_300() {
         assert!(glsl.contains("blinn_phong"), "{tier}");
     }
 }
+
+/// Every function of every library is run against the crate by `tests/gpu.rs` (its name appears
+/// there as a call or, for the bodies built by `format!`, as a quoted name), but for the helpers the tested functions call: adding a function without a test
+/// fails here.
+#[test]
+fn every_function_is_checked_on_the_gpu() {
+    const HELPERS: &[&str] = &[
+        "phong_is_nan",
+        "phong_is_finite",
+        "phong_clamp01",
+        "phong_saturate",
+        "phong_model_parts",
+        "phong_fast_log2_unit",
+        "phong_fast_exp2_nonpos",
+        "phong_pow",
+    ];
+    let tests = include_str!("gpu.rs");
+    for &(tier, library) in wgsl::LIBRARIES {
+        let source = format!("const PHONG_INTEGER_N: u32 = 8u;\n{library}");
+        let (module, _) = validate(tier, &source);
+        for (_, f) in module.functions.iter() {
+            let name = f.name.as_deref().unwrap_or_default();
+            if HELPERS.contains(&name) {
+                continue;
+            }
+            assert!(
+                tests.contains(&format!("{name}(")) || tests.contains(&format!("\"{name}\"")),
+                "{tier}: `{name}` is not run by tests/gpu.rs"
+            );
+        }
+    }
+}
