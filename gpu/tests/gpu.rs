@@ -33,7 +33,7 @@ const BOUND_POW: [(&str, f64); 5] = [
     ("spherical_gaussian", 1.0e-6),
     ("schlick", 1.0e-6),
 ];
-/// Lobes and models per tier: hardware measured 4.03e-2 (lobes) and 2.64e-2 (models), at the
+/// Lobes and models per tier: hardware measured 4.03e-2 (lobes) and 3.68e-2 (models), at the
 /// edge exponent `α = 10⁶`; 9.0e-4 where `α ≤ 10⁴` (random cases); the others 0.
 const BOUND_SHADE: [(&str, f64); 5] = [
     ("hardware", 5.0e-2),
@@ -113,6 +113,49 @@ impl Rng {
     fn alpha(&mut self) -> f32 {
         (0.01 * 1e6f64.powf(self.next())) as f32
     }
+}
+
+/// `x` and its neighbours one ulp down and up (NaN and the infinities as they are).
+fn stepped(x: f32) -> [f32; 3] {
+    [x.next_down(), x, x.next_up()]
+}
+
+impl Rng {
+    /// A random rotation as a unit quaternion `(w, x, y, z)`.
+    fn rotation(&mut self) -> [f64; 4] {
+        loop {
+            let q = [0; 4].map(|_| self.next() * 2.0 - 1.0);
+            let r = (q.iter().map(|c| c * c).sum::<f64>()).sqrt();
+            if r > 0.1 && r <= 1.0 {
+                return q.map(|c| c / r);
+            }
+        }
+    }
+}
+
+/// `u` rotated by `q`, in `f64`, rounded to `f32` (non-finite components as they come).
+fn rotate(q: [f64; 4], u: Vec3<f32>) -> Vec3<f32> {
+    let [w, x, y, z] = q;
+    let m = [
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
+    ];
+    let v = [f64::from(u.x), f64::from(u.y), f64::from(u.z)];
+    let r = m.map(|row| (row[0] * v[0] + row[1] * v[1] + row[2] * v[2]) as f32);
+    Vec3::new(r[0], r[1], r[2])
 }
 
 fn push3(out: &mut Vec<f32>, v: Vec3<f32>) {
@@ -374,9 +417,12 @@ fn pow_reference(tier: &str, c: f32, alpha: f32) -> f32 {
 fn tiers() {
     let mut rng = Rng(0x2545_f491_4f6c_dd1d);
     let mut input = Vec::new();
-    for c in edge::scalars::<f32>() {
-        for a in edge::exponents::<f32>() {
-            input.extend([c, a]);
+    // The edge scalars and exponents, each also one ulp up and down.
+    for c in edge::scalars::<f32>().flat_map(stepped) {
+        for a in edge::exponents::<f32>().flat_map(stepped) {
+            if a >= 0.0 && a.is_finite() {
+                input.extend([c, a]);
+            }
         }
     }
     for _ in 0..CASES {
@@ -493,6 +539,14 @@ fn lobes() {
             push3(&mut input, c.l);
             push3(&mut input, c.v);
             input.push(a);
+            // The same configuration under 20 random rotations (computed in f64, rounded).
+            for _ in 0..20 {
+                let q = rng.rotation();
+                push3(&mut input, rotate(q, c.n));
+                push3(&mut input, rotate(q, c.l));
+                push3(&mut input, rotate(q, c.v));
+                input.push(a);
+            }
         }
     }
     for n in edge::vectors::<f32>() {
@@ -650,6 +704,12 @@ fn models() {
     for c in edge::configs::<f32>() {
         for a in edge::exponents::<f32>() {
             model_case(&mut rng, &mut input, c.n, c.l, c.v, a);
+            // Rotated (in f64, rounded to f32).
+            for _ in 0..5 {
+                let q = rng.rotation();
+                let (n, l, v) = (rotate(q, c.n), rotate(q, c.l), rotate(q, c.v));
+                model_case(&mut rng, &mut input, n, l, v, a);
+            }
         }
     }
     for n in edge::vectors::<f32>() {

@@ -107,7 +107,7 @@ pub const LOBES: &str = include_str!("lobes.wgsl");
 /// Bound against [`Shader::shade`](crate::Shader::shade), `shade_point` (each falloff) and
 /// `shade_scaled` with [`Spot::factor_at`](crate::Spot::factor_at): `|gpu − cpu|/max(1, |cpu|)`
 /// within `1e−6` (measured bit-equal on lavapipe) but for the hardware tier, `5e−2` (measured
-/// 2.64e−2 at `α = 10⁶`).
+/// 3.68e−2 at `α = 10⁶`).
 pub const MODEL: &str = include_str!("model.wgsl");
 
 /// The normalised forms ([`normalized`](crate::normalized)): `lambert_normalization()`,
