@@ -7,7 +7,7 @@
 use phong::precision::{Faithful, Fast, Integer, Pow, SchlickPow, SphericalGaussian};
 use phong::{
     BlinnPhong, Clamped, Exponent, Gl, InverseSquare, Light, Material, Phong, PointLight, Shader,
-    Specular, Spot, Vec3, edge, wgsl,
+    Specular, Spot, TwoSided, Vec3, edge, wgsl,
 };
 use phong_gpu::gpu;
 
@@ -1067,7 +1067,9 @@ fn colour_terms() {
     ms[3].check(BOUND_GEOMETRY);
 }
 
-/// `phong_scaled` and `blinn_phong_scaled` (fast tier) with weights from the edge scalars
+/// `phong_two_sided` and `blinn_phong_two_sided` (fast tier) against `Shader<TwoSided, …>`
+/// (with light from any side: the random `l` is uniform), and `phong_scaled` and
+/// `blinn_phong_scaled` (fast tier) with weights from the edge scalars
 /// (negative, NaN, infinite, huge: limited to `[0, MAX]`, NaN to 0) and random ones in `[0, 2]`,
 /// against `Shader::shade_scaled`.
 #[test]
@@ -1102,7 +1104,8 @@ fn scaled() {
         let m = PhongMaterial(v3(b), v3(b + 3u), v3(b + 6u), f(b + 9u));
         let light = PhongLight(v3(b + 10u), v3(b + 13u), v3(b + 16u));
         let n = v3(b + 19u); let l = v3(b + 22u); let v = v3(b + 25u); let w = f(b + 28u);
-        put3(k * 6u, phong_scaled(m, light, n, l, v, w)); put3(k * 6u + 3u, blinn_phong_scaled(m, light, n, l, v, w)); }";
+        put3(k * 12u, phong_scaled(m, light, n, l, v, w)); put3(k * 12u + 3u, blinn_phong_scaled(m, light, n, l, v, w));
+        put3(k * 12u + 6u, phong_two_sided(m, light, n, l, v)); put3(k * 12u + 9u, blinn_phong_two_sided(m, light, n, l, v)); }";
     fn one<S: Specular<Params<f32> = Exponent<f32>>>(x: &[f32]) -> [f32; 3] {
         let v3 = |i: usize| Vec3::new(x[i], x[i + 1], x[i + 2]);
         let c3 = |i: usize| [x[i], x[i + 1], x[i + 2]];
@@ -1112,14 +1115,36 @@ fn scaled() {
         let c = Shader::<Clamped, S>::shade_scaled(&m, &light, &inc, v3(19), x[28]);
         [c.r, c.g, c.b]
     }
+    fn two_sided<S: Specular<Params<f32> = Exponent<f32>>>(x: &[f32]) -> [f32; 3] {
+        let v3 = |i: usize| Vec3::new(x[i], x[i + 1], x[i + 2]);
+        let c3 = |i: usize| [x[i], x[i + 1], x[i + 2]];
+        let m = Material::new(c3(0), c3(3), c3(6), x[9]).unwrap();
+        let light = Light::new(c3(10), c3(13), c3(16)).unwrap();
+        let inc = Shader::<TwoSided, S>::prepare(v3(22), v3(25));
+        let c = Shader::<TwoSided, S>::shade(&m, &light, &inc, v3(19));
+        [c.r, c.g, c.b]
+    }
     let ms = compare(
         wgsl::FAST,
         body,
         &input,
         29,
-        &[("phong_scaled", 3, true), ("blinn_phong_scaled", 3, true)],
+        &[
+            ("phong_scaled", 3, true),
+            ("blinn_phong_scaled", 3, true),
+            ("phong_two_sided", 3, true),
+            ("blinn_phong_two_sided", 3, true),
+        ],
         &|x| !x[28].is_finite(),
-        &|x| [one::<Phong<Fast>>(x), one::<BlinnPhong<Fast>>(x)].concat(),
+        &|x| {
+            [
+                one::<Phong<Fast>>(x),
+                one::<BlinnPhong<Fast>>(x),
+                two_sided::<Phong<Fast>>(x),
+                two_sided::<BlinnPhong<Fast>>(x),
+            ]
+            .concat()
+        },
         "scaled fast",
     );
     for m in &ms {

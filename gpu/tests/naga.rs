@@ -17,6 +17,7 @@ fn fs_main(@location(0) n: vec3f, @location(1) l: vec3f, @location(2) v: vec3f, 
     c += phong_point_gl(m, light, vec3f(1.0), vec3f(1.0, 0.09, 0.032), v, p, n) + blinn_phong_point_gl(m, light, vec3f(1.0), vec3f(1.0, 0.09, 0.032), v, p, n);
     c += phong_spot(m, light, vec3f(0.0, 3.0, 0.0), vec3f(0.0, -1.0, 0.0), 0.9, 0.8, v, p, n);
     c += blinn_phong_spot(m, light, vec3f(0.0, 3.0, 0.0), vec3f(0.0, -1.0, 0.0), 0.9, 0.8, v, p, n);
+    c += phong_two_sided(m, light, n, l, v) + blinn_phong_two_sided(m, light, n, l, v);
     c += reflect_incident(-l, n) + ambient(m.ambient, light.ambient) + diffuse_two_sided(m.diffuse, light.diffuse, n, l);
     c += phong_specular(m.specular, light.specular, 8.0, n, l, v) + blinn_phong_specular(m.specular, light.specular, 8.0, n, halfway(l, v));
     c += lambert_brdf(m.diffuse) * lambert_two_sided(n, l);
@@ -112,6 +113,7 @@ fn every_function_is_checked_on_the_gpu() {
         "phong_clamp01",
         "phong_saturate",
         "phong_model_parts",
+        "phong_model_parts_with",
         "phong_fast_log2_unit",
         "phong_fast_exp2_nonpos",
         "phong_pow",

@@ -94,6 +94,7 @@ pub const LOBES: &str = include_str!("lobes.wgsl");
 
 /// The full models: `struct PhongMaterial`, `struct PhongLight`, `struct PhongIncident`;
 /// `phong(m, light, n, l, v)`, `blinn_phong(m, light, n, l, v)` (one directional light),
+/// `phong_two_sided`/`blinn_phong_two_sided` (`Shader<TwoSided, …>`: diffuse `|n·l|`),
 /// `phong_scaled`/`blinn_phong_scaled(…, w)` (`Ia + w·Id + w·Is`,
 /// [`Shader::shade_scaled`](crate::Shader::shade_scaled)); `phong_towards(position, p)`
 /// ([`PointLight::incident_at`](crate::PointLight::incident_at)); the falloffs

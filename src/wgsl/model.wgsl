@@ -40,10 +40,16 @@ fn phong_saturate(c: vec3f) -> vec3f {
 // `Ia + w.Id + w.Is` from the cosine `n.l` and the lobe: the one body every model shares.
 // `w` (visibility times falloff) is limited to [0, MAX], NaN to 0.
 fn phong_model_parts(m: PhongMaterial, light: PhongLight, n_dot_l: f32, lobe: f32, w: f32) -> vec3f {
+    return phong_model_parts_with(m, light, n_dot_l, phong_clamp01(n_dot_l), lobe, w);
+}
+
+// `phong_model_parts` with the diffuse cosine `dc` given (clamped or two-sided); the specular
+// cut reads `n_dot_l` either way.
+fn phong_model_parts_with(m: PhongMaterial, light: PhongLight, n_dot_l: f32, dc: f32, lobe: f32, w: f32) -> vec3f {
     let wc = select(clamp(w, 0.0, PHONG_F32_MAX), 0.0, phong_is_nan(w));
     let c = phong_clamp01(n_dot_l);
     let ia = m.ambient * light.ambient;
-    let id = m.diffuse * light.diffuse * c * wc;
+    let id = m.diffuse * light.diffuse * dc * wc;
     let sp = m.specular * light.specular * select(0.0, lobe, c > 0.0) * wc;
     return phong_saturate(ia + id + sp);
 }
@@ -58,6 +64,19 @@ fn phong(m: PhongMaterial, light: PhongLight, n: vec3f, l: vec3f, v: vec3f) -> v
 // `l = -v` gives no specular.
 fn blinn_phong(m: PhongMaterial, light: PhongLight, n: vec3f, l: vec3f, v: vec3f) -> vec3f {
     return blinn_phong_scaled(m, light, n, l, v, 1.0);
+}
+
+// `phong` with two-sided diffuse `Rd.Ld.|n.l|` (`phong::Shader<TwoSided, Phong>`): a light behind
+// the surface lights it diffusely as its mirror image in front would; still no specular there.
+fn phong_two_sided(m: PhongMaterial, light: PhongLight, n: vec3f, l: vec3f, v: vec3f) -> vec3f {
+    let c = dot(n, l);
+    return phong_model_parts_with(m, light, c, phong_clamp01(abs(c)), phong_lobe(n, l, v, m.exponent), 1.0);
+}
+
+// `blinn_phong` with two-sided diffuse (`phong::Shader<TwoSided, BlinnPhong>`).
+fn blinn_phong_two_sided(m: PhongMaterial, light: PhongLight, n: vec3f, l: vec3f, v: vec3f) -> vec3f {
+    let c = dot(n, l);
+    return phong_model_parts_with(m, light, c, phong_clamp01(abs(c)), blinn_phong_lobe(n, halfway(l, v), m.exponent), 1.0);
 }
 
 // `phong` with the light's direct part scaled by `w`: `Ia + w.Id + w.Is`
