@@ -6,6 +6,9 @@
 # WASM_OPT=1, binaryen's `wasm-opt -O3` then runs on the module (npm `binaryen` or Debian
 # `binaryen`): off by default, because Debian 12's binaryen 108 made it larger (896 699 bytes
 # against 835 764, 224 KB gzipped against 178 KB) and no faster in `node bench/browser.mjs`.
+# With FULL=1, the `full` feature: every tier of the crate (the near-mirror tiers, Spherical
+# Gaussian, Schlick's, the integer powers) beside the default package's faithful, exact and
+# fast, at about 36 KB of module per tier (see doc/js.md).
 # `node.js` loads the same files under node.
 # Needs `wasm-bindgen` of exactly the version pinned in Cargo.toml:
 #   cargo install wasm-bindgen-cli --version 0.2.129 --locked
@@ -18,8 +21,10 @@ if [ "$have" != "$want" ]; then
   echo "  cargo install wasm-bindgen-cli --version $want --locked" >&2
   exit 1
 fi
+features=()
+if [ "${FULL:-0}" = 1 ]; then features=(--features full); fi
 RUSTFLAGS="-C target-feature=+simd128" \
-  cargo build --release --locked --target wasm32-unknown-unknown --lib
+  cargo build --release --locked --target wasm32-unknown-unknown --lib "${features[@]}"
 rm -rf pkg
 wasm-bindgen --target web --out-dir pkg --out-name phong \
   target/wasm32-unknown-unknown/release/phong_js.wasm

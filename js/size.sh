@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # What makes up the package's .wasm: the same build as build.sh (release, simd128) but not
 # stripped, into target/names/, then `twiggy top` over it, the functions grouped by name
-# without their hash (24 monomorphised copies of a loop are one row), debug sections left out.
-# Needs twiggy (`cargo install twiggy --locked`).
+# without their hash (the monomorphised copies of a loop, one per model and tier, are one row), debug sections left out.
+# FULL=1 measures the full build (every tier), as build.sh does. Needs twiggy (`cargo install twiggy --locked`).
 set -euo pipefail
 cd "$(dirname "$0")"
+features=()
+if [ "${FULL:-0}" = 1 ]; then features=(--features full); fi
 CARGO_PROFILE_RELEASE_STRIP=false RUSTFLAGS="-C target-feature=+simd128" \
-  cargo build --quiet --release --locked --target wasm32-unknown-unknown --lib --target-dir target/names
+  cargo build --quiet --release --locked --target wasm32-unknown-unknown --lib --target-dir target/names "${features[@]}"
 twiggy top -n 100000 -f csv target/names/wasm32-unknown-unknown/release/phong_js.wasm |
   python3 -c '
 import collections, csv, re, sys

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The JavaScript package (js/): builds it with wasm-bindgen, then runs its node tests
 # (`node --test`): results bit-equal to the native crate on shared cases, errors thrown as JS
-# Errors, whole buffers shaded, `npm pack` installable and type-checked, and the demo page in
-# headless chromium matching the native render. Installs what is missing: node and npm, chromium,
+# Errors, whole buffers and zero-copy frames shaded, `npm pack` installable and type-checked, and
+# the demo page in headless chromium matching the native render; the full build (every tier)
+# against the native cases too. Installs what is missing: node and npm, chromium,
 # wasm-bindgen-cli at the version js/Cargo.toml pins (a cold `cargo install` is most of this
 # step's time; see doc/js.md).
 set -euo pipefail
@@ -34,8 +35,15 @@ fi
 cd js
 cargo fmt --check
 cargo clippy --locked --all-targets -- -D warnings
+cargo clippy --locked --all-targets --features full -- -D warnings
 cargo test --locked
+cargo test --locked --features full
+npm ci --no-audit --no-fund
+# The full build (every tier, FULL=1) against the native cases of every tier, then the default
+# package, which pkg/ is left holding, against its own, with every test.
+FULL=1 bash build.sh
+cargo run --release --locked --features full --bin cases -- target/js-cases
+node --test test/native.test.mjs test/frame.test.mjs
 bash build.sh
 cargo run --release --locked --bin cases -- target/js-cases
-npm ci --no-audit --no-fund
 PHONG_REQUIRE_BROWSER=1 node --test test/*.test.mjs

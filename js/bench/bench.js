@@ -1,5 +1,6 @@
-// Shading speed: the package's `Shader.shadeInto` over a buffer of sphere normals, at every
-// tier, against the same Blinn-Phong loop written in plain JavaScript (f64 arithmetic,
+// Shading speed: the package's `Shader.shadeInto` over a buffer of sphere normals, and
+// `Shader.shadeFrame` over a `Frame` holding the same normals in the module's memory (no copy
+// across the boundary), at every tier the build offers, against the same Blinn-Phong loop written in plain JavaScript (f64 arithmetic,
 // Math.pow: the formula of the default tier, `faithful`). One directional light, viewer on +z,
 // α = 100 (the integer-N tiers ignore α and raise to N).
 // Runs in the browser (bench/index.html, driven by bench/browser.mjs) and under node
@@ -47,6 +48,17 @@ export function runBench(phong, { px = 512, rounds = 30 } = {}) {
     const note = shader.usesExponent ? '' : ` (c^${tier.slice('integer-'.length)}, α not used)`;
     return { tier, name: `wasm blinn-phong ${tier}${note}`, run: () => shader.shadeInto(material, lights, VIEW, normals, null, out) };
   });
+  // The zero-copy path: the normals written into the frame's view once, before the rounds
+  // (a renderer writes its G-buffer there directly); the colours stay in the module's memory.
+  const frame = new phong.Frame(pixels);
+  phong.Shader.tiers().forEach((tier) => {
+    const shader = new phong.Shader('blinn-phong', tier);
+    candidates.push({ tier, frame: true, name: `wasm blinn-phong ${tier}, Frame (no copies)`, run: () => shader.shadeFrame(material, lights, VIEW, frame) });
+  });
+  // shadeInto copies its arrays into the module's memory, which may grow it on its first
+  // call and detach the frame's views: run each once first, then fill the frame.
+  candidates.forEach((c) => c.run());
+  frame.normals.set(normals);
   const jsOut = new Float32Array(normals.length);
   candidates.push({ name: 'plain JavaScript loop (f64, Math.pow)', run: () => shadeJs(normals, jsOut, l, h, ALPHA) });
   const best = candidates.map(() => Infinity);
@@ -58,9 +70,13 @@ export function runBench(phong, { px = 512, rounds = 30 } = {}) {
     });
   }
   // The JS loop computes in f64; its largest difference from the default tier's f32 result.
-  candidates.find((c) => c.tier === 'faithful').run();
+  candidates.find((c) => c.tier === 'faithful' && !c.frame).run();
   let diff = 0;
   for (let i = 0; i < out.length; i++) diff = Math.max(diff, Math.abs(out[i] - jsOut[i]));
+  // The frame's colours are the buffer call's, bit for bit.
+  candidates.find((c) => c.tier === 'faithful' && c.frame).run();
+  const colours = frame.colours;
+  for (let i = 0; i < out.length; i++) if (!Object.is(colours[i], out[i])) throw new Error(`frame differs at ${i}`);
   const js = best[best.length - 1];
   return {
     pixels,

@@ -4,8 +4,10 @@
 //! message (or, for wrong shapes and unknown names, [`Failure::Input`]'s).
 
 use crate::engine::{self, triple, Failure, Lights as LightSet, Model, Setup, Tier};
-use phong::Vec3;
+use core::cell::RefCell;
+use phong::{Rgb, Vec3};
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
 fn js(e: Failure) -> JsError {
     JsError::new(&e.to_string())
@@ -363,6 +365,66 @@ impl Shader {
         Ok(out)
     }
 
+    /// Shades a `Frame` in place: its `normals` (and `positions`, with point lights) in, its
+    /// `colours` out, without copying any of them across the boundary. Bit-equal to `shade`
+    /// over the same numbers. Throws for a bad `view`, point lights on a frame made without
+    /// positions, and a stale view: if the module's memory grew after `frame.normals` (or
+    /// `frame.positions`) was last read, what was written into that view after the growth
+    /// was lost (a detached array ignores writes), so the call refuses rather than shade old
+    /// numbers; read the property again (the frame's contents are kept) and refill.
+    #[wasm_bindgen(js_name = shadeFrame)]
+    pub fn shade_frame(
+        &self,
+        material: &Material,
+        lights: &Lights,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] view: &ArrayLikeArg,
+        frame: &mut Frame,
+    ) -> Result<(), JsError> {
+        // The view is read element by element, not copied into the module's memory: that
+        // copy would allocate, and could grow the memory under the frame's views.
+        let v = {
+            let len = view.length().as_f64();
+            if len != Some(3.0) {
+                return Err(js(Failure::Input(format!(
+                    "view needs 3 numbers, got {}",
+                    len.map_or_else(|| "no length".into(), |l| l.to_string())
+                ))));
+            }
+            let at = |i| view.get(i).as_f64().map_or(f32::NAN, |x| x as f32);
+            engine::view([at(0), at(1), at(2)]).map_err(js)?
+        };
+        let now = buffer();
+        let with_points = !lights.inner.point.is_empty();
+        for (name, seen, used) in [
+            ("normals", &frame.seen[0], true),
+            ("positions", &frame.seen[1], with_points),
+        ] {
+            if used && seen.borrow().as_ref().is_some_and(|b| *b != now) {
+                return Err(js(Failure::Input(format!(
+                    "the module's memory grew after frame.{name} was read, so that view is \
+                     detached and writes into it since then were lost; read frame.{name} \
+                     again (the frame keeps its contents) and refill it"
+                ))));
+            }
+        }
+        let Frame {
+            normals,
+            positions,
+            colours,
+            ..
+        } = frame;
+        self.setup
+            .shade_vectors(
+                &material.inner,
+                &lights.inner,
+                v,
+                normals,
+                positions.as_deref(),
+                colours,
+            )
+            .map_err(js)
+    }
+
     /// As `shade`, writing into `out` (as long as `normals`) instead of a new array.
     #[wasm_bindgen(js_name = shadeInto)]
     pub fn shade_into(
@@ -385,5 +447,138 @@ impl Shader {
                 out,
             )
             .map_err(js)
+    }
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// `view` as `shadeFrame` takes it: anything with a `length` and numbers at 0, 1, 2.
+    pub type ArrayLikeArg;
+    #[wasm_bindgen(method, getter, structural)]
+    fn length(this: &ArrayLikeArg) -> JsValue;
+    #[wasm_bindgen(method, structural, indexing_getter)]
+    fn get(this: &ArrayLikeArg, index: u32) -> JsValue;
+
+    /// A `Float32Array` over part of the module's memory.
+    #[wasm_bindgen(typescript_type = "Float32Array")]
+    pub type F32View;
+    #[wasm_bindgen(constructor, js_class = "Float32Array")]
+    fn new(buffer: &JsValue, byte_offset: u32, length: u32) -> F32View;
+
+    type Memory;
+    #[wasm_bindgen(method, getter, structural)]
+    fn buffer(this: &Memory) -> JsValue;
+}
+
+/// The module's memory's current `ArrayBuffer` (a new one after each growth; the old one is
+/// detached, and so is every view over it).
+fn buffer() -> JsValue {
+    wasm_bindgen::memory().unchecked_into::<Memory>().buffer()
+}
+
+// The views read a vector or a colour as three consecutive `f32` (both are `#[repr(C)]`).
+const _: () = assert!(
+    size_of::<Vec3<f32>>() == 12
+        && size_of::<Rgb<f32>>() == 12
+        && align_of::<Vec3<f32>>() == 4
+        && align_of::<Rgb<f32>>() == 4
+);
+
+/// The floats of `xs` (vectors or colours, three `f32` each, `#[repr(C)]`) as a view.
+fn view_of<T>(xs: &[T], per: usize, seen: &RefCell<Option<JsValue>>) -> F32View {
+    let b = buffer();
+    // A wasm32 address: the pointer's value is the byte offset into the memory.
+    let v = F32View::new(&b, xs.as_ptr() as usize as u32, (per * xs.len()) as u32);
+    *seen.borrow_mut() = Some(b);
+    v
+}
+
+/// A frame of pixels kept in the module's memory: surface normals (and positions) the caller
+/// writes, colours the caller reads, each a `Float32Array` view of `x, y, z` or `r, g, b` per
+/// pixel. `Shader.shadeFrame` shades it without copying anything across the boundary.
+///
+/// A view is valid until the module's memory next grows (any call that allocates may grow
+/// it: constructing objects, adding lights, `shade`/`shadeInto`, which copy their arrays
+/// in); then it is detached (its `length` is 0, writes are ignored). Read the properties
+/// again after such calls; `shadeFrame` throws if the normals or positions view last read
+/// is detached, so a lost write never passes silently. Do not use the views after `free()`.
+#[wasm_bindgen]
+pub struct Frame {
+    normals: Vec<Vec3<f32>>,
+    positions: Option<Vec<Vec3<f32>>>,
+    colours: Vec<Rgb<f32>>,
+    /// The memory's buffer when the normals and the positions view were last handed out.
+    seen: [RefCell<Option<JsValue>>; 2],
+}
+
+fn zeros<T: Clone>(what: &str, pixels: usize, zero: T) -> Result<Vec<T>, JsError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(pixels).map_err(|_| {
+        js(Failure::Input(format!(
+            "no memory for the {what} of {pixels} pixels"
+        )))
+    })?;
+    v.resize(pixels, zero);
+    Ok(v)
+}
+
+#[wasm_bindgen]
+impl Frame {
+    /// A frame of `pixels` pixels, every number 0; with `positions` true, room for the surface
+    /// points too (point lights need them). Throws if the memory cannot hold it.
+    #[wasm_bindgen(constructor)]
+    pub fn new(pixels: u32, positions: Option<bool>) -> Result<Frame, JsError> {
+        let pixels = pixels as usize;
+        Ok(Self {
+            normals: zeros("normals", pixels, Vec3::ZERO)?,
+            positions: if positions.unwrap_or(false) {
+                Some(zeros("positions", pixels, Vec3::ZERO)?)
+            } else {
+                None
+            },
+            colours: zeros("colours", pixels, Rgb::BLACK)?,
+            seen: Default::default(),
+        })
+    }
+
+    /// The number of pixels.
+    #[wasm_bindgen(getter)]
+    pub fn pixels(&self) -> u32 {
+        self.normals.len() as u32
+    }
+
+    /// Whether the frame has room for positions.
+    #[wasm_bindgen(getter, js_name = hasPositions)]
+    pub fn has_positions(&self) -> bool {
+        self.positions.is_some()
+    }
+
+    /// A new view of the normals, `x, y, z` per pixel (unit vectors: they are used as given).
+    #[wasm_bindgen(getter)]
+    pub fn normals(&self) -> F32View {
+        view_of(&self.normals, 3, &self.seen[0])
+    }
+
+    /// A new view of the surface points, `x, y, z` per pixel; throws for a frame made without
+    /// positions.
+    #[wasm_bindgen(getter)]
+    pub fn positions(&self) -> Result<F32View, JsError> {
+        match &self.positions {
+            Some(p) => Ok(view_of(p, 3, &self.seen[1])),
+            None => Err(js(Failure::Input(
+                "this frame was made without positions: new Frame(pixels, true)".into(),
+            ))),
+        }
+    }
+
+    /// A new view of the colours `shadeFrame` writes, `r, g, b` per pixel.
+    #[wasm_bindgen(getter)]
+    pub fn colours(&self) -> F32View {
+        let b = buffer();
+        F32View::new(
+            &b,
+            self.colours.as_ptr() as usize as u32,
+            (3 * self.colours.len()) as u32,
+        )
     }
 }

@@ -14,7 +14,9 @@
 //! they were added, as the crate adds them.
 
 use core::fmt;
-use phong::precision::{Exact, Faithful, Fast, Integer, NearMirror, SchlickPow, SphericalGaussian};
+use phong::precision::{Exact, Faithful, Fast};
+#[cfg(feature = "full")]
+use phong::precision::{Integer, NearMirror, SchlickPow, SphericalGaussian};
 use phong::{
     Attenuation, BlinnPhong, Clamped, DirectionalLight, Gl, InverseSquare, Light, Material, Phong,
     Pow, Rgb, Shader, Specular, Vec3,
@@ -121,24 +123,33 @@ trait Visit {
     fn visit<S: Specular>(self) -> Self::Out;
 }
 
-/// Defines [`Tier`] from one list of `Variant = "js-name" => CrateType` lines.
+/// Defines [`Tier`] from two lists of `Variant = "js-name" => CrateType` lines: the tiers of
+/// the default package, and those only the `full` feature adds (see `build.sh`).
 macro_rules! tiers {
-    ($($(#[$doc:meta])* $variant:ident = $name:literal => $ty:ty,)*) => {
+    (
+        default: { $($(#[$doc:meta])* $variant:ident = $name:literal => $ty:ty,)* }
+        full: { $($(#[$fdoc:meta])* $fvariant:ident = $fname:literal => $fty:ty,)* }
+    ) => {
         /// The precision tier of the specular power `c^α` (the crate's [`phong::precision`]).
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         pub enum Tier {
             $($(#[$doc])* $variant,)*
+            $($(#[$fdoc])* #[cfg(feature = "full")] $fvariant,)*
         }
 
         impl Tier {
-            /// Every tier, in the order the TypeScript type lists them.
-            pub const ALL: &'static [Tier] = &[$(Tier::$variant),*];
+            /// Every tier the build offers, in the order the TypeScript type lists them.
+            pub const ALL: &'static [Tier] = &[$(Tier::$variant,)* $(#[cfg(feature = "full")] Tier::$fvariant,)*];
+
+            /// Every tier of the `full` build, offered by this build or not: the names.
+            pub const FULL_NAMES: &'static [&'static str] = &[$($name,)* $($fname,)*];
 
             /// The name JavaScript passes.
             #[must_use]
             pub const fn name(self) -> &'static str {
                 match self {
                     $(Tier::$variant => $name,)*
+                    $(#[cfg(feature = "full")] Tier::$fvariant => $fname,)*
                 }
             }
 
@@ -147,6 +158,7 @@ macro_rules! tiers {
             pub const fn method(self) -> &'static str {
                 match self {
                     $(Tier::$variant => <$ty as Pow>::NAME,)*
+                    $(#[cfg(feature = "full")] Tier::$fvariant => <$fty as Pow>::NAME,)*
                 }
             }
 
@@ -156,6 +168,7 @@ macro_rules! tiers {
             pub fn type_name(self) -> &'static str {
                 match self {
                     $(Tier::$variant => core::any::type_name::<$ty>(),)*
+                    $(#[cfg(feature = "full")] Tier::$fvariant => core::any::type_name::<$fty>(),)*
                 }
             }
 
@@ -166,6 +179,7 @@ macro_rules! tiers {
             pub const fn uses_exponent(self) -> bool {
                 match self {
                     $(Tier::$variant => <$ty as Pow>::FACTS.uses_exponent,)*
+                    $(#[cfg(feature = "full")] Tier::$fvariant => <$fty as Pow>::FACTS.uses_exponent,)*
                 }
             }
 
@@ -173,42 +187,52 @@ macro_rules! tiers {
             fn visit<V: Visit>(self, model: Model, v: V) -> V::Out {
                 match self {
                     $(Tier::$variant => model.visit::<$ty, V>(v),)*
+                    $(#[cfg(feature = "full")] Tier::$fvariant => model.visit::<$fty, V>(v),)*
                 }
             }
         }
 
         /// The TypeScript type of [`Tier`] names (a leading `|` is valid TypeScript).
+        #[cfg(not(feature = "full"))]
         pub const TIER_TS: &str = concat!("export type Tier =", $(" | \"", $name, "\"",)* ";");
+        /// The TypeScript type of [`Tier`] names (a leading `|` is valid TypeScript).
+        #[cfg(feature = "full")]
+        pub const TIER_TS: &str =
+            concat!("export type Tier =", $(" | \"", $name, "\"",)* $(" | \"", $fname, "\"",)* ";");
     };
 }
 
 tiers! {
-    /// The crate's default: `c^α` in `f64`, rounded once (within 0.55 ulp): [`phong::Faithful`].
-    Faithful = "faithful" => Faithful,
-    /// `libm` `pow`: [`phong::Exact`].
-    Exact = "exact" => Exact,
-    /// The crate's `exp2`/`log2` polynomials: [`phong::Fast`].
-    Fast = "fast" => Fast,
-    /// `1 − cos` without cancellation, then `libm`: [`phong::NearMirror`]`<Exact>`.
-    NearMirror = "near-mirror" => NearMirror<Exact>,
-    /// `1 − cos` without cancellation, then the polynomials: [`phong::NearMirror`]`<Fast>`.
-    NearMirrorFast = "near-mirror-fast" => NearMirror<Fast>,
-    /// `1 − cos` without cancellation, then the default tier's `pow`:
-    /// [`phong::NearMirror`]`<Faithful>`.
-    NearMirrorFaithful = "near-mirror-faithful" => NearMirror<Faithful>,
-    /// `exp(−α(1 − c))`: [`phong::SphericalGaussian`].
-    SphericalGaussian = "spherical-gaussian" => SphericalGaussian,
-    /// `c/(α(1 − c) + c)`: [`phong::SchlickPow`].
-    Schlick = "schlick" => SchlickPow,
-    /// `c⁸` by repeated squaring, the material's `α` ignored: [`phong::precision::Integer`]`<8>`
-    /// (the exponent of the crate's registered integer tier, `phong::registry::INTEGER_N`).
-    Integer8 = "integer-8" => Integer<8>,
-    /// `c¹⁶` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<16>`.
-    Integer16 = "integer-16" => Integer<16>,
-    /// `c⁶⁴` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<64>`.
-    Integer64 = "integer-64" => Integer<64>,
-    /// `c¹²⁸` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<128>`.
-    Integer128 = "integer-128" => Integer<128>,
+    default: {
+        /// The crate's default: `c^α` in `f64`, rounded once (within 0.55 ulp): [`phong::Faithful`].
+        Faithful = "faithful" => Faithful,
+        /// `libm` `pow`: [`phong::Exact`].
+        Exact = "exact" => Exact,
+        /// The crate's `exp2`/`log2` polynomials: [`phong::Fast`].
+        Fast = "fast" => Fast,
+    }
+    full: {
+        /// `1 − cos` without cancellation, then `libm`: [`phong::NearMirror`]`<Exact>`.
+        NearMirror = "near-mirror" => NearMirror<Exact>,
+        /// `1 − cos` without cancellation, then the polynomials: [`phong::NearMirror`]`<Fast>`.
+        NearMirrorFast = "near-mirror-fast" => NearMirror<Fast>,
+        /// `1 − cos` without cancellation, then the default tier's `pow`:
+        /// [`phong::NearMirror`]`<Faithful>`.
+        NearMirrorFaithful = "near-mirror-faithful" => NearMirror<Faithful>,
+        /// `exp(−α(1 − c))`: [`phong::SphericalGaussian`].
+        SphericalGaussian = "spherical-gaussian" => SphericalGaussian,
+        /// `c/(α(1 − c) + c)`: [`phong::SchlickPow`].
+        Schlick = "schlick" => SchlickPow,
+        /// `c⁸` by repeated squaring, the material's `α` ignored: [`phong::precision::Integer`]`<8>`
+        /// (the exponent of the crate's registered integer tier, `phong::registry::INTEGER_N`).
+        Integer8 = "integer-8" => Integer<8>,
+        /// `c¹⁶` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<16>`.
+        Integer16 = "integer-16" => Integer<16>,
+        /// `c⁶⁴` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<64>`.
+        Integer64 = "integer-64" => Integer<64>,
+        /// `c¹²⁸` by repeated squaring, `α` ignored: [`phong::precision::Integer`]`<128>`.
+        Integer128 = "integer-128" => Integer<128>,
+    }
 }
 
 impl Tier {
@@ -221,7 +245,21 @@ impl Tier {
             .iter()
             .copied()
             .find(|t| t.name() == s)
-            .ok_or_else(|| unknown("tier", s, Self::ALL.iter().map(|t| t.name())))
+            .ok_or_else(|| {
+                if Self::FULL_NAMES.contains(&s) {
+                    Failure::Input(format!(
+                        "tier \"{s}\" is in the full build of the package only \
+                         (`FULL=1 bash build.sh`); this build offers: {}",
+                        Self::ALL
+                            .iter()
+                            .map(|t| t.name())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ))
+                } else {
+                    unknown("tier", s, Self::FULL_NAMES.iter().copied())
+                }
+            })
     }
 }
 
@@ -631,6 +669,101 @@ impl Setup {
     }
 }
 
+impl Setup {
+    /// The colours of a whole buffer held as vectors (the layout of a JavaScript `Frame`,
+    /// whose `Float32Array` views are these slices' memory): `normals` unit (not checked),
+    /// `positions` as long (needed only with point lights), `out` as long. Bit-equal to
+    /// [`Setup::shade_buffer`] over the same numbers: the same chunk function, over chunks of
+    /// 256 pixels taken in place (no copy of the normals, positions or colours).
+    ///
+    /// # Errors
+    /// [`Failure::Input`] if `out` (or, with point lights, `positions`) is not as long as
+    /// `normals`.
+    pub fn shade_vectors(
+        self,
+        m: &Material<f32>,
+        lights: &Lights,
+        v: Vec3<f32>,
+        normals: &[Vec3<f32>],
+        positions: Option<&[Vec3<f32>]>,
+        out: &mut [Rgb<f32>],
+    ) -> Result<(), Failure> {
+        if out.len() != normals.len() {
+            return Err(Failure::Input(format!(
+                "the output must hold as many pixels as the normals ({}), got {}",
+                normals.len(),
+                out.len()
+            )));
+        }
+        let points = &lights.point[..];
+        let positions = match (points.is_empty(), positions) {
+            (true, _) => normals,
+            (false, Some(p)) if p.len() == normals.len() => p,
+            (false, Some(p)) => {
+                return Err(Failure::Input(format!(
+                    "the positions must be as many as the normals ({}), got {}",
+                    normals.len(),
+                    p.len()
+                )))
+            }
+            (false, None) => {
+                return Err(Failure::Input(
+                    "point lights need the surface points' positions".into(),
+                ))
+            }
+        };
+        struct Vectors<'a> {
+            m: &'a Material<f32>,
+            dir: &'a [DirectionalLight<f32>],
+            points: &'a [PointLight],
+            v: Vec3<f32>,
+            normals: &'a [Vec3<f32>],
+            positions: &'a [Vec3<f32>],
+            out: &'a mut [Rgb<f32>],
+        }
+        impl Visit for Vectors<'_> {
+            type Out = ();
+            fn visit<S: Specular>(self) {
+                const CHUNK: usize = 256;
+                let mut cp = [Rgb::BLACK; CHUNK];
+                let mut one = [Rgb::BLACK; CHUNK];
+                for ((n, p), c) in self
+                    .normals
+                    .chunks(CHUNK)
+                    .zip(self.positions.chunks(CHUNK))
+                    .zip(self.out.chunks_mut(CHUNK))
+                {
+                    let len = n.len();
+                    chunk::<S>(
+                        self.m,
+                        self.dir,
+                        self.points,
+                        self.v,
+                        p,
+                        n,
+                        c,
+                        &mut cp[..len],
+                        &mut one[..len],
+                    );
+                }
+            }
+        }
+        self.tier.visit(
+            self.model,
+            Vectors {
+                m,
+                dir: &lights.directional,
+                points,
+                v,
+                normals,
+                positions,
+                out,
+            },
+        );
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -670,7 +803,9 @@ mod tests {
 
     #[test]
     fn every_tier_of_the_crates_registry_is_offered() {
-        // A tier added to `phong::registry` and not here fails this test.
+        // A tier added to `phong::registry` and not here fails this test (in the full build,
+        // which offers every tier; the default build offers a few of them).
+        #[cfg(feature = "full")]
         for t in phong::registry::TIERS {
             let ty = (t.type_name)();
             assert!(
@@ -686,8 +821,22 @@ mod tests {
                 j.name()
             );
         }
+        assert_eq!(Tier::FULL_NAMES.len(), phong::registry::TIERS.len() + 3);
+        for &t in Tier::ALL {
+            assert!(Tier::FULL_NAMES.contains(&t.name()));
+        }
+        #[cfg(not(feature = "full"))]
+        {
+            assert_eq!(Tier::ALL, [Tier::Faithful, Tier::Exact, Tier::Fast]);
+            let e = Tier::parse("schlick").unwrap_err().to_string();
+            assert!(e.contains("full build"), "{e}");
+            assert!(e.ends_with("offers: faithful, exact, fast"), "{e}");
+        }
+        #[cfg(feature = "full")]
         let n = phong::registry::INTEGER_N;
+        #[cfg(feature = "full")]
         let integer = Tier::parse(&format!("integer-{n}")).expect("the registered integer tier");
+        #[cfg(feature = "full")]
         assert!(!integer.uses_exponent());
         assert_eq!(
             Tier::ALL.iter().filter(|t| !t.uses_exponent()).count(),
@@ -699,6 +848,7 @@ mod tests {
     }
 
     #[test]
+    #[cfg(feature = "full")]
     fn integer_tiers_raise_to_their_own_power_whatever_the_exponent() {
         // Phong with n = l = z: r = z exactly; v at 60° from z has v·r = v.z = 1/2, so the lobe
         // is 2^−N exactly, or 0 where that is below the smallest normal (the tier flushes).
@@ -806,6 +956,28 @@ mod tests {
                     let mut out = vec![0.0; 3 * count];
                     s.shade_buffer(&m, lights, v, &normals, Some(&positions), &mut out)
                         .unwrap();
+                    // The frame's path, over vectors in place, gives the same bits.
+                    let vs = |b: &[f32]| -> Vec<Vec3<f32>> {
+                        b.chunks_exact(3)
+                            .map(|x| Vec3::new(x[0], x[1], x[2]))
+                            .collect()
+                    };
+                    let mut colours = vec![Rgb::BLACK; count];
+                    s.shade_vectors(
+                        &m,
+                        lights,
+                        v,
+                        &vs(&normals),
+                        Some(&vs(&positions)),
+                        &mut colours,
+                    )
+                    .unwrap();
+                    let flat: Vec<u32> = colours
+                        .iter()
+                        .flat_map(|c| c.to_array())
+                        .map(f32::to_bits)
+                        .collect();
+                    assert_eq!(flat, out.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
                     for i in 0..count {
                         let at = |b: &[f32]| Vec3::new(b[3 * i], b[3 * i + 1], b[3 * i + 2]);
                         let px = s

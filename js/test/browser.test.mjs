@@ -53,7 +53,7 @@ test('the demo page renders the native picture in chromium', { skip: !present &&
     const models = await page.$$eval('#model option', (os) => os.map((o) => o.value));
     const tiers = await page.$$eval('#tier option', (os) => os.map((o) => o.value));
     assert.deepEqual(models, ['phong', 'blinn-phong']);
-    assert.ok(tiers.includes('exact') && tiers.includes('schlick'));
+    assert.ok(tiers.includes('faithful') && tiers.includes('exact') && tiers.includes('fast'));
 
     const renders = loadJson('renders.json');
     assert.ok(renders.length >= models.length * tiers.length);

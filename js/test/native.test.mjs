@@ -7,6 +7,8 @@ import init from '../node.js';
 import { loadJson, f32, f32s, bitsOf, scene, falloffOf } from './support.mjs';
 
 const cases = loadJson('cases.json');
+/** Whether this is the full build (`FULL=1 bash build.sh`: every tier) or the default one. */
+const full = phong.Shader.tiers().length > 3;
 
 function checkPixels(list) {
   let failed = 0;
@@ -85,7 +87,7 @@ test('the integer-N tiers ignore the material\'s exponent; every other tier read
   const lights = new phong.Lights();
   lights.addDirectional(new phong.DirectionalLight([0, 0, 0], [0, 0, 0], [1, 1, 1], [0.3, 0.4, 0.866]));
   const integer = phong.Shader.tiers().filter((t) => t.startsWith('integer-'));
-  assert.deepEqual(integer, ['integer-8', 'integer-16', 'integer-64', 'integer-128']);
+  assert.deepEqual(integer, full ? ['integer-8', 'integer-16', 'integer-64', 'integer-128'] : []);
   for (const tier of phong.Shader.tiers()) {
     const s = new phong.Shader('blinn-phong', tier);
     const at = (alpha) => bitsOf(s.shadePixel(new phong.Material([0, 0, 0], [0, 0, 0], [1, 1, 1], alpha), lights, [0.1, 0.2, 0.9747], [0, 0, 1])).join();
@@ -183,11 +185,11 @@ test('getters read back the validated values', () => {
   assert.equal(m.exponent, 10);
   const sun = new phong.DirectionalLight([0, 0, 0], [1, 1, 1], [1, 1, 1], [0, 0, 5]);
   assert.deepEqual(Array.from(sun.direction), [0, 0, 1]);
-  const s = new phong.Shader('phong', 'schlick');
+  const s = new phong.Shader('phong', 'exact');
   assert.equal(s.model, 'phong');
-  assert.equal(s.tier, 'schlick');
+  assert.equal(s.tier, 'exact');
   assert.equal(s.usesExponent, true);
-  assert.equal(new phong.Shader('phong', 'integer-8').usesExponent, false);
+  if (full) assert.equal(new phong.Shader('phong', 'integer-8').usesExponent, false);
   const args = [[0, 0, 0], [1, 1, 1], [1, 1, 1], [1, 2, 3]];
   const plain = new phong.PointLight(...args);
   assert.deepEqual(Array.from(plain.position), [1, 2, 3]);

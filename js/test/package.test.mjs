@@ -8,12 +8,13 @@ import { mkdtempSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import * as phong from '../node.js';
 
 const pkgDir = fileURLToPath(new URL('..', import.meta.url));
 const tsc = join(pkgDir, 'node_modules', 'typescript', 'bin', 'tsc');
 
 const use = `
-import init, { Material, DirectionalLight, PointLight, Lights, Shader, type Tier, type Falloff } from 'phong';
+import init, { Material, DirectionalLight, PointLight, Lights, Shader, Frame, type Tier, type Falloff } from 'phong';
 await init();
 const tier: Tier = 'fast';
 const m = new Material([0.1, 0.1, 0.1], [0.8, 0.2, 0.2], [0.5, 0.5, 0.5], 100);
@@ -28,7 +29,14 @@ const px: Float32Array = s.shadePixel(m, lights, [0, 0, 1], [0, 0, 1], [0, 0, 0]
 const normals = new Float32Array([0, 0, 1, 0, 0.6, 0.8]);
 const out: Float32Array = s.shade(m, lights, [0, 0, 1], normals, normals);
 const tiers: Tier[] = Shader.tiers();
-console.log(JSON.stringify({ px: Array.from(px), n: out.length, tiers: tiers.length, lights: lights.length }));
+// The zero-copy path: views of the frame's memory, read after the last allocating call.
+const frame = new Frame(2, true);
+frame.normals.set(normals);
+frame.positions.set(normals);
+s.shadeFrame(m, lights, [0, 0, 1], frame);
+const colours: Float32Array = frame.colours;
+const same = colours.every((c, i) => Object.is(c, out[i]));
+console.log(JSON.stringify({ px: Array.from(px), n: out.length, tiers: tiers.length, lights: lights.length, same }));
 `;
 
 test('npm pack makes a package that a fresh project installs, imports and type-checks', () => {
@@ -52,7 +60,8 @@ test('npm pack makes a package that a fresh project installs, imports and type-c
     assert.equal(ran.px.length, 3);
     assert.ok(ran.px.every((c) => c > 0));
     assert.equal(ran.n, 6);
-    assert.equal(ran.tiers, 12);
+    assert.equal(ran.tiers, phong.Shader.tiers().length);
+    assert.equal(ran.same, true);
     assert.equal(ran.lights, 4);
 
     // TypeScript, with the package's own definitions.
