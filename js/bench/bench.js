@@ -5,14 +5,16 @@
 // α = 100 (the integer-N tiers ignore α and raise to N).
 // Runs in the browser (bench/index.html, driven by bench/browser.mjs) and under node
 // (bench/node.mjs). Each figure is the best of `rounds` rounds, the candidates interleaved
-// within each round; each timing covers REPEATS calls, so that chromium's coarsened clock
-// (0.1 ms steps) resolves 0.14 ns per pixel rather than 0.57.
+// within each round; each timing covers REPEATS calls: one where the clock is fine (node, and
+// chromium on a cross-origin isolated page, as demo/server.mjs serves it), four where it is
+// coarsened to 0.1 ms steps, so that it resolves 0.14 ns per pixel rather than 0.57. Short
+// timings are more often free of other processes on a shared machine.
 import { sphereNormals, MATERIAL, LIGHT, TOWARDS_SUN, VIEW } from '../demo/scene.js';
 
 const ALPHA = 100;
 
-/** Calls per timing: the clock's step divided by this many buffers. */
-const REPEATS = 4;
+/** Calls per timing: 1 with a fine clock, 4 with chromium's coarsened one. */
+const REPEATS = globalThis.crossOriginIsolated === false ? 4 : 1;
 
 /** The plain-JavaScript loop: Ra·La + Rd·Ld·max(0, n·l) + Rs·Ls·max(0, n·h)^α where n·l > 0. */
 function shadeJs(normals, out, l, h, alpha) {
@@ -81,6 +83,7 @@ export function runBench(phong, { px = 512, rounds = 30 } = {}) {
   return {
     pixels,
     rounds,
+    isolated: globalThis.crossOriginIsolated,
     maxDiffJsVsFaithful: diff,
     rows: candidates.map((c, k) => ({ name: c.name, nsPerPixel: (best[k] * 1e6) / pixels, vsJs: js / best[k] })),
   };
@@ -89,7 +92,8 @@ export function runBench(phong, { px = 512, rounds = 30 } = {}) {
 /** The result as a markdown table. */
 export function table(result) {
   const lines = [
-    `${result.pixels} sphere normals, one directional light, α = 100, best of ${result.rounds} interleaved rounds of ${REPEATS} calls`,
+    `${result.pixels} sphere normals, one directional light, α = 100, best of ${result.rounds} interleaved rounds of ${REPEATS} call${REPEATS > 1 ? 's' : ''}` +
+      (result.isolated === undefined ? '' : `, cross-origin isolated: ${result.isolated}`),
     '',
     '| loop | ns/pixel | speed vs plain JS |',
     '|---|---:|---:|',

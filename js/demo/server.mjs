@@ -24,7 +24,13 @@ export function serve(port = 0) {
     }
     try {
       const body = await readFile(file);
-      res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream' });
+      // Cross-origin isolated (every resource is this server's), so that the benchmark page's
+      // performance.now() has its fine resolution rather than the coarsened 0.1 ms.
+      res.writeHead(200, {
+        'content-type': types[extname(file)] ?? 'application/octet-stream',
+        'cross-origin-opener-policy': 'same-origin',
+        'cross-origin-embedder-policy': 'require-corp',
+      });
       res.end(body);
     } catch {
       res.writeHead(404).end('not found');

@@ -724,6 +724,13 @@ impl Setup {
         impl Visit for Vectors<'_> {
             type Out = ();
             fn visit<S: Specular>(self) {
+                if self.points.is_empty() {
+                    // Directional lights need no scratch space: the whole frame at once, so
+                    // the crate prepares each light (its halfway vector) once per frame.
+                    let (n, c) = (self.normals, self.out);
+                    chunk::<S>(self.m, self.dir, &[], self.v, n, n, c, &mut [], &mut []);
+                    return;
+                }
                 const CHUNK: usize = 256;
                 let mut cp = [Rgb::BLACK; CHUNK];
                 let mut one = [Rgb::BLACK; CHUNK];
