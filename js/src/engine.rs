@@ -14,6 +14,7 @@
 //! they were added, as the crate adds them.
 
 use core::fmt;
+use phong::batch::{Channels, Components};
 use phong::precision::{Exact, Faithful, Fast};
 #[cfg(feature = "full")]
 use phong::precision::{Integer, NearMirror, SchlickPow, SphericalGaussian};
@@ -98,7 +99,7 @@ impl Model {
     }
 
     /// Calls `v` with this model's lobe at tier `P`.
-    fn visit<P: Pow, V: Visit>(self, v: V) -> V::Out {
+    fn visit<P: Pow + 'static, V: Visit>(self, v: V) -> V::Out {
         match self {
             Model::Phong => v.visit::<Phong<P>>(),
             Model::BlinnPhong => v.visit::<BlinnPhong<P>>(),
@@ -120,7 +121,16 @@ fn unknown<'a>(what: &str, got: &str, names: impl Iterator<Item = &'a str>) -> F
 /// Code generic over the specular lobe, run for a run-time [`Model`] and [`Tier`].
 trait Visit {
     type Out;
-    fn visit<S: Specular>(self) -> Self::Out;
+    fn visit<S: Specular + 'static>(self) -> Self::Out;
+}
+
+/// Whether a frame under directional lights is shaded by the crate's struct-of-arrays loop
+/// (the fast tier, where it measured faster in wasm) rather than its array-of-structs one.
+/// Known at compile time, so each lobe's code holds one of the two.
+fn split<S: 'static>() -> bool {
+    use core::any::TypeId;
+    let s = TypeId::of::<S>();
+    s == TypeId::of::<Phong<Fast>>() || s == TypeId::of::<BlinnPhong<Fast>>()
 }
 
 /// Defines [`Tier`] from two lists of `Variant = "js-name" => CrateType` lines: the tiers of
@@ -527,7 +537,7 @@ impl Setup {
         }
         impl Visit for Pixel<'_> {
             type Out = Rgb<f32>;
-            fn visit<S: Specular>(self) -> Rgb<f32> {
+            fn visit<S: Specular + 'static>(self) -> Rgb<f32> {
                 let (mut c, mut cp, mut one) = ([Rgb::BLACK], [Rgb::BLACK], [Rgb::BLACK]);
                 chunk::<S>(
                     self.m,
@@ -616,7 +626,7 @@ impl Setup {
         }
         impl Visit for Buffer<'_> {
             type Out = ();
-            fn visit<S: Specular>(self) {
+            fn visit<S: Specular + 'static>(self) {
                 const CHUNK: usize = 256;
                 let mut n = [Vec3::ZERO; CHUNK];
                 let mut p = [Vec3::ZERO; CHUNK];
@@ -673,8 +683,12 @@ impl Setup {
     /// The colours of a whole buffer held as vectors (the layout of a JavaScript `Frame`,
     /// whose `Float32Array` views are these slices' memory): `normals` unit (not checked),
     /// `positions` as long (needed only with point lights), `out` as long. Bit-equal to
-    /// [`Setup::shade_buffer`] over the same numbers: the same chunk function, over chunks of
-    /// 256 pixels taken in place (no copy of the normals, positions or colours).
+    /// [`Setup::shade_buffer`] over the same numbers: the same chunk function, over the whole
+    /// frame at once with directional lights only and over chunks of 256 pixels with point
+    /// lights, taken in place (no copy of the normals, positions or colours); except at the
+    /// fast tier with directional lights only, where tiles of 256 pixels are split into
+    /// component arrays on the stack for the crate's struct-of-arrays loop
+    /// ([`Shader::shade_directional_soa`], bit-equal to its array-of-structs loop).
     ///
     /// # Errors
     /// [`Failure::Input`] if `out` (or, with point lights, `positions`) is not as long as
@@ -723,7 +737,34 @@ impl Setup {
         }
         impl Visit for Vectors<'_> {
             type Out = ();
-            fn visit<S: Specular>(self) {
+            fn visit<S: Specular + 'static>(self) {
+                if self.points.is_empty() && split::<S>() {
+                    // At the fast tier the crate's struct-of-arrays loop, over tiles split
+                    // into component arrays on the stack, measured faster in wasm than its
+                    // array-of-structs loop, which gathers each chunk's lanes one by one (at
+                    // the faithful tier it measured slower; doc/js.md).
+                    const TILE: usize = 256;
+                    let (mut x, mut y, mut z) = ([0.0; TILE], [0.0; TILE], [0.0; TILE]);
+                    let (mut r, mut g, mut b) = ([0.0; TILE], [0.0; TILE], [0.0; TILE]);
+                    let m = &self.m.for_lobe::<S>();
+                    for (n, c) in self.normals.chunks(TILE).zip(self.out.chunks_mut(TILE)) {
+                        let k = n.len();
+                        for (i, n) in n.iter().enumerate() {
+                            (x[i], y[i], z[i]) = (n.x, n.y, n.z);
+                        }
+                        Shader::<Clamped, S>::shade_directional_soa(
+                            m,
+                            self.dir,
+                            self.v,
+                            Components::new(&x[..k], &y[..k], &z[..k]),
+                            Channels::new(&mut r[..k], &mut g[..k], &mut b[..k]),
+                        );
+                        for (i, c) in c.iter_mut().enumerate() {
+                            *c = Rgb::new(r[i], g[i], b[i]);
+                        }
+                    }
+                    return;
+                }
                 if self.points.is_empty() {
                     // Directional lights need no scratch space: the whole frame at once, so
                     // the crate prepares each light (its halfway vector) once per frame.
@@ -1116,7 +1157,7 @@ mod tests {
         }
         impl Visit for Crate<'_> {
             type Out = Rgb<f32>;
-            fn visit<S: Specular>(self) -> Rgb<f32> {
+            fn visit<S: Specular + 'static>(self) -> Rgb<f32> {
                 type M<S> = Shader<Clamped, S>;
                 let m = &self.m.for_lobe::<S>();
                 match self.lights[0].falloff {
