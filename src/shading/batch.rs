@@ -33,9 +33,10 @@ use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Material, PointLight, Rgb, Shader, Vec3};
 
 pub use crate::shading::gbuffer::{
-    ColourChannel, Colours, ExponentChannel, Exponents, GBuffer, Lit, Orthographic, Perspective,
-    Shadowed, Uniform, View, Visibility,
+    Albedo, AmbientChannel, ColourChannel, Colours, Coverage, CoverageMask, ExponentChannel,
+    Exponents, Full, GBuffer, Lit, Orthographic, Perspective, Shadowed, Uniform, View, Visibility,
 };
+pub use crate::shading::gbuffer_scene::Mode;
 
 /// Struct-of-arrays input: one slice per component (normals, or surface positions).
 ///

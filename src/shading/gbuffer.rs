@@ -412,6 +412,190 @@ impl<T: Float> Visibility<T> for PixelMajor<'_, T> {
     }
 }
 
+/// The ambient reflectance of the diffuse channel: `Ra = Rd` per pixel (an albedo-weighted
+/// ambient, `Ia = Rd·La`), the pixel's diffuse reflectance as the [`GBuffer`]'s diffuse channel
+/// gives it (the [`Material`]'s where that is [`Uniform`]). Nothing more is loaded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct Albedo;
+
+/// The ambient channel of a [`GBuffer`]: [`Uniform`] (the material's `Ra`), [`Colours`] (an
+/// `Ra` per pixel, limited as the other colour channels) or [`Albedo`] (`Ra = Rd` per pixel).
+/// Sealed.
+pub trait AmbientChannel<T: Float>: Copy + sealed::Sealed {
+    /// What one chunk of pixels loads (nothing for [`Uniform`] and [`Albedo`]).
+    type Chunk: Copy;
+    /// The number of pixels given (`usize::MAX` where none is loaded).
+    fn len(&self) -> usize;
+    /// Loads pixels `start..start + count`.
+    fn load(&self, start: usize, count: usize) -> Self::Chunk;
+    /// Pixel `i`'s `Ra`: `uniform` (the material's), the loaded texel, or `diffuse` (the
+    /// pixel's `Rd`).
+    fn at(
+        chunk: &Self::Chunk,
+        i: usize,
+        uniform: Reflectance<T>,
+        diffuse: Reflectance<T>,
+    ) -> Reflectance<T>;
+    /// The first `len` pixels, as [`ColourChannel::first`].
+    #[doc(hidden)]
+    fn first(&self, len: usize) -> Self;
+    /// Whether no pixel is given (never where none is loaded).
+    #[inline]
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl<T: Float> AmbientChannel<T> for Uniform {
+    type Chunk = ();
+    #[inline(always)]
+    fn len(&self) -> usize {
+        usize::MAX
+    }
+    #[inline(always)]
+    fn load(&self, _: usize, _: usize) {}
+    #[inline(always)]
+    fn at(_: &(), _: usize, uniform: Reflectance<T>, _: Reflectance<T>) -> Reflectance<T> {
+        uniform
+    }
+    #[inline(always)]
+    fn first(&self, _: usize) -> Self {
+        *self
+    }
+}
+
+impl<T: Float> AmbientChannel<T> for Colours<'_, T> {
+    type Chunk = Lanes<T>;
+    #[inline(always)]
+    fn len(&self) -> usize {
+        ColourChannel::<T>::len(self)
+    }
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> Lanes<T> {
+        ColourChannel::<T>::load(self, start, count)
+    }
+    #[inline(always)]
+    fn at(
+        chunk: &Lanes<T>,
+        i: usize,
+        uniform: Reflectance<T>,
+        _: Reflectance<T>,
+    ) -> Reflectance<T> {
+        <Self as ColourChannel<T>>::at(chunk, i, uniform)
+    }
+    #[inline(always)]
+    fn first(&self, len: usize) -> Self {
+        ColourChannel::<T>::first(self, len)
+    }
+}
+
+impl sealed::Sealed for Albedo {}
+impl<T: Float> AmbientChannel<T> for Albedo {
+    type Chunk = ();
+    #[inline(always)]
+    fn len(&self) -> usize {
+        usize::MAX
+    }
+    #[inline(always)]
+    fn load(&self, _: usize, _: usize) {}
+    #[inline(always)]
+    fn at(_: &(), _: usize, _: Reflectance<T>, diffuse: Reflectance<T>) -> Reflectance<T> {
+        diffuse
+    }
+    #[inline(always)]
+    fn first(&self, _: usize) -> Self {
+        *self
+    }
+}
+
+/// Every pixel covered (no mask): the default of a [`GBuffer`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Hash)]
+pub struct Full;
+
+/// A coverage mask: pixel `i` is shaded where `covered[i]` is `true`; a pixel where it is
+/// `false` (the background) is not shaded and keeps its output as it was, whatever the
+/// [`Mode`](crate::batch::Mode). A chunk of pixels none of which is covered costs no more than
+/// reading its mask.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Coverage<'a> {
+    /// Whether each pixel is covered.
+    pub covered: &'a [bool],
+}
+
+impl<'a> Coverage<'a> {
+    /// The mask.
+    #[inline]
+    #[must_use]
+    pub const fn new(covered: &'a [bool]) -> Self {
+        Self { covered }
+    }
+}
+
+/// The coverage of a [`GBuffer`]: [`Full`] or [`Coverage`]. Sealed.
+pub trait CoverageMask: Copy + sealed::Sealed {
+    /// Whether there is a mask (`false`: every pixel shaded, nothing loaded).
+    const PRESENT: bool;
+    /// The number of pixels given (`usize::MAX` for [`Full`]).
+    fn len(&self) -> usize;
+    /// Whether pixels `start..start + count` are covered (`false` past `count`).
+    fn load(&self, start: usize, count: usize) -> [bool; LANES];
+    /// The first `len` pixels, as [`ColourChannel::first`].
+    #[doc(hidden)]
+    fn first(&self, len: usize) -> Self;
+    /// Whether no pixel is given (never where none is loaded).
+    #[inline]
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl sealed::Sealed for Full {}
+impl CoverageMask for Full {
+    const PRESENT: bool = false;
+    #[inline(always)]
+    fn len(&self) -> usize {
+        usize::MAX
+    }
+    #[inline(always)]
+    fn load(&self, _: usize, _: usize) -> [bool; LANES] {
+        [true; LANES]
+    }
+    #[inline(always)]
+    fn first(&self, _: usize) -> Self {
+        *self
+    }
+}
+
+impl sealed::Sealed for Coverage<'_> {}
+impl CoverageMask for Coverage<'_> {
+    const PRESENT: bool = true;
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.covered.len()
+    }
+    #[inline(always)]
+    fn load(&self, start: usize, count: usize) -> [bool; LANES] {
+        let mut a = [false; LANES];
+        if count == LANES {
+            if let Some(c) = self.covered.get(start..start + LANES) {
+                a.copy_from_slice(c);
+            }
+        } else {
+            for (o, &x) in a
+                .iter_mut()
+                .zip(self.covered.iter().skip(start).take(count))
+            {
+                *o = x;
+            }
+        }
+        a
+    }
+    #[inline(always)]
+    fn first(&self, len: usize) -> Self {
+        Coverage::new(&self.covered[..len])
+    }
+}
+
 /// A G-buffer: per-pixel positions and unit normals (struct of arrays), and the optional
 /// per-pixel material channels and shadow factors, each chosen by type (see the module docs).
 ///
@@ -426,7 +610,16 @@ impl<T: Float> Visibility<T> for PixelMajor<'_, T> {
 /// assert_eq!(g.len(), 4);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GBuffer<'a, T, Rd = Uniform, Rs = Uniform, Ex = Uniform, Vis = Lit> {
+pub struct GBuffer<
+    'a,
+    T,
+    Rd = Uniform,
+    Rs = Uniform,
+    Ex = Uniform,
+    Vis = Lit,
+    Ra = Uniform,
+    Cov = Full,
+> {
     /// Surface positions.
     pub positions: Components<'a, T>,
     /// Unit normals (not checked).
@@ -439,6 +632,12 @@ pub struct GBuffer<'a, T, Rd = Uniform, Rs = Uniform, Ex = Uniform, Vis = Lit> {
     pub exponent: Ex,
     /// Shadow factors per light and pixel, or [`Lit`].
     pub visibility: Vis,
+    /// The ambient reflectance `Ra` per pixel ([`Colours`]), the diffuse one ([`Albedo`]),
+    /// or [`Uniform`]; read by [`Shader::shade_lights_gbuffer`].
+    pub ambient: Ra,
+    /// Which pixels are shaded ([`Coverage`]), or [`Full`]; read by
+    /// [`Shader::shade_lights_gbuffer`].
+    pub coverage: Cov,
 }
 
 impl<'a, T> GBuffer<'a, T> {
@@ -454,15 +653,20 @@ impl<'a, T> GBuffer<'a, T> {
             specular: Uniform,
             exponent: Uniform,
             visibility: Lit,
+            ambient: Uniform,
+            coverage: Full,
         }
     }
 }
 
-impl<'a, T, Rd, Rs, Ex, Vis> GBuffer<'a, T, Rd, Rs, Ex, Vis> {
+impl<'a, T, Rd, Rs, Ex, Vis, Ra, Cov> GBuffer<'a, T, Rd, Rs, Ex, Vis, Ra, Cov> {
     /// The same buffer with a diffuse colour per pixel.
     #[inline]
     #[must_use]
-    pub fn with_diffuse(self, rd: Colours<'a, T>) -> GBuffer<'a, T, Colours<'a, T>, Rs, Ex, Vis> {
+    pub fn with_diffuse(
+        self,
+        rd: Colours<'a, T>,
+    ) -> GBuffer<'a, T, Colours<'a, T>, Rs, Ex, Vis, Ra, Cov> {
         GBuffer {
             positions: self.positions,
             normals: self.normals,
@@ -470,13 +674,18 @@ impl<'a, T, Rd, Rs, Ex, Vis> GBuffer<'a, T, Rd, Rs, Ex, Vis> {
             specular: self.specular,
             exponent: self.exponent,
             visibility: self.visibility,
+            ambient: self.ambient,
+            coverage: self.coverage,
         }
     }
 
     /// The same buffer with a specular colour per pixel.
     #[inline]
     #[must_use]
-    pub fn with_specular(self, rs: Colours<'a, T>) -> GBuffer<'a, T, Rd, Colours<'a, T>, Ex, Vis> {
+    pub fn with_specular(
+        self,
+        rs: Colours<'a, T>,
+    ) -> GBuffer<'a, T, Rd, Colours<'a, T>, Ex, Vis, Ra, Cov> {
         GBuffer {
             positions: self.positions,
             normals: self.normals,
@@ -484,6 +693,8 @@ impl<'a, T, Rd, Rs, Ex, Vis> GBuffer<'a, T, Rd, Rs, Ex, Vis> {
             specular: rs,
             exponent: self.exponent,
             visibility: self.visibility,
+            ambient: self.ambient,
+            coverage: self.coverage,
         }
     }
 
@@ -493,7 +704,7 @@ impl<'a, T, Rd, Rs, Ex, Vis> GBuffer<'a, T, Rd, Rs, Ex, Vis> {
     pub fn with_exponent(
         self,
         alpha: Exponents<'a, T>,
-    ) -> GBuffer<'a, T, Rd, Rs, Exponents<'a, T>, Vis> {
+    ) -> GBuffer<'a, T, Rd, Rs, Exponents<'a, T>, Vis, Ra, Cov> {
         GBuffer {
             positions: self.positions,
             normals: self.normals,
@@ -501,6 +712,8 @@ impl<'a, T, Rd, Rs, Ex, Vis> GBuffer<'a, T, Rd, Rs, Ex, Vis> {
             specular: self.specular,
             exponent: alpha,
             visibility: self.visibility,
+            ambient: self.ambient,
+            coverage: self.coverage,
         }
     }
 
@@ -510,7 +723,7 @@ impl<'a, T, Rd, Rs, Ex, Vis> GBuffer<'a, T, Rd, Rs, Ex, Vis> {
     pub fn with_visibility(
         self,
         vis: Shadowed<'a, T>,
-    ) -> GBuffer<'a, T, Rd, Rs, Ex, Shadowed<'a, T>> {
+    ) -> GBuffer<'a, T, Rd, Rs, Ex, Shadowed<'a, T>, Ra, Cov> {
         GBuffer {
             positions: self.positions,
             normals: self.normals,
@@ -518,16 +731,76 @@ impl<'a, T, Rd, Rs, Ex, Vis> GBuffer<'a, T, Rd, Rs, Ex, Vis> {
             specular: self.specular,
             exponent: self.exponent,
             visibility: vis,
+            ambient: self.ambient,
+            coverage: self.coverage,
+        }
+    }
+
+    /// The same buffer with an ambient reflectance `Ra` per pixel (read by
+    /// [`Shader::shade_lights_gbuffer`]).
+    #[inline]
+    #[must_use]
+    pub fn with_ambient(
+        self,
+        ra: Colours<'a, T>,
+    ) -> GBuffer<'a, T, Rd, Rs, Ex, Vis, Colours<'a, T>, Cov> {
+        self.with_ambient_channel(ra)
+    }
+
+    /// The same buffer with the diffuse reflectance as the ambient one, `Ra = Rd` per pixel
+    /// (an albedo-weighted ambient; read by [`Shader::shade_lights_gbuffer`]).
+    #[inline]
+    #[must_use]
+    pub fn with_albedo_ambient(self) -> GBuffer<'a, T, Rd, Rs, Ex, Vis, Albedo, Cov> {
+        self.with_ambient_channel(Albedo)
+    }
+
+    /// The same buffer with a coverage mask: only pixels where `covered[i]` is `true` are
+    /// shaded (read by [`Shader::shade_lights_gbuffer`]; see [`Coverage`]).
+    #[inline]
+    #[must_use]
+    pub fn with_coverage(
+        self,
+        covered: &'a [bool],
+    ) -> GBuffer<'a, T, Rd, Rs, Ex, Vis, Ra, Coverage<'a>> {
+        GBuffer {
+            positions: self.positions,
+            normals: self.normals,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            exponent: self.exponent,
+            visibility: self.visibility,
+            ambient: self.ambient,
+            coverage: Coverage::new(covered),
+        }
+    }
+
+    fn with_ambient_channel<A>(self, ambient: A) -> GBuffer<'a, T, Rd, Rs, Ex, Vis, A, Cov> {
+        GBuffer {
+            positions: self.positions,
+            normals: self.normals,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            exponent: self.exponent,
+            visibility: self.visibility,
+            ambient,
+            coverage: self.coverage,
         }
     }
 }
 
-impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T>>
-    GBuffer<'_, T, Rd, Rs, Ex, Lit>
+impl<
+    T: Float,
+    Rd: ColourChannel<T>,
+    Rs: ColourChannel<T>,
+    Ex: ExponentChannel<T>,
+    Ra: AmbientChannel<T>,
+    Cov: CoverageMask,
+> GBuffer<'_, T, Rd, Rs, Ex, Lit, Ra, Cov>
 {
-    /// The number of pixels every slice covers: the shortest of the positions, the normals
-    /// and the given material channels (a pass also limits it by its output and shadow
-    /// factors).
+    /// The number of pixels every slice covers: the shortest of the positions, the normals,
+    /// the given material channels and the coverage mask (a pass also limits it by its
+    /// output and shadow factors).
     #[inline]
     #[must_use]
     pub fn len(&self) -> usize {
@@ -542,30 +815,46 @@ impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T
     }
 }
 
-impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T>, Vis>
-    GBuffer<'_, T, Rd, Rs, Ex, Vis>
+impl<
+    T: Float,
+    Rd: ColourChannel<T>,
+    Rs: ColourChannel<T>,
+    Ex: ExponentChannel<T>,
+    Vis,
+    Ra: AmbientChannel<T>,
+    Cov: CoverageMask,
+> GBuffer<'_, T, Rd, Rs, Ex, Vis, Ra, Cov>
 {
-    fn geometry_len(&self) -> usize {
+    pub(crate) fn geometry_len(&self) -> usize {
         self.positions
             .len()
             .min(self.normals.len())
             .min(self.diffuse.len())
             .min(self.specular.len())
             .min(self.exponent.len())
+            .min(self.ambient.len())
+            .min(self.coverage.len())
     }
+}
 
-    /// Pixel `i`'s material: `m` with the given channels replaced.
+impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T>>
+    GBuffer<'_, T, Rd, Rs, Ex>
+{
+    /// Pixel `i`'s material: `m` with the given channels replaced (`Ra` from `ra`, which may
+    /// read the pixel's `Rd`).
     #[inline(always)]
-    fn material<L: LobeParams<T>>(
+    pub(crate) fn material<L: LobeParams<T>, Ra: AmbientChannel<T>>(
         m: &Material<T, L>,
         rd: &Rd::Chunk,
         rs: &Rs::Chunk,
         ex: &Ex::Chunk,
+        ra: &Ra::Chunk,
         i: usize,
     ) -> Material<T, L> {
+        let diffuse = Rd::at(rd, i, m.diffuse);
         Material {
-            ambient: m.ambient,
-            diffuse: Rd::at(rd, i, m.diffuse),
+            ambient: Ra::at(ra, i, m.ambient, diffuse),
+            diffuse,
             specular: Rs::at(rs, i, m.specular),
             lobe: Ex::at(ex, i, m.lobe),
         }
@@ -575,7 +864,9 @@ impl<T: Float, Rd: ColourChannel<T>, Rs: ColourChannel<T>, Ex: ExponentChannel<T
 /// The cosine below which the lobe of `m` is `+0` in every pixel ([`Specular::zero_cut`]), or
 /// 0 where there is none to test (no lobe, an exponent per pixel).
 #[inline]
-fn cut<T: Float, S: Specular, Ex: ExponentChannel<T>>(m: &Material<T, S::Params<T>>) -> T {
+pub(crate) fn cut<T: Float, S: Specular, Ex: ExponentChannel<T>>(
+    m: &Material<T, S::Params<T>>,
+) -> T {
     if S::PRESENT && Ex::UNIFORM {
         S::zero_cut(m.lobe)
     } else {
@@ -603,7 +894,7 @@ fn cosine_lanes<T: Float, D: Diffuse, S: Specular>(
 }
 
 /// The directional-light pass.
-pub(crate) struct Directional<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
+pub(crate) struct Directional<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis, Ra = Uniform> {
     pub(crate) m: &'m Material<T, S::Params<T>>,
     /// [`Specular::zero_cut`] of the material's lobe (0 with an exponent per pixel).
     pub(crate) cut: T,
@@ -612,10 +903,12 @@ pub(crate) struct Directional<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> 
     pub(crate) rs: Rs,
     pub(crate) ex: Ex,
     pub(crate) vis: Vis,
+    /// The ambient channel.
+    pub(crate) ra: Ra,
     pub(crate) model: PhantomData<(D, S)>,
 }
 
-impl<T, D, S, V, Rd, Rs, Ex, Vis> Kernel<T> for Directional<'_, T, D, S, V, Rd, Rs, Ex, Vis>
+impl<T, D, S, V, Rd, Rs, Ex, Vis, Ra> Kernel<T> for Directional<'_, T, D, S, V, Rd, Rs, Ex, Vis, Ra>
 where
     T: Float,
     D: Diffuse,
@@ -625,6 +918,7 @@ where
     Rs: ColourChannel<T>,
     Ex: ExponentChannel<T>,
     Vis: Visibility<T>,
+    Ra: AmbientChannel<T>,
 {
     type Light = DirectionalLight<T>;
     /// The light's geometry for a fixed viewer, and copies of the material and the light:
@@ -660,10 +954,11 @@ where
         p: &Lanes<T>,
         emit: impl lanes::Emit<T>,
     ) {
-        let (rd, rs, ex) = (
+        let (rd, rs, ex, ra) = (
             self.rd.load(start, count),
             self.rs.load(start, count),
             self.ex.load(start, count),
+            self.ra.load(start, count),
         );
         let vis = self.vis.load(k, start, count);
         // With a viewer per pixel, each lane's `v` and `h` in lane arrays, one per component
@@ -707,7 +1002,8 @@ where
         }
         let dark = (self.cut > T::ZERO) & (lit == 0);
         let colour = |i: usize, lobe: bool| {
-            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+            let m =
+                GBuffer::<'_, T, Rd, Rs, Ex>::material::<_, Ra>(material, &rd, &rs, &ex, &ra, i);
             let (n, inc) = (lane(n, i), at(i));
             if Vis::PRESENT {
                 let w = vis[i].clamp01();
@@ -726,7 +1022,7 @@ where
 }
 
 /// The point-light pass.
-pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
+pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis, Ra = Uniform> {
     pub(crate) m: &'m Material<T, S::Params<T>>,
     /// [`Specular::zero_cut`] of the material's lobe (0 with an exponent per pixel).
     pub(crate) cut: T,
@@ -735,6 +1031,8 @@ pub(crate) struct Point<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis> {
     pub(crate) rs: Rs,
     pub(crate) ex: Ex,
     pub(crate) vis: Vis,
+    /// The ambient channel.
+    pub(crate) ra: Ra,
     pub(crate) model: PhantomData<(D, S)>,
 }
 
@@ -862,8 +1160,8 @@ fn halfway_lanes_at<T: Float, S: Specular>(l: Vec3<T>, v: Vec3<T>) -> Vec3<T> {
     Incidence::<T, S::Geometry>::for_lobe_with(l, v, S::FAST_GEOMETRY).h_stored()
 }
 
-impl<T, A, D, S, V, Rd, Rs, Ex, Vis> Kernel<T>
-    for (Point<'_, T, D, S, V, Rd, Rs, Ex, Vis>, PhantomData<A>)
+impl<T, A, D, S, V, Rd, Rs, Ex, Vis, Ra> Kernel<T>
+    for (Point<'_, T, D, S, V, Rd, Rs, Ex, Vis, Ra>, PhantomData<A>)
 where
     T: Float,
     A: Attenuation<T>,
@@ -874,6 +1172,7 @@ where
     Rs: ColourChannel<T>,
     Ex: ExponentChannel<T>,
     Vis: Visibility<T>,
+    Ra: AmbientChannel<T>,
 {
     type Light = PointLight<T, A>;
     /// Copies of the material and the light (see the directional pass), and whether the
@@ -910,10 +1209,11 @@ where
         emit: impl lanes::Emit<T>,
     ) {
         let pass = &self.0;
-        let (rd, rs, ex) = (
+        let (rd, rs, ex, ra) = (
             pass.rd.load(start, count),
             pass.rs.load(start, count),
             pass.ex.load(start, count),
+            pass.ra.load(start, count),
         );
         let vis = pass.vis.load(k, start, count);
         // Each lane's geometry first, then (as in the directional pass) whether the chunk is
@@ -962,7 +1262,8 @@ where
         };
         // A pixel's colour from its incidence, cosines and falloff (`dark`: without the lobe).
         let colour = |i: usize, inc: &Incidence<T, S::Geometry>, cos, falloff: T, dark: bool| {
-            let m = GBuffer::<'_, T, Rd, Rs, Ex, Vis>::material(material, &rd, &rs, &ex, i);
+            let m =
+                GBuffer::<'_, T, Rd, Rs, Ex>::material::<_, Ra>(material, &rd, &rs, &ex, &ra, i);
             let w = if Vis::PRESENT {
                 Shader::<D, S>::point_weight::<T, A>(vis[i], falloff)
             } else {
@@ -1118,6 +1419,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
             rs: g.specular.first(len),
             ex: g.exponent.first(len),
             vis: g.visibility,
+            ra: Uniform,
             model: PhantomData,
         };
         if V::PER_PIXEL {
@@ -1190,6 +1492,7 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
                 rs: g.specular.first(len),
                 ex: g.exponent.first(len),
                 vis: g.visibility,
+                ra: Uniform,
                 model: PhantomData,
             },
             PhantomData::<A>,
@@ -1215,6 +1518,7 @@ pub(crate) fn directional<T: Float, D: Diffuse, S: Specular, Vis: Visibility<T>>
         rs: Uniform,
         ex: Uniform,
         vis,
+        ra: Uniform,
         model: PhantomData,
     }
 }
@@ -1239,6 +1543,7 @@ pub(crate) fn point<T: Float, A, D: Diffuse, S: Specular, Vis: Visibility<T>>(
             rs: Uniform,
             ex: Uniform,
             vis,
+            ra: Uniform,
             model: PhantomData,
         },
         PhantomData,

@@ -647,6 +647,21 @@ pub(crate) trait Kernel<T: Float> {
     fn tile_plain(&self, _prep: &Self::Prep) -> bool {
         false
     }
+    /// Whether [`Kernel::covered`] may say a pixel is not covered (then each chunk's mask is
+    /// read, a chunk with no pixel covered is left out, and the others keep the output of
+    /// the pixels not covered).
+    const MASKED: bool = false;
+    /// Which of the `count` pixels from `start` are shaded (every one unless
+    /// [`Kernel::MASKED`]).
+    #[inline(always)]
+    fn covered(&self, _start: usize, _count: usize) -> [bool; LANES] {
+        [true; LANES]
+    }
+    /// Whether the first light adds to the output as the others do (else it overwrites it).
+    #[inline(always)]
+    fn adds(&self) -> bool {
+        false
+    }
     /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
     /// its normals `n` and positions `p`, given to `emit` (once); `TILE_PLAIN` where
     /// [`Kernel::tile_plain`] said so. The directional pass calls `emit` in each of its two
@@ -752,10 +767,23 @@ fn lit_span<T: Float, K: Kernel<T>>(
     to: usize,
     count: usize,
 ) {
-    if lights.is_empty() {
+    if lights.is_empty() && !kernel.adds() {
         let mut start = from;
         while start < to {
-            out.store(start, count, &[[T::ZERO; LANES]; 3]);
+            if K::MASKED {
+                let cover = kernel.covered(start, count);
+                let emit = Accumulate {
+                    out: &mut *out,
+                    k: 0,
+                    start,
+                    count,
+                    adds: false,
+                    cover: Some(cover),
+                };
+                emit.emit(&[[T::ZERO; LANES]; 3]);
+            } else {
+                out.store(start, count, &[[T::ZERO; LANES]; 3]);
+            }
             start += count;
         }
     }
@@ -792,12 +820,24 @@ fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
 ) {
     let mut start = from;
     while start < to {
+        let cover = if K::MASKED {
+            let cover = kernel.covered(start, count);
+            if !cover.contains(&true) {
+                start += count;
+                continue;
+            }
+            Some(cover)
+        } else {
+            None
+        };
         let (n, p) = (&n.load(start, count), &p.load(start, count));
         let emit = Accumulate {
             out: &mut *out,
             k,
             start,
             count,
+            adds: kernel.adds(),
+            cover,
         };
         kernel.chunk::<TILE_PLAIN>(light, prep, k, start, count, n, p, emit);
         start += count;
@@ -811,26 +851,38 @@ pub(crate) trait Emit<T> {
 }
 
 /// Light `k`'s colours for the chunk at `start` added to `out`: the first light writes
-/// `saturate(0 + I₀)`, the others add, as the scalar fold does.
+/// `saturate(0 + I₀)` (unless `adds`: then it adds too), the others add, as the scalar fold
+/// does; with a `cover`, the pixels not covered keep what `out` had.
 struct Accumulate<'o, O> {
     out: &'o mut O,
     k: usize,
     start: usize,
     count: usize,
+    adds: bool,
+    cover: Option<[bool; LANES]>,
 }
 
 impl<T: Float, O: Sink<T>> Emit<T> for Accumulate<'_, O> {
     #[inline(always)]
     fn emit(self, c: &Lanes<T>) {
-        let acc = if self.k == 0 {
+        let first = self.k == 0 && !self.adds;
+        let old = if first && self.cover.is_none() {
             [[T::ZERO; LANES]; 3]
         } else {
             self.out.load(self.start, self.count)
         };
+        let acc = if first { [[T::ZERO; LANES]; 3] } else { old };
         let mut sum = [[T::ZERO; LANES]; 3];
         for ch in 0..3 {
             for i in 0..LANES {
                 sum[ch][i] = saturate_channel(acc[ch][i] + c[ch][i]);
+            }
+        }
+        if let Some(cover) = self.cover {
+            for ch in 0..3 {
+                for i in 0..LANES {
+                    sum[ch][i] = if cover[i] { sum[ch][i] } else { old[ch][i] };
+                }
             }
         }
         self.out.store(self.start, self.count, &sum);

@@ -5,6 +5,7 @@
 pub mod batch;
 mod batch_visible;
 mod gbuffer;
+mod gbuffer_scene;
 pub mod hit;
 mod lanes;
 pub(crate) mod lighting;

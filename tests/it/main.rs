@@ -10,6 +10,7 @@ mod edge_cases;
 mod errors;
 mod faithful;
 mod furnace;
+mod gbuffer_scene;
 mod geometry;
 mod kernel_bits;
 mod kit;
