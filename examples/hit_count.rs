@@ -7,7 +7,7 @@
 //!
 //! ```sh
 //! cargo build --release --features glam --example hit_count
-//! for w in none glam-2 phong-2 phong-2-fast old-2 glam-10 phong-10 phong-10-fast material-new material-swap; do
+//! for w in none glam-2 phong-2 phong-2-fast old-2 glam-10 phong-10 phong-10-fast material-new material-swap gbuffer-2 gbuffer-2-fast gbuffer-2-passes; do
 //!   valgrind --tool=callgrind --callgrind-out-file=/tmp/cg.$w target/release/examples/hit_count $w 2>&1 | grep refs
 //! done
 //! ```
@@ -48,6 +48,8 @@ fn main() {
         ("glam-2", "phong-2"),
         ("glam-10", "phong-10"),
         ("glam-2", "old-2"),
+        ("glam-2", "gbuffer-2"),
+        ("glam-2", "gbuffer-2-passes"),
     ] {
         let (x, y) = (hit::run(&s, a).unwrap(), hit::run(&s, b).unwrap());
         assert!(

@@ -144,15 +144,15 @@ pub(crate) enum Prepared<T: Float, M, Dir, Pn, Pi, Pg> {
 type PointPass<'m, T, A, D, S, V, Rd, Rs, Ex, Vis, Ra> =
     (Point<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra>, PhantomData<A>);
 
-/// The scene pass: a kernel per light kind, the coverage mask and the mode.
-pub(crate) struct Scene<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis, Ra, Cov> {
+/// The scene pass: a kernel per light kind and the coverage mask; `ADD` for [`Mode::Add`].
+pub(crate) struct Scene<'m, T: Float, D, S: Specular, V, Rd, Rs, Ex, Vis, Ra, Cov, const ADD: bool>
+{
     dir: Directional<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra>,
     point: PointPass<'m, T, NoFalloff, D, S, V, Rd, Rs, Ex, Vis, Ra>,
     square: PointPass<'m, T, InverseSquare, D, S, V, Rd, Rs, Ex, Vis, Ra>,
     gl: PointPass<'m, T, Gl<T>, D, S, V, Rd, Rs, Ex, Vis, Ra>,
     each: Each<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra>,
     cov: Cov,
-    adds: bool,
 }
 
 type DirPrep<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra> =
@@ -160,8 +160,8 @@ type DirPrep<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra> =
 type PointPrep<'m, T, A, D, S, V, Rd, Rs, Ex, Vis, Ra> =
     <PointPass<'m, T, A, D, S, V, Rd, Rs, Ex, Vis, Ra> as Kernel<T>>::Prep;
 
-impl<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra, Cov> Kernel<T>
-    for Scene<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra, Cov>
+impl<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra, Cov, const ADD: bool> Kernel<T>
+    for Scene<'m, T, D, S, V, Rd, Rs, Ex, Vis, Ra, Cov, ADD>
 where
     T: Float,
     D: Diffuse,
@@ -221,7 +221,7 @@ where
 
     #[inline(always)]
     fn adds(&self) -> bool {
-        self.adds
+        ADD
     }
 
     // The directional and point kernels read their light from their preparation, so the
@@ -384,35 +384,43 @@ impl<D: Diffuse, S: Specular> Shader<D, S> {
             ra,
             model: PhantomData,
         };
-        let kernel = Scene {
-            dir: Directional {
-                m,
-                cut,
-                view,
-                rd,
-                rs,
-                ex,
-                vis,
-                ra,
-                model: PhantomData,
-            },
-            point: (point(), PhantomData),
-            square: (point(), PhantomData),
-            gl: (point(), PhantomData),
-            each: Each {
-                m,
-                view,
-                rd,
-                rs,
-                ex,
-                vis,
-                ra,
-                model: PhantomData,
-            },
-            cov: g.coverage.first(len),
-            adds: mode == Mode::Add,
-        };
-        lanes::run(&kernel, lights, &g.normals, &g.positions, &mut out, len);
+        // The mode as a constant of the kernel, so that neither loop tests it per chunk.
+        macro_rules! scene {
+            ($add:literal) => {
+                Scene::<'_, T, D, S, V, Rd, Rs, Ex, Vis, Ra, Cov, $add> {
+                    dir: Directional {
+                        m,
+                        cut,
+                        view,
+                        rd,
+                        rs,
+                        ex,
+                        vis,
+                        ra,
+                        model: PhantomData,
+                    },
+                    point: (point(), PhantomData),
+                    square: (point(), PhantomData),
+                    gl: (point(), PhantomData),
+                    each: Each {
+                        m,
+                        view,
+                        rd,
+                        rs,
+                        ex,
+                        vis,
+                        ra,
+                        model: PhantomData,
+                    },
+                    cov: g.coverage.first(len),
+                }
+            };
+        }
+        let (n, p) = (&g.normals, &g.positions);
+        match mode {
+            Mode::Overwrite => lanes::run(&scene!(false), lights, n, p, &mut out, len),
+            Mode::Add => lanes::run(&scene!(true), lights, n, p, &mut out, len),
+        }
         len
     }
 }

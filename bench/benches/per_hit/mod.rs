@@ -6,16 +6,22 @@
 //!
 //! each shaded by a glam hand loop (glam + `f32::powf`, written as a user would) and by the
 //! crate's one call per hit ([`Shader::shade_lights`]) at the default and the `Fast` tier;
-//! `old-2` is the same hits with the per-kind calls (`shade_directional` + `shade_point`).
+//! `old-2` is the same hits with the per-kind calls (`shade_directional` + `shade_point`);
+//! `gbuffer-2` (and `-fast`) the same hits as one G-buffer (struct of arrays, the positions
+//! as normals) shaded by the one call ([`Shader::shade_lights_gbuffer`]), `gbuffer-2-passes`
+//! as the per-kind passes overwriting their own buffers and an add loop (the sky's ambient
+//! added there too).
 #![allow(dead_code)]
 
 use glam::Vec3 as G;
+use phong::batch::{Channels, Components, GBuffer, Mode, Perspective};
 use phong::hit::{At, Eye, Normal};
 use phong::precision::Fast;
 use phong::{
     BlinnPhong, Clamped, DirectionalLight, Hit, Intensity, InverseSquare, Light, Material,
     PointLight, Reflectance, Rgb, SceneLight, Shader, Spot,
 };
+use std::cell::RefCell;
 use std::hint::black_box;
 
 /// Hits per pass.
@@ -51,11 +57,15 @@ pub struct Scene {
     pub suns: [DirectionalLight<f32>; 1],
     pub lamp1: [PointLight<f32, InverseSquare>; 1],
     pub checker: [Reflectance<f32>; 2],
+    /// The hits' positions (and normals) as components, for the G-buffer workloads.
+    pub soa: [Vec<f32>; 3],
+    /// The G-buffer workloads' outputs (two sets, for the per-kind passes).
+    pub out: RefCell<[Vec<f32>; 6]>,
 }
 
 /// The scene: `HITS` points of the front half of the unit sphere (a spiral), the lights.
 pub fn scene() -> Scene {
-    let points = (0..HITS)
+    let points: Vec<G> = (0..HITS)
         .map(|i| {
             let t = (i as f32 + 0.5) / HITS as f32;
             let z = 1.0 - t; // the half facing the camera
@@ -101,7 +111,6 @@ pub fn scene() -> Scene {
             .into(),
     );
     Scene {
-        points,
         ka,
         kd,
         ks,
@@ -121,6 +130,9 @@ pub fn scene() -> Scene {
             Reflectance::new([0.7, 0.3, 0.2]).unwrap(),
             Reflectance::new([0.2, 0.2, 0.6]).unwrap(),
         ],
+        soa: [0, 1, 2].map(|c| points.iter().map(|p: &G| p[c]).collect()),
+        out: RefCell::new([0; 6].map(|_| vec![0.0; HITS])),
+        points,
     }
 }
 
@@ -204,6 +216,57 @@ pub fn material_swap(s: &Scene, k: usize) -> Material<f32> {
     s.material.with_diffuse(s.checker[k & 1])
 }
 
+/// The sum of every colour of the first three output buffers.
+fn out_sum(s: &Scene) -> G {
+    let o = s.out.borrow();
+    G::new(o[0].iter().sum(), o[1].iter().sum(), o[2].iter().sum())
+}
+
+/// The hits as one G-buffer under the sky, the sun and the lamp, in one call at tier `S`.
+pub fn gbuffer2<S: phong::Specular<Params<f32> = phong::Exponent<f32>>>(s: &Scene) -> G {
+    let p = Components::new(&s.soa[0], &s.soa[1], &s.soa[2]);
+    let g = GBuffer::new(p, p);
+    let eye = Perspective::new(EYE);
+    {
+        let mut o = s.out.borrow_mut();
+        let [r, gr, b, ..] = &mut *o;
+        let out = Channels::new(r, gr, b);
+        let lights = black_box(&s.lights2[..]);
+        Shader::<Clamped, S>::shade_lights_gbuffer(
+            black_box(&s.material),
+            lights,
+            eye,
+            &g,
+            out,
+            Mode::Overwrite,
+        );
+    }
+    out_sum(s)
+}
+
+/// The same with the per-kind passes, each overwriting its own buffers, then an add loop
+/// (with the sky's ambient, `Ra·La`).
+pub fn gbuffer2_passes(s: &Scene) -> G {
+    type M = Shader<Clamped, BlinnPhong>;
+    let p = Components::new(&s.soa[0], &s.soa[1], &s.soa[2]);
+    let g = GBuffer::new(p, p);
+    let eye = Perspective::new(EYE);
+    let m = black_box(&s.material);
+    {
+        let mut o = s.out.borrow_mut();
+        let [r, gr, b, r2, g2, b2] = &mut *o;
+        M::shade_directional_gbuffer(m, &s.suns, eye, &g, Channels::new(r, gr, b));
+        M::shade_point_gbuffer(m, &s.lamp1, eye, &g, Channels::new(r2, g2, b2));
+        let sky = (s.ka * s.sky).to_array();
+        for (c, (x, y)) in [(r, r2), (gr, g2), (b, b2)].into_iter().enumerate() {
+            for (x, y) in x.iter_mut().zip(y.iter()) {
+                *x += *y + sky[c];
+            }
+        }
+    }
+    out_sum(s)
+}
+
 /// One pass of the workload `name` over every hit: the sum of the colours.
 pub fn run(s: &Scene, name: &str) -> Option<G> {
     let pts = black_box(&s.points);
@@ -236,6 +299,9 @@ pub fn run(s: &Scene, name: &str) -> Option<G> {
         "material-swap" => over(pts, |k, p| {
             g(phong_hit::<BlinnPhong>(&material_swap(s, k), &s.lights2, p))
         }),
+        "gbuffer-2" => gbuffer2::<BlinnPhong>(s),
+        "gbuffer-2-fast" => gbuffer2::<BlinnPhong<Fast>>(s),
+        "gbuffer-2-passes" => gbuffer2_passes(s),
         _ => return None,
     })
 }
@@ -251,4 +317,7 @@ pub const WORKLOADS: &[&str] = &[
     "phong-10-fast",
     "material-new",
     "material-swap",
+    "gbuffer-2",
+    "gbuffer-2-fast",
+    "gbuffer-2-passes",
 ];
