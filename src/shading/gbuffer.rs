@@ -422,6 +422,8 @@ pub struct Albedo;
 /// `Ra` per pixel, limited as the other colour channels) or [`Albedo`] (`Ra = Rd` per pixel).
 /// Sealed.
 pub trait AmbientChannel<T: Float>: Copy + sealed::Sealed {
+    /// Whether every pixel has the material's `Ra` ([`Uniform`]).
+    const UNIFORM: bool;
     /// What one chunk of pixels loads (nothing for [`Uniform`] and [`Albedo`]).
     type Chunk: Copy;
     /// The number of pixels given (`usize::MAX` where none is loaded).
@@ -447,6 +449,7 @@ pub trait AmbientChannel<T: Float>: Copy + sealed::Sealed {
 }
 
 impl<T: Float> AmbientChannel<T> for Uniform {
+    const UNIFORM: bool = true;
     type Chunk = ();
     #[inline(always)]
     fn len(&self) -> usize {
@@ -465,6 +468,7 @@ impl<T: Float> AmbientChannel<T> for Uniform {
 }
 
 impl<T: Float> AmbientChannel<T> for Colours<'_, T> {
+    const UNIFORM: bool = false;
     type Chunk = Lanes<T>;
     #[inline(always)]
     fn len(&self) -> usize {
@@ -491,6 +495,7 @@ impl<T: Float> AmbientChannel<T> for Colours<'_, T> {
 
 impl sealed::Sealed for Albedo {}
 impl<T: Float> AmbientChannel<T> for Albedo {
+    const UNIFORM: bool = false;
     type Chunk = ();
     #[inline(always)]
     fn len(&self) -> usize {

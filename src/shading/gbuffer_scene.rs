@@ -89,6 +89,11 @@ where
         start: usize,
         count: usize,
     ) -> Lanes<T> {
+        if Ra::UNIFORM {
+            // The same `Ra·La` in every lane, computed once.
+            let c = material.ambient.rgb() * light.ambient.rgb();
+            return [[c.r; LANES], [c.g; LANES], [c.b; LANES]];
+        }
         let m = self.materials(material, start, count);
         lanes::colours(|i| m(i).ambient.rgb() * light.ambient.rgb())
     }
@@ -224,8 +229,42 @@ where
         ADD
     }
 
-    // The directional and point kernels read their light from their preparation, so the
-    // light is taken from there too: the match is on the preparation alone.
+    /// The directional and point lights go to their kinds' kernels, chosen here once per
+    /// light and tile (a match inside the chunks' loop kept their products from being hoisted
+    /// out of it); the others to [`Kernel::chunk`] below. Each kernel reads its light from
+    /// its preparation, so the light is taken from there.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn light_chunks(
+        &self,
+        light: &SceneLight<T>,
+        prep: &Self::Prep,
+        k: usize,
+        n: &impl lanes::Source<T>,
+        p: &impl lanes::Source<T>,
+        out: &mut impl lanes::Sink<T>,
+        from: usize,
+        to: usize,
+        count: usize,
+    ) {
+        match prep {
+            Prepared::Directional(pr) => {
+                lanes::light_chunks(self, &self.dir, &pr.2, pr, k, n, p, out, from, to, count)
+            }
+            Prepared::Point(pr) => {
+                lanes::light_chunks(self, &self.point, &pr.1, pr, k, n, p, out, from, to, count)
+            }
+            Prepared::PointInverseSquare(pr) => {
+                lanes::light_chunks(self, &self.square, &pr.1, pr, k, n, p, out, from, to, count);
+            }
+            Prepared::PointGl(pr) => {
+                lanes::light_chunks(self, &self.gl, &pr.1, pr, k, n, p, out, from, to, count)
+            }
+            _ => lanes::light_chunks(self, self, light, prep, k, n, p, out, from, to, count),
+        }
+    }
+
+    // Ambient lights and spots (the others go to their kernels in `light_chunks`).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn chunk<const TILE_PLAIN: bool>(

@@ -662,6 +662,27 @@ pub(crate) trait Kernel<T: Float> {
     fn adds(&self) -> bool {
         false
     }
+    /// Light `k`'s chunks of the tile `from..to`, added to `out` ([`light_chunks`] of this
+    /// kernel). A kernel that hands each light to another kernel overrides it, so that it
+    /// chooses once per light and tile, outside the loop over the chunks.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn light_chunks(
+        &self,
+        light: &Self::Light,
+        prep: &Self::Prep,
+        k: usize,
+        n: &impl Source<T>,
+        p: &impl Source<T>,
+        out: &mut impl Sink<T>,
+        from: usize,
+        to: usize,
+        count: usize,
+    ) where
+        Self: Sized,
+    {
+        light_chunks(self, self, light, prep, k, n, p, out, from, to, count);
+    }
     /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
     /// its normals `n` and positions `p`, given to `emit` (once); `TILE_PLAIN` where
     /// [`Kernel::tile_plain`] said so. The directional pass calls `emit` in each of its two
@@ -794,19 +815,41 @@ fn lit_span<T: Float, K: Kernel<T>>(
     };
     for (k, light) in lights.iter().enumerate() {
         let prep = kernel.prepare(light, bounds.as_ref());
-        // Two loops, so that the one for a tile known plain has no test of it per chunk.
-        if kernel.tile_plain(&prep) {
-            chunks::<T, K, true>(kernel, light, &prep, k, n, p, out, from, to, count);
-        } else {
-            chunks::<T, K, false>(kernel, light, &prep, k, n, p, out, from, to, count);
-        }
+        kernel.light_chunks(light, &prep, k, n, p, out, from, to, count);
     }
 }
 
-/// Light `k`'s chunks from `from` to `to`, added to `out` (see [`span`]).
+/// Light `k`'s chunks of the tile `from..to` by `kernel`, added to `out` (see [`span`]) as
+/// `frame` says: its coverage ([`Kernel::covered`]) and whether it [`Kernel::adds`]
+/// (`frame` is `kernel` itself, or the kernel that handed it the light).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
+pub(crate) fn light_chunks<T: Float, F: Kernel<T>, K: Kernel<T>>(
+    frame: &F,
+    kernel: &K,
+    light: &K::Light,
+    prep: &K::Prep,
+    k: usize,
+    n: &impl Source<T>,
+    p: &impl Source<T>,
+    out: &mut impl Sink<T>,
+    from: usize,
+    to: usize,
+    count: usize,
+) {
+    // Two loops, so that the one for a tile known plain has no test of it per chunk.
+    if kernel.tile_plain(prep) {
+        chunks::<T, F, K, true>(frame, kernel, light, prep, k, n, p, out, from, to, count);
+    } else {
+        chunks::<T, F, K, false>(frame, kernel, light, prep, k, n, p, out, from, to, count);
+    }
+}
+
+/// Light `k`'s chunks from `from` to `to`, added to `out` (see [`light_chunks`]).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn chunks<T: Float, F: Kernel<T>, K: Kernel<T>, const TILE_PLAIN: bool>(
+    frame: &F,
     kernel: &K,
     light: &K::Light,
     prep: &K::Prep,
@@ -820,8 +863,8 @@ fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
 ) {
     let mut start = from;
     while start < to {
-        let cover = if K::MASKED {
-            let cover = kernel.covered(start, count);
+        let cover = if F::MASKED {
+            let cover = frame.covered(start, count);
             if !cover.contains(&true) {
                 start += count;
                 continue;
@@ -836,7 +879,7 @@ fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
             k,
             start,
             count,
-            adds: kernel.adds(),
+            adds: frame.adds(),
             cover,
         };
         kernel.chunk::<TILE_PLAIN>(light, prep, k, start, count, n, p, emit);
