@@ -17,7 +17,10 @@
 //! tiers' `pow` included; the exact tier's `pow` is a scalar `libm` call, so loops with a
 //! specular term at that tier stay scalar in it. The G-buffer pass
 //! ([`Shader::shade_directional_gbuffer`], [`Shader::shade_point_gbuffer`]) adds per-pixel
-//! viewers, material channels and shadow planes, each chosen by type.
+//! viewers, material channels and shadow planes, each chosen by type; the scene's pass
+//! ([`Shader::shade_lights_gbuffer`]) shades any mix of [`SceneLight`](crate::SceneLight)s in
+//! one call, overwriting or adding to the output ([`Mode`]), with a per-pixel ambient and a
+//! coverage mask.
 //!
 //! **Totality.** Slices of different lengths are not an error: every entry point processes the
 //! first `len` elements, `len` the shortest of its input and output slices, leaves the rest of

@@ -2,8 +2,8 @@
 //! kind, in one call ([`Shader::shade_lights_gbuffer`]), written into the output or added to
 //! it ([`Mode`]), with the G-buffer's optional per-pixel ambient and coverage mask.
 //!
-//! Each light is dispatched once per tile of pixels (a match per chunk of pixels, never per
-//! pixel) to its kind's lane kernel: a directional light to the directional pass's, a point
+//! Each light is dispatched once per tile of pixels (never per pixel; an ambient light or a
+//! spot once per chunk of pixels) to its kind's lane kernel: a directional light to the directional pass's, a point
 //! light (each falloff) to the point pass's, so each of their parts is the bits of the
 //! per-kind pass; a spot light runs the one per-light body of the per-hit call
 //! ([`LightSource::incident`], then [`Shader::shade_incident`]) in each lane, and an ambient
