@@ -17,7 +17,10 @@
 //! tiers' `pow` included; the exact tier's `pow` is a scalar `libm` call, so loops with a
 //! specular term at that tier stay scalar in it. The G-buffer pass
 //! ([`Shader::shade_directional_gbuffer`], [`Shader::shade_point_gbuffer`]) adds per-pixel
-//! viewers, material channels and shadow planes, each chosen by type.
+//! viewers, material channels and shadow planes, each chosen by type; the scene's pass
+//! ([`Shader::shade_lights_gbuffer`]) shades any mix of [`SceneLight`](crate::SceneLight)s in
+//! one call, overwriting or adding to the output ([`Mode`]), with a per-pixel ambient and a
+//! coverage mask.
 //!
 //! **Totality.** Slices of different lengths are not an error: every entry point processes the
 //! first `len` elements, `len` the shortest of its input and output slices, leaves the rest of
@@ -33,9 +36,10 @@ use crate::terms::lambert::Diffuse;
 use crate::{DirectionalLight, Material, PointLight, Rgb, Shader, Vec3};
 
 pub use crate::shading::gbuffer::{
-    ColourChannel, Colours, ExponentChannel, Exponents, GBuffer, Lit, Orthographic, Perspective,
-    Shadowed, Uniform, View, Visibility,
+    Albedo, AmbientChannel, ColourChannel, Colours, Coverage, CoverageMask, ExponentChannel,
+    Exponents, Full, GBuffer, Lit, Orthographic, Perspective, Shadowed, Uniform, View, Visibility,
 };
+pub use crate::shading::gbuffer_scene::Mode;
 
 /// Struct-of-arrays input: one slice per component (normals, or surface positions).
 ///

@@ -647,6 +647,42 @@ pub(crate) trait Kernel<T: Float> {
     fn tile_plain(&self, _prep: &Self::Prep) -> bool {
         false
     }
+    /// Whether [`Kernel::covered`] may say a pixel is not covered (then each chunk's mask is
+    /// read, a chunk with no pixel covered is left out, and the others keep the output of
+    /// the pixels not covered).
+    const MASKED: bool = false;
+    /// Which of the `count` pixels from `start` are shaded (every one unless
+    /// [`Kernel::MASKED`]).
+    #[inline(always)]
+    fn covered(&self, _start: usize, _count: usize) -> [bool; LANES] {
+        [true; LANES]
+    }
+    /// Whether the first light adds to the output as the others do (else it overwrites it).
+    #[inline(always)]
+    fn adds(&self) -> bool {
+        false
+    }
+    /// Light `k`'s chunks of the tile `from..to`, added to `out` ([`light_chunks`] of this
+    /// kernel). A kernel that hands each light to another kernel overrides it, so that it
+    /// chooses once per light and tile, outside the loop over the chunks.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn light_chunks(
+        &self,
+        light: &Self::Light,
+        prep: &Self::Prep,
+        k: usize,
+        n: &impl Source<T>,
+        p: &impl Source<T>,
+        out: &mut impl Sink<T>,
+        from: usize,
+        to: usize,
+        count: usize,
+    ) where
+        Self: Sized,
+    {
+        light_chunks(self, self, light, prep, k, n, p, out, from, to, count);
+    }
     /// The colours of light `k`'s part for the chunk at `start` (`count` lanes valid), from
     /// its normals `n` and positions `p`, given to `emit` (once); `TILE_PLAIN` where
     /// [`Kernel::tile_plain`] said so. The directional pass calls `emit` in each of its two
@@ -752,10 +788,23 @@ fn lit_span<T: Float, K: Kernel<T>>(
     to: usize,
     count: usize,
 ) {
-    if lights.is_empty() {
+    if lights.is_empty() && !kernel.adds() {
         let mut start = from;
         while start < to {
-            out.store(start, count, &[[T::ZERO; LANES]; 3]);
+            if K::MASKED {
+                let cover = kernel.covered(start, count);
+                let emit = Accumulate {
+                    out: &mut *out,
+                    k: 0,
+                    start,
+                    count,
+                    adds: false,
+                    cover: Some(cover),
+                };
+                emit.emit(&[[T::ZERO; LANES]; 3]);
+            } else {
+                out.store(start, count, &[[T::ZERO; LANES]; 3]);
+            }
             start += count;
         }
     }
@@ -766,19 +815,41 @@ fn lit_span<T: Float, K: Kernel<T>>(
     };
     for (k, light) in lights.iter().enumerate() {
         let prep = kernel.prepare(light, bounds.as_ref());
-        // Two loops, so that the one for a tile known plain has no test of it per chunk.
-        if kernel.tile_plain(&prep) {
-            chunks::<T, K, true>(kernel, light, &prep, k, n, p, out, from, to, count);
-        } else {
-            chunks::<T, K, false>(kernel, light, &prep, k, n, p, out, from, to, count);
-        }
+        kernel.light_chunks(light, &prep, k, n, p, out, from, to, count);
     }
 }
 
-/// Light `k`'s chunks from `from` to `to`, added to `out` (see [`span`]).
+/// Light `k`'s chunks of the tile `from..to` by `kernel`, added to `out` (see [`span`]) as
+/// `frame` says: its coverage ([`Kernel::covered`]) and whether it [`Kernel::adds`]
+/// (`frame` is `kernel` itself, or the kernel that handed it the light).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
+pub(crate) fn light_chunks<T: Float, F: Kernel<T>, K: Kernel<T>>(
+    frame: &F,
+    kernel: &K,
+    light: &K::Light,
+    prep: &K::Prep,
+    k: usize,
+    n: &impl Source<T>,
+    p: &impl Source<T>,
+    out: &mut impl Sink<T>,
+    from: usize,
+    to: usize,
+    count: usize,
+) {
+    // Two loops, so that the one for a tile known plain has no test of it per chunk.
+    if kernel.tile_plain(prep) {
+        chunks::<T, F, K, true>(frame, kernel, light, prep, k, n, p, out, from, to, count);
+    } else {
+        chunks::<T, F, K, false>(frame, kernel, light, prep, k, n, p, out, from, to, count);
+    }
+}
+
+/// Light `k`'s chunks from `from` to `to`, added to `out` (see [`light_chunks`]).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn chunks<T: Float, F: Kernel<T>, K: Kernel<T>, const TILE_PLAIN: bool>(
+    frame: &F,
     kernel: &K,
     light: &K::Light,
     prep: &K::Prep,
@@ -792,12 +863,24 @@ fn chunks<T: Float, K: Kernel<T>, const TILE_PLAIN: bool>(
 ) {
     let mut start = from;
     while start < to {
+        let cover = if F::MASKED {
+            let cover = frame.covered(start, count);
+            if !cover.contains(&true) {
+                start += count;
+                continue;
+            }
+            Some(cover)
+        } else {
+            None
+        };
         let (n, p) = (&n.load(start, count), &p.load(start, count));
         let emit = Accumulate {
             out: &mut *out,
             k,
             start,
             count,
+            adds: frame.adds(),
+            cover,
         };
         kernel.chunk::<TILE_PLAIN>(light, prep, k, start, count, n, p, emit);
         start += count;
@@ -811,26 +894,38 @@ pub(crate) trait Emit<T> {
 }
 
 /// Light `k`'s colours for the chunk at `start` added to `out`: the first light writes
-/// `saturate(0 + I₀)`, the others add, as the scalar fold does.
+/// `saturate(0 + I₀)` (unless `adds`: then it adds too), the others add, as the scalar fold
+/// does; with a `cover`, the pixels not covered keep what `out` had.
 struct Accumulate<'o, O> {
     out: &'o mut O,
     k: usize,
     start: usize,
     count: usize,
+    adds: bool,
+    cover: Option<[bool; LANES]>,
 }
 
 impl<T: Float, O: Sink<T>> Emit<T> for Accumulate<'_, O> {
     #[inline(always)]
     fn emit(self, c: &Lanes<T>) {
-        let acc = if self.k == 0 {
+        let first = self.k == 0 && !self.adds;
+        let old = if first && self.cover.is_none() {
             [[T::ZERO; LANES]; 3]
         } else {
             self.out.load(self.start, self.count)
         };
+        let acc = if first { [[T::ZERO; LANES]; 3] } else { old };
         let mut sum = [[T::ZERO; LANES]; 3];
         for ch in 0..3 {
             for i in 0..LANES {
                 sum[ch][i] = saturate_channel(acc[ch][i] + c[ch][i]);
+            }
+        }
+        if let Some(cover) = self.cover {
+            for ch in 0..3 {
+                for i in 0..LANES {
+                    sum[ch][i] = if cover[i] { sum[ch][i] } else { old[ch][i] };
+                }
             }
         }
         self.out.store(self.start, self.count, &sum);
