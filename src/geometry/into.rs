@@ -119,35 +119,3 @@ impl<T: Float> IntoVec3<T> for mint::Point3<T> {
         Vec3::from(self)
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Every conversion keeps the bits of each component (`−0`, NaN payloads, infinities).
-    #[test]
-    fn conversions_keep_the_bits() {
-        let odd = [-0.0f32, f32::from_bits(0x7fc0_1234), f32::NEG_INFINITY];
-        let bits = |v: Vec3<f32>| v.to_array().map(f32::to_bits);
-        let want = odd.map(f32::to_bits);
-        assert_eq!(bits(odd.into_vec3()), want);
-        assert_eq!(bits((odd[0], odd[1], odd[2]).into_vec3()), want);
-        assert_eq!(bits(Vec3::from(odd).into_vec3()), want);
-        #[cfg(feature = "glam")]
-        {
-            assert_eq!(bits(glam::Vec3::from_array(odd).into_vec3()), want);
-            assert_eq!(bits(glam::Vec3A::from_array(odd).into_vec3()), want);
-        }
-        #[cfg(feature = "nalgebra")]
-        {
-            let v = nalgebra::Vector3::new(odd[0], odd[1], odd[2]);
-            assert_eq!(bits(v.into_vec3()), want);
-            assert_eq!(bits(nalgebra::Point3::from(v).into_vec3()), want);
-        }
-        #[cfg(feature = "mint")]
-        {
-            let v = mint::Vector3::from(odd);
-            assert_eq!(bits(v.into_vec3()), want);
-        }
-    }
-}

@@ -552,8 +552,11 @@ mod tests {
 
     /// Every batch form equals the scalar `shade_directional` / `shade_point` bit for bit, for
     /// 0, 1 and 3 lights (and [`BOUNDS_FROM`](crate::shading::lanes::BOUNDS_FROM) point lights,
-    /// from which the tiles' bounds are folded), and the outputs are valid energies.
-    fn batch_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
+    /// from which the tiles' bounds are folded), and the outputs are valid energies. With `ALL`
+    /// false, the array-of-structs entry points only: the struct-of-arrays ones and both
+    /// array-of-structs kernel forms are then not instantiated (the `if ALL` is decided at
+    /// monomorphisation), and they are what a debug build of these tests spends its time on.
+    fn batch_equals_scalar<D: Diffuse, S: Specular, T: Float, const ALL: bool>() {
         let (m, dirs, points) = scene::<T>();
         let many = crate::shading::lanes::BOUNDS_FROM;
         let points: Vec<_> = points.iter().copied().cycle().take(many).collect();
@@ -569,50 +572,66 @@ mod tests {
             let (mut r, mut g, mut b) = (vec![T::NAN; len], vec![T::NAN; len], vec![T::NAN; len]);
             let n =
                 Shader::<D, S>::shade_directional_slice(&m, &dirs[..k.min(3)], v, &ns, &mut aos);
-            let n2 = Shader::<D, S>::shade_directional_soa(
-                &m,
-                &dirs[..k.min(3)],
-                v,
-                Components::new(&nx, &ny, &nz),
-                Channels::new(&mut r, &mut g, &mut b),
-            );
+            let n2 = if ALL {
+                Shader::<D, S>::shade_directional_soa(
+                    &m,
+                    &dirs[..k.min(3)],
+                    v,
+                    Components::new(&nx, &ny, &nz),
+                    Channels::new(&mut r, &mut g, &mut b),
+                )
+            } else {
+                len
+            };
             assert_eq!((n, n2), (len, len));
             for i in 0..len {
                 let want = Shader::<D, S>::shade_directional(&m, &dirs[..k.min(3)], v, ns[i]);
                 assert_eq!(bits(aos[i]), bits(want), "AoS directional, {k} lights, {i}");
-                assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
+                if ALL {
+                    assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
+                }
                 invariants::energy_is_valid(want).unwrap();
             }
-            // Both array-of-structs forms, whichever this target's entry points use.
-            let kernel = gbuffer::directional::<T, D, S, _>(&m, v, Lit);
-            let lights = &dirs[..k.min(3)];
-            both_aos_forms(
-                &kernel,
-                lights,
-                &ns,
-                (&Unread, &Unread),
-                &aos,
-                "directional",
-            );
+            if ALL {
+                // Both array-of-structs forms, whichever this target's entry points use.
+                let kernel = gbuffer::directional::<T, D, S, _>(&m, v, Lit);
+                let lights = &dirs[..k.min(3)];
+                both_aos_forms(
+                    &kernel,
+                    lights,
+                    &ns,
+                    (&Unread, &Unread),
+                    &aos,
+                    "directional",
+                );
+            }
             let n = Shader::<D, S>::shade_point_slice(&m, &points[..k], v, &ps, &ns, &mut aos);
-            let n2 = Shader::<D, S>::shade_point_soa(
-                &m,
-                &points[..k],
-                v,
-                Components::new(&px, &py, &pz),
-                Components::new(&nx, &ny, &nz),
-                Channels::new(&mut r, &mut g, &mut b),
-            );
+            let n2 = if ALL {
+                Shader::<D, S>::shade_point_soa(
+                    &m,
+                    &points[..k],
+                    v,
+                    Components::new(&px, &py, &pz),
+                    Components::new(&nx, &ny, &nz),
+                    Channels::new(&mut r, &mut g, &mut b),
+                )
+            } else {
+                len
+            };
             assert_eq!((n, n2), (len, len));
             for i in 0..len {
                 let want = Shader::<D, S>::shade_point(&m, &points[..k], v, ps[i], ns[i]);
                 assert_eq!(bits(aos[i]), bits(want), "AoS point, {k} lights, {i}");
-                assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
+                if ALL {
+                    assert_eq!(bits(Rgb::new(r[i], g[i], b[i])), bits(want), "SoA, {i}");
+                }
                 invariants::energy_is_valid(want).unwrap();
             }
-            let kernel = gbuffer::point::<T, _, D, S, _>(&m, v, Lit);
-            let p = (&lanes::Split(&ps), &lanes::Interleaved(&ps));
-            both_aos_forms(&kernel, &points[..k], &ns, p, &aos, "point");
+            if ALL {
+                let kernel = gbuffer::point::<T, _, D, S, _>(&m, v, Lit);
+                let p = (&lanes::Split(&ps), &lanes::Interleaved(&ps));
+                both_aos_forms(&kernel, &points[..k], &ns, p, &aos, "point");
+            }
         }
     }
 
@@ -651,10 +670,23 @@ mod tests {
     }
 
     /// Every registered composition (each diffuse term × each lobe at each tier).
+    /// Every form for each composition visited where debug assertions are off; in debug
+    /// builds, the array-of-structs entry points for each composition of the spanning set and
+    /// every form for [`every_form_in_debug`]'s compositions.
     struct BatchEqualsScalar<T>(core::marker::PhantomData<T>);
     impl<T: Float> CompositionVisitor for BatchEqualsScalar<T> {
         fn visit<D: Diffuse, S: Specular>(&mut self) {
-            batch_equals_scalar::<D, S, T>();
+            batch_equals_scalar::<D, S, T, { !cfg!(debug_assertions) }>();
+        }
+    }
+
+    /// The compositions that meet every batch form in debug builds: each lobe (at two tiers,
+    /// one with a fast geometry) and none, each diffuse term.
+    fn every_form_in_debug<T: Float>() {
+        if cfg!(debug_assertions) {
+            batch_equals_scalar::<Clamped, crate::Phong<crate::precision::Faithful>, T, true>();
+            batch_equals_scalar::<crate::TwoSided, BlinnPhong<crate::precision::Fast>, T, true>();
+            batch_equals_scalar::<crate::NoDiffuse, NoSpecular, T, true>();
         }
     }
 
@@ -665,6 +697,7 @@ mod tests {
     )]
     fn batch_is_bit_equal_to_scalar_f32() {
         for_each_composition(&mut BatchEqualsScalar::<f32>(core::marker::PhantomData));
+        every_form_in_debug::<f32>();
     }
 
     #[test]
@@ -674,6 +707,7 @@ mod tests {
     )]
     fn batch_is_bit_equal_to_scalar_f64() {
         for_each_composition(&mut BatchEqualsScalar::<f64>(core::marker::PhantomData));
+        every_form_in_debug::<f64>();
     }
 
     /// Mismatched lengths: the shortest common length is processed, the rest of the output is

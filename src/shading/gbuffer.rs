@@ -1253,11 +1253,14 @@ mod tests {
     // .ci/steps/30-full.sh); a spanning set
     // of them (every diffuse term, lobe and tier) in debug builds, where each composition's
     // kernels cost compile time (see `registry::for_each_composition_spanning`).
+    use crate::precision::{Faithful, Fast};
     #[cfg(not(debug_assertions))]
     use crate::registry::for_each_composition;
     #[cfg(debug_assertions)]
     use crate::registry::for_each_composition_spanning as for_each_composition;
-    use crate::{Light, edge, invariants};
+    use crate::{
+        BlinnPhong, Clamped, Light, NoDiffuse, NoSpecular, Phong, TwoSided, edge, invariants,
+    };
     use std::vec;
     use std::vec::Vec;
 
@@ -1366,8 +1369,11 @@ mod tests {
 
     /// Every G-buffer form (uniform and per-pixel materials, both views, lit and shadowed, 0,
     /// 1 and 3 lights, with and without falloff) equals the scalar sums per pixel bit for bit,
-    /// and gives valid energies.
-    fn gbuffer_equals_scalar<D: Diffuse, S: Specular, T: Float>() {
+    /// and gives valid energies. With `ALL` false, only the two forms that read every
+    /// per-pixel channel in perspective (directional, and point with falloff): the other
+    /// forms' kernels are then not instantiated at all (the `!ALL` arm below is decided at
+    /// monomorphisation), and they are what a debug build of these tests spends its time on.
+    fn gbuffer_equals_scalar<D: Diffuse, S: Specular, T: Float, const ALL: bool>() {
         let f = T::from_f64;
         let m = Material::new([f(0.1); 3], [0.7, 0.4, 0.2].map(f), [f(0.5); 3], f(40.0)).unwrap();
         let m = m.for_lobe::<S>();
@@ -1417,6 +1423,13 @@ mod tests {
             let out = Channels::new(&mut r, &mut g, &mut b);
             type Sh<D, S> = Shader<D, S>;
             let got = match (point, persp, mode) {
+                (None, true, Mode::Textured) => {
+                    Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], eye, &full, out)
+                }
+                (Some(true), true, _) => {
+                    Sh::<D, S>::shade_point_gbuffer(&m, &falloff[..k], eye, &full, out)
+                }
+                _ if !ALL => unreachable!("only the two forms above run where not `ALL`"),
                 (None, false, Mode::Shadowed) => {
                     Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], ortho, &shadowed, out)
                 }
@@ -1438,9 +1451,6 @@ mod tests {
                 (None, false, Mode::Textured) => {
                     Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], ortho, &full, out)
                 }
-                (None, true, Mode::Textured) => {
-                    Sh::<D, S>::shade_directional_gbuffer(&m, &dirs[..k], eye, &full, out)
-                }
                 (Some(false), false, Mode::Plain) => {
                     Sh::<D, S>::shade_point_gbuffer(&m, &points[..k], ortho, &base, out)
                 }
@@ -1456,9 +1466,6 @@ mod tests {
                 (Some(true), false, _) => {
                     Sh::<D, S>::shade_point_gbuffer(&m, &falloff[..k], ortho, &full, out)
                 }
-                (Some(true), true, _) => {
-                    Sh::<D, S>::shade_point_gbuffer(&m, &falloff[..k], eye, &full, out)
-                }
             };
             assert_eq!(got, len);
             (r, g, b)
@@ -1473,6 +1480,10 @@ mod tests {
                             mode
                         };
                         let textured = mode == Mode::Textured;
+                        let richest = persp && textured && point != Some(false);
+                        if !(ALL || richest) {
+                            continue;
+                        }
                         let (r, g, b) = shade_all(k, persp, mode, point);
                         for i in 0..len {
                             let (p, n) = (inp.p[i], inp.n[i]);
@@ -1532,10 +1543,23 @@ mod tests {
         }
     }
 
+    /// Every form for each composition visited where debug assertions are off; in debug
+    /// builds, the two richest forms for each composition of the spanning set and every form
+    /// for [`every_form_in_debug`]'s compositions.
     struct GBufferEqualsScalar<T>(PhantomData<T>);
     impl<T: Float> CompositionVisitor for GBufferEqualsScalar<T> {
         fn visit<D: Diffuse, S: Specular>(&mut self) {
-            gbuffer_equals_scalar::<D, S, T>();
+            gbuffer_equals_scalar::<D, S, T, { !cfg!(debug_assertions) }>();
+        }
+    }
+
+    /// The compositions that meet every G-buffer form in debug builds: each lobe (at two
+    /// tiers, one with a fast geometry) and none, each diffuse term.
+    fn every_form_in_debug<T: Float>() {
+        if cfg!(debug_assertions) {
+            gbuffer_equals_scalar::<Clamped, Phong<Faithful>, T, true>();
+            gbuffer_equals_scalar::<TwoSided, BlinnPhong<Fast>, T, true>();
+            gbuffer_equals_scalar::<NoDiffuse, NoSpecular, T, true>();
         }
     }
 
@@ -1546,6 +1570,7 @@ mod tests {
     )]
     fn gbuffer_is_bit_equal_to_scalar_f32() {
         for_each_composition(&mut GBufferEqualsScalar::<f32>(PhantomData));
+        every_form_in_debug::<f32>();
     }
 
     #[test]
@@ -1555,6 +1580,7 @@ mod tests {
     )]
     fn gbuffer_is_bit_equal_to_scalar_f64() {
         for_each_composition(&mut GBufferEqualsScalar::<f64>(PhantomData));
+        every_form_in_debug::<f64>();
     }
 
     /// Lengths: the shortest of every given slice (a shadow plane of a light in the list

@@ -9,6 +9,7 @@ mod coverage;
 mod edge_cases;
 mod errors;
 mod faithful;
+mod features;
 mod furnace;
 mod geometry;
 mod kernel_bits;
