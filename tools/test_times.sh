@@ -24,24 +24,29 @@ clone() {
   (cd "$1" && cargo fetch --quiet)
 }
 
-# Runs "$@" in $dir, timed; prints a table row and fails if the command fails.
+# Runs "$@" in $dir, timed; prints a table row (the load average before and after) and fails
+# if the command fails, after printing the row marked "failed" (so a red CI run still shows
+# where its time went).
 row() {
   local what=$1
   shift
-  local load
+  local load status=0
   load=$(cut -d' ' -f1 /proc/loadavg)
-  if ! (cd "$dir" && /usr/bin/time -f '%e %U %S' -o "$tmp/time" "$@" >"$tmp/log" 2>&1); then
+  (cd "$dir" && /usr/bin/time -f '%e %U %S' -o "$tmp/time" "$@" >"$tmp/log" 2>&1) || status=$?
+  read -r wall user sys < <(tail -n 1 "$tmp/time")
+  [ "$status" -eq 0 ] || what="$what, FAILED"
+  printf '| %s | %.0f | %.0f | %s, %s |\n' "$what" "$wall" "$(echo "$user + $sys" | bc)" \
+    "$load" "$(cut -d' ' -f1 /proc/loadavg)"
+  if [ "$status" -ne 0 ]; then
     tail -n 40 "$tmp/log" >&2
     echo "failed: $what" >&2
-    exit 1
+    return 1
   fi
-  read -r wall user sys <"$tmp/time"
-  printf '| %s | %.0f | %.0f | %s |\n' "$what" "$wall" "$(echo "$user + $sys" | bc)" "$load"
 }
 
 echo "Commit $commit, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, $(rustc --version)."
 echo
-echo "| what | wall s | CPU s (user+sys) | load average (1 min) before |"
+echo "| what | wall s | CPU s (user+sys) | load average (1 min) before, after |"
 echo "|---|---:|---:|---:|"
 dir="$tmp/cold"
 clone "$dir"
@@ -53,9 +58,11 @@ row 'edit-to-green: `touch src/geometry/vec3.rs`, `cargo test --all-features`' \
 if $ci; then
   dir="$tmp/ci"
   clone "$dir"
-  row '`CI=true bash .ci/run` (fresh clone, tools installed)' env CI=true bash .ci/run
+  status=0
+  row '`CI=true bash .ci/run` (fresh clone, tools installed)' env CI=true bash .ci/run || status=1
   echo
   echo "CI's steps, each header with the seconds since the start:"
   echo
   grep '^=== ' "$tmp/log" | sed 's/^/    /'
+  [ "$status" -eq 0 ] || { cp "$tmp/log" /tmp/test_times_ci.log; echo "CI log: /tmp/test_times_ci.log" >&2; exit 1; }
 fi

@@ -13,9 +13,16 @@ cd "$(dirname "$0")/../.."
 
 cargo run --release --locked --all-features --example faithful_sweep -- --worst | tee target/faithful_sweep.txt
 # The f32-only kernel on this host: the `phong_faithful_f32` cfg, in a target directory of its
-# own (a RUSTFLAGS change would otherwise rebuild the shared release build).
+# own (a RUSTFLAGS change would otherwise rebuild the shared release build). RUSTFLAGS rebuild
+# every dependency, and an example builds every dev-dependency, though the sweep runs phong,
+# phong-support (a workspace member) and libm only: the other dependencies are built
+# unoptimised (`package."*"`, which leaves the workspace members alone), libm optimised as
+# everywhere else. phong's own code, the kernel whose bits are checked, is the release build.
 RUSTFLAGS="--cfg phong_faithful_f32" CARGO_TARGET_DIR=target/faithful-f32 \
-  cargo run --release --locked --example faithful_sweep -- --worst | tee target/faithful_sweep_f32.txt
+  cargo run --release --locked --example faithful_sweep \
+  --config 'profile.release.package."*".opt-level = 0' \
+  --config 'profile.release.package.libm.opt-level = 3' \
+  -- --worst | tee target/faithful_sweep_f32.txt
 if ! python3 -c 'import mpmath' 2>/dev/null; then
   python3 -m pip install --quiet mpmath || pip install --quiet --break-system-packages mpmath
 fi

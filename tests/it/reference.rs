@@ -57,8 +57,14 @@ fn hand_derived_f64() {
 // f32 against f64.
 // ---------------------------------------------------------------------------------------------
 
-/// Samples per function (structured and random inputs mixed).
-const SAMPLES: usize = 100_000;
+/// Samples per function (structured and random inputs mixed): the first quarter of the same
+/// sequence in debug builds (the README's `cargo test`), all of them where debug assertions are
+/// off (CI's .ci/steps/30-full.sh runs this module in full).
+const SAMPLES: usize = if cfg!(debug_assertions) {
+    25_000
+} else {
+    100_000
+};
 
 /// `U = u + u₆₄`.
 const U: f64 = f32::EPSILON as f64 / 2.0 + f64::EPSILON / 2.0;
