@@ -669,7 +669,6 @@ mod tests {
         }
     }
 
-    /// Every registered composition (each diffuse term × each lobe at each tier).
     /// Every form for each composition visited where debug assertions are off; in debug
     /// builds, the array-of-structs entry points for each composition of the spanning set and
     /// every form for [`every_form_in_debug`]'s compositions.
@@ -680,8 +679,9 @@ mod tests {
         }
     }
 
-    /// The compositions that meet every batch form in debug builds: each lobe (at two tiers,
-    /// one with a fast geometry) and none, each diffuse term.
+    /// The compositions that meet every batch form in debug builds: each diffuse term, each
+    /// lobe and none; the lobes at two tiers, one of them `Fast`, whose batches order their
+    /// work differently (`Pow::FAST_GEOMETRY`).
     fn every_form_in_debug<T: Float>() {
         if cfg!(debug_assertions) {
             batch_equals_scalar::<Clamped, crate::Phong<crate::precision::Faithful>, T, true>();

@@ -1553,8 +1553,9 @@ mod tests {
         }
     }
 
-    /// The compositions that meet every G-buffer form in debug builds: each lobe (at two
-    /// tiers, one with a fast geometry) and none, each diffuse term.
+    /// The compositions that meet every G-buffer form in debug builds: each diffuse term, each
+    /// lobe and none; the lobes at two tiers, one of them `Fast`, whose batches order their
+    /// work differently (`Pow::FAST_GEOMETRY`).
     fn every_form_in_debug<T: Float>() {
         if cfg!(debug_assertions) {
             gbuffer_equals_scalar::<Clamped, Phong<Faithful>, T, true>();
