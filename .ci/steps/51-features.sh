@@ -32,7 +32,11 @@ fi
 start=$SECONDS
 cargo test --quiet --no-default-features
 echo "ok: no features, the whole suite ($((SECONDS - start)) s)"
-for feature in proptest mint bytemuck glam glam034 nalgebra approx; do
+# Every feature in Cargo.toml's [features] table but `default`, read from the manifest, so a new
+# feature is covered without editing this list.
+features=$(python3 -c 'import tomllib; print(" ".join(f for f in tomllib.load(open("Cargo.toml", "rb"))["features"] if f != "default"))')
+echo "features: $features"
+for feature in $features; do
   start=$SECONDS
   only=(--no-default-features --features "$feature")
   cargo check --quiet --tests --examples "${only[@]}"
