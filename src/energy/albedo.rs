@@ -13,7 +13,7 @@
 //! independent semi-analytic integral within 10⁻¹² (relative), for `α` from 1 to 10⁴ and
 //! incidence up to 89°, with `n = z`. For another `n`, whose `f64` components are not exactly
 //! unit, the integrand's own rounding (a cosine off by a few `ε`, raised to `α`) adds up to
-//! `64αε` relative (`tests/it/campaign.rs`: 26`αε` measured, 5.8·10⁻¹¹ at `α = 10⁴`).
+//! `64αε` relative (`tests/campaign.rs`: 26`αε` measured, 5.8·10⁻¹¹ at `α = 10⁴`).
 //!
 //! No allocation: the rule's nodes live in a `[f64; N]` built once by [`GaussLegendre::new`].
 

@@ -29,7 +29,7 @@
 //! [`SphericalGaussian`] and `NearMirror<Fast>`: twice the fast kernels' relative bound
 //! ([`Fast::MAX_REL_ERROR_F32`], [`Fast::MAX_REL_ERROR_F64`]) plus one ulp; [`SchlickPow`]: `4ε`
 //! relative; [`Integer`]: exactly monotone in `c` (a chain of correctly rounded products).
-//! Measured by `tests/it/campaign.rs` on adjacent inputs (one ulp apart in `c` or in `α`): at most
+//! Measured by `tests/campaign.rs` on adjacent inputs (one ulp apart in `c` or in `α`): at most
 //! one ulp for every tier but Schlick's (two ulps), also next to `c = 1`.
 //!
 //! ## Denormals

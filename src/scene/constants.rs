@@ -557,6 +557,7 @@ mod tests {
     /// (a double-`f64` length, to about `2⁻¹⁰⁰`): `3.5u` relative per component in `f64`,
     /// `0.5 + 2⁻²⁷` ulps once rounded to `f32`; also for tiny, huge and axis-aligned vectors.
     #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn unit_within_its_bounds() {
         let mut rng = Rng::new(0x5eed_0001);
         let (mut worst64, mut worst32) = (0.0f64, 0.0f64);
@@ -604,6 +605,7 @@ mod tests {
     /// over `[0, π]`, and rounded to `f32` within 1 ulp of it; near π/2 (where the reduction
     /// cancels) too.
     #[test]
+    #[cfg_attr(miri, ignore = "a sweep: interpreted it takes minutes")]
     fn cos_within_one_ulp() {
         let mut rng = Rng::new(0x5eed_0002);
         let pi32 = f64::from(core::f32::consts::PI);

@@ -40,7 +40,7 @@
 //!
 //! **Rotated forms.** The configurations above are axis-aligned (`n = z`), where many dot
 //! products are exact. Under a random rotation (computed in `f64`, rounded to `T`;
-//! `tests/it/campaign.rs`) every row still holds, with the cosine's rounding:
+//! `tests/campaign.rs`) every row still holds, with the cosine's rounding:
 //!
 //! | rotated configuration | what holds |
 //! |---|---|
@@ -72,7 +72,7 @@
 //! kernels: twice their relative bound; Schlick: `4ε` relative); reversals of one ulp (two for
 //! Schlick) occur between adjacent inputs, also next to 1. Within `monotone.near_one` next to 1
 //! on a grid: every `f32` cosine in `[1 − 2^-10, 1]` against 363 exponents from 0 to `MAX` (10
-//! per decade), and an `f64` subset. The `tiers` fuzz target and `tests/it/campaign.rs` check every
+//! per decade), and an `f64` subset. The `tiers` fuzz target and `tests/campaign.rs` check every
 //! registered tier with its stated `monotone.anywhere`.
 //!
 //! ## Validated values ([`scalars`])

@@ -2,7 +2,6 @@
 //! at once): one module per file. `cargo test --test it <module>::` runs one of them.
 
 mod bounds;
-mod campaign;
 mod claims;
 mod conversion;
 mod coverage;

@@ -4,8 +4,8 @@
 //! configurations of `phong::edge`), against references that do not share the crate's
 //! roundings (`f64` for `f32`, double-double for `f64`, or a property).
 //!
-//! `cargo test --test it campaign::` runs the quick campaign (a few seconds in a debug build);
-//! `PHONG_CAMPAIGN=long cargo test --release --test it campaign:: -- --nocapture` the long one
+//! `cargo test --test campaign` runs the quick campaign (a few seconds in a debug build);
+//! `PHONG_CAMPAIGN=long cargo test --release --test campaign -- --nocapture` the long one
 //! (CI: `.ci/steps/35-campaign.sh`). Both print the number of evaluations, claims checked and
 //! violations, and the largest value each measured quantity reached; any violation fails the
 //! test and prints the first inputs that broke a claim. `PHONG_CAMPAIGN_SEED` changes the seed.
